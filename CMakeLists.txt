@@ -51,7 +51,7 @@ cgc_library(cgc_glsl src/backends/glsl)
 target_link_libraries(cgc_glsl PUBLIC cgc_ir cgc_ir_passes cgc_profiles)
 find_package(SPIRV-Tools REQUIRED)
 cgc_library(cgc_spirv src/backends/spirv)
-target_link_libraries(cgc_spirv PUBLIC cgc_ir cgc_ir_passes cgc_profiles PRIVATE SPIRV-Tools-static)
+target_link_libraries(cgc_spirv PUBLIC cgc_ir cgc_ir_passes cgc_profiles PRIVATE SPIRV-Tools-static SPIRV-Tools-opt)
 cgc_library(cgc src/api)
 target_link_libraries(cgc PUBLIC cgc_sema cgc_glsl cgc_spirv)
 
@@ -61,16 +61,29 @@ target_link_libraries(cgc_cli PRIVATE cgc)
 
 # cgrender: offscreen Vulkan renderer (lavapipe) that compiles Cg through the library.
 # OpenImageIO through pkg-config: Debian's CMake config insists on the separate tools package.
+# tools/cgrender/core holds everything that needs no Vulkan (meshes, scene math, textures,
+# image files, SPIR-V layout, scene files) so that it has unit tests of its own.
 find_package(Vulkan)
+find_package(glm CONFIG)
+find_package(Threads REQUIRED)
+find_package(glslang CONFIG)
 find_package(PkgConfig)
 if(PkgConfig_FOUND)
   pkg_check_modules(OIIO IMPORTED_TARGET OpenImageIO)
 endif()
-if(Vulkan_FOUND AND OIIO_FOUND)
-  add_executable(cgrender tools/cgrender/main.cpp)
-  target_link_libraries(cgrender PRIVATE cgc Vulkan::Vulkan PkgConfig::OIIO)
+if(Vulkan_FOUND AND OIIO_FOUND AND glm_FOUND AND glslang_FOUND)
+  file(GLOB cgrender_core_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tools/cgrender/core/*.cpp)
+  add_library(cgrender_core STATIC ${cgrender_core_srcs})
+  target_include_directories(cgrender_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/tools/cgrender)
+  target_link_libraries(cgrender_core PUBLIC cgc glm::glm PkgConfig::OIIO)
+  file(GLOB cgrender_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tools/cgrender/*.cpp)
+  add_executable(cgrender ${cgrender_srcs})
+  target_link_libraries(cgrender PRIVATE cgrender_core Vulkan::Vulkan glslang::glslang
+                        glslang::glslang-default-resource-limits glslang::SPIRV)
+  add_executable(cgimgdiff tools/cgimgdiff/main.cpp)
+  target_link_libraries(cgimgdiff PRIVATE cgrender_core)
 else()
-  message(STATUS "cgrender not built: needs Vulkan and OpenImageIO development packages")
+  message(STATUS "cgrender not built: needs Vulkan, GLM, glslang and OpenImageIO development packages")
 endif()
 
 if(CGC_BUILD_TESTS)

@@ -25,6 +25,17 @@ add_test(NAME cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_cli_tests.sh
 # Renders through lavapipe and probes pixels. Mesa's driver keeps allocations alive
 # until exit, which LeakSanitizer would report; everything else stays checked.
 if(TARGET cgrender)
+  # cgrender's Vulkan-free core (meshes, scene math, textures, images, layouts, scene files).
+  # One binary per test file, so each part can be built and run on its own.
+  file(GLOB render_unit_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit_render/*_test.cpp)
+  foreach(src ${render_unit_srcs})
+    get_filename_component(stem ${src} NAME_WE)
+    add_executable(cgrender_${stem} ${src})
+    target_link_libraries(cgrender_${stem} PRIVATE cgrender_core GTest::gtest_main)
+    target_compile_definitions(cgrender_${stem} PRIVATE CGC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+    gtest_discover_tests(cgrender_${stem} DISCOVERY_TIMEOUT 60 TEST_PREFIX "render."
+      PROPERTIES ENVIRONMENT "CGC_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+  endforeach()
   add_test(NAME render_smoke COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/render/render_smoke.sh
            $<TARGET_FILE:cgrender> ${CMAKE_CURRENT_BINARY_DIR}/render_scratch)
   set_tests_properties(render_smoke PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0" TIMEOUT 300)

@@ -1,0 +1,50 @@
+// Texture data for cgrender: procedural textures, image files, and the defaults per sampler
+// type. Pure CPU: the renderer uploads what these functions return.
+//
+// Design note: every texture is RGBA 32-bit float, texel rows stored **bottom row first**
+// (OpenGL's convention: texcoord v = 0 is the first row in memory, which is the bottom of the
+// picture). Image files are flipped on load so that a photo appears upright when a quad maps
+// uv (0,0) to its lower-left corner. Cube maps hold six square faces in Vulkan/GL layer order
+// +X, -X, +Y, -Y, +Z, -Z; each face in the layout GL expects for that face.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace cgrender {
+
+enum class TextureKind { Tex1D, Tex2D, Tex3D, Cube };
+
+struct TextureData {
+    TextureKind kind = TextureKind::Tex2D;
+    int width = 0, height = 1, depth = 1; // depth: 3D slices, or 6 for Cube
+    std::vector<float> texels;            // width * height * depth * 4 floats
+    bool linearFilter = true;             // false: nearest (e.g. checker for exact probes)
+    bool clampToEdge = false;             // false: repeat
+};
+
+// SPEC grammar (a `--texture NAME=SPEC` value, or a scene file's texture line):
+//   checker[:N[:r,g,b,a:r,g,b,a]]   2D, 256x256, N x N squares (default 8), black/white default;
+//                                   nearest filtering; square (0,0) (lower-left) is colour 1
+//   gradient                        2D, 256x256, r = u, g = v, b = 0.5, a = 1
+//   image:PATH                      2D, from an image file read with OpenImageIO (any channel
+//                                   count: grey -> rgb, missing alpha -> 1)
+//   envcube[:N]                     Cube, N x N faces (default 128): a procedural sky/ground
+//                                   environment -- blue sky above, brown ground below, a white
+//                                   horizon band, and each face tinted so faces are distinct
+//   phantom[:N]                     3D, N^3 (default 64): synthetic CT-like phantom -- an
+//                                   ellipsoidal "skull" shell (bright, opaque-ish), soft tissue
+//                                   inside (faint), two denser spheres; alpha = density
+//   solid:r,g,b,a                   2D, 1x1 constant colour
+//   1d-gradient                     1D, 256 texels, r = g = b = u
+// (Outputs of earlier passes, `pass:NAME`, are resolved by the renderer, not here.)
+// Returns nullopt and sets `error` on a bad spec or unreadable file.
+std::optional<TextureData> makeTexture(const std::string& spec, std::string& error);
+
+// The texture an unbound sampler of this kind gets (the renderer also prints a warning):
+// Tex1D -> 1d-gradient, Tex2D -> checker, Tex3D -> phantom, Cube -> envcube.
+TextureData defaultTexture(TextureKind kind);
+const char* defaultTextureSpec(TextureKind kind);
+
+} // namespace cgrender
