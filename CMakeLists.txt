@@ -51,7 +51,7 @@ cgc_library(cgc_glsl src/backends/glsl)
 target_link_libraries(cgc_glsl PUBLIC cgc_ir cgc_ir_passes cgc_profiles)
 find_package(SPIRV-Tools REQUIRED)
 cgc_library(cgc_spirv src/backends/spirv)
-target_link_libraries(cgc_spirv PUBLIC cgc_ir cgc_ir_passes cgc_profiles PRIVATE SPIRV-Tools-static SPIRV-Tools-opt)
+target_link_libraries(cgc_spirv PUBLIC cgc_ir cgc_ir_passes cgc_profiles PRIVATE SPIRV-Tools-opt SPIRV-Tools-static)
 cgc_library(cgc src/api)
 target_link_libraries(cgc PUBLIC cgc_sema cgc_glsl cgc_spirv)
 

@@ -78,6 +78,10 @@ void expectContains(const std::string& code, const std::string& s) {
     EXPECT_NE(code.find(s), std::string::npos) << "missing `" << s << "` in\n" << code;
 }
 
+void expectNotContains(const std::string& code, const std::string& s) {
+    EXPECT_EQ(code.find(s), std::string::npos) << "unexpected `" << s << "` in\n" << code;
+}
+
 // ---------------------------------------------------------------- module building
 
 // A fragment program `float4 main_f(float4 uv : TEXCOORD0) : COLOR` with its `main`;
@@ -186,6 +190,9 @@ TEST(SpirvBackend, FragmentTexturesBranchesAndDiscard) {
         expectContains(g.text, "OpEntryPoint Fragment %main \"main\"");
         expectContains(g.text, "OpExecutionMode %main OriginUpperLeft");
         expectContains(g.text, "OpDecorate %decal Binding 3");
+        // Fragment programs use descriptor set 1 (vertex programs set 0): docs/spirv.md.
+        expectContains(g.text, "OpDecorate %decal DescriptorSet 1");
+        expectNotContains(g.text, "DescriptorSet 0");
         expectContains(g.text, "OpDecorate %env Binding 1");
         expectContains(g.text, "OpDecorate %vol Binding 2");
         expectContains(g.text, "OpDecorate %in_TEXCOORD0 Location 2");

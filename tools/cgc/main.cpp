@@ -62,11 +62,10 @@ struct Options {
 // Documented cgc options we accept but do not implement.
 // clang-format off
 constexpr std::array kIgnoredFlags = {
-    "-O", "-O0", "-O1", "-O2", "-O3", "-fastmath", "-nofastmath", "-fastprecision",
-    "-nofastprecision", "-bestprecision", "-d3d", "-oglsl", "-ogles", "-glslWerror",
-    "-glslWarning", "-fx", "-nofx", "-nostdlib", "-no_uniform_blocks", "-longprogs",
-    "-debug", "-debuglast", "-deprecated", "-posinv", "-bindless",
-    "-P", "-C", "-MG", "-M", "-MM", "-MD", "-MMD", "-MP",
+    "-fastmath", "-nofastmath", "-fastprecision", "-nofastprecision", "-bestprecision",
+    "-d3d", "-oglsl", "-ogles", "-glslWerror", "-glslWarning", "-fx", "-nofx", "-nostdlib",
+    "-no_uniform_blocks", "-longprogs", "-debug", "-debuglast", "-deprecated", "-posinv",
+    "-bindless", "-P", "-C", "-MG", "-M", "-MM", "-MD", "-MMD", "-MP",
 };
 constexpr std::array kIgnoredWithArgument = {
     "-unroll", "-inline", "-ifcvt", "-looplimit", "-MaxInstInBasicBlock", "-maxunrollcount",
@@ -175,6 +174,10 @@ std::optional<std::string> parseArgs(int argc, char** argv, Options& o) {
             o.compile.strict = true;
         } else if (arg == "-nostrict") {
             o.compile.strict = false;
+        } else if (arg == "-O" || arg == "-O1" || arg == "-O2" || arg == "-O3") {
+            o.compile.optimize = true; // SPIR-V only; GLSL profiles ignore it
+        } else if (arg == "-O0") {
+            o.compile.optimize = false;
         } else if (arg == "-ir") {
             o.emitIr = true;
         } else if (arg == "-v" || arg == "--version" || arg == "-version") {
@@ -222,6 +225,9 @@ void printUsage(std::ostream& os, bool longForm) {
           "    -o ofile             output file (default stdout)\n"
           "    -l lfile             listing file for messages (default stderr)\n"
           "    -profileopts opt1,opt2,...  (also -po) profile options, e.g. version=110\n"
+          "    -O | -O1 | -O2 | -O3 optimise SPIR-V (spirvv/spirvf: SPIRV-Tools performance\n"
+          "                         passes); -O0 no optimisation (default); GLSL profiles\n"
+          "                         accept and ignore it\n"
           "\n"
           "----- Language Options -----\n"
           "    -strict | -nostrict  treat warnings as errors (or not)\n"

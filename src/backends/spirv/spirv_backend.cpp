@@ -3,8 +3,9 @@
 // Design: generate() first runs WidenVaryings exactly as the GLSL backend does (COLOR/
 // TEXCOORD/FOG varyings become float4), so the SPIR-V and GLSL interfaces match. Then:
 //   - every non-sampler uniform becomes a member (Cg name, OpMemberName) of one std140
-//     block `cgc_Uniforms` (variable `cgc_uniforms`, DescriptorSet 0 Binding 0);
-//   - each sampler is a combined image sampler at set 0, binding N + 1 for texture unit N
+//     block `cgc_Uniforms` (variable `cgc_uniforms`, Binding 0 of the stage's set:
+//     DescriptorSet 0 for vertex programs, 1 for fragment programs);
+//   - each sampler is a combined image sampler in that set, binding N + 1 for texture unit N
 //     (register(sN) / TEXUNITN), else the next free binding from 1 in declaration order;
 //   - Input/Output variables get Location from InterfaceInfo::location (else the
 //     semantics table) or their BuiltIn; FACE is a bool FrontFacing read as +1 / -1;
@@ -201,15 +202,15 @@ int samplerUnit(const UniformInfo& u) {
     return std::stoi(digits);
 }
 
-spv_target_env envFor(uint32_t version) {
+} // namespace
+
+spv_target_env targetEnvFor(uint32_t version) {
     if (version <= 0x00010000) return SPV_ENV_VULKAN_1_0;
     if (version <= 0x00010300) return SPV_ENV_VULKAN_1_1;
     if (version == 0x00010400) return SPV_ENV_VULKAN_1_1_SPIRV_1_4;
     if (version == 0x00010500) return SPV_ENV_VULKAN_1_2;
     return SPV_ENV_VULKAN_1_3;
 }
-
-} // namespace
 
 bool canGenerate(const Module& m, const Profile& profile, DiagnosticEngine& diags) {
     Checker c(m, profile, diags);
@@ -247,6 +248,9 @@ SpirvOutput generate(Module& m, const Profile& profile) {
     w.glslExt = w.id();
     bool depthReplacing = false;
     std::vector<uint32_t> allGlobals;
+    // One descriptor set per stage, so a vertex and a fragment module compiled separately
+    // never claim the same binding with different layouts.
+    const uint32_t descriptorSet = m.stage() == Stage::Vertex ? 0 : 1;
 
     // Uniform block members.
     std::vector<const Instruction*> blockMembers;
@@ -275,14 +279,14 @@ SpirvOutput generate(Module& m, const Profile& profile) {
             w.memberName(st, uint32_t(i), g->name());
             w.uniformMember[g] = uint32_t(i);
             const std::string& cg = g->uniform().cgName;
-            out.uniforms[g] = {cg.empty() ? g->name() : cg, 0, 0, int(off)};
+            out.uniforms[g] = {cg.empty() ? g->name() : cg, int(descriptorSet), 0, int(off)};
             off += l.size;
         }
         uint32_t var = w.id();
         emitOp(w.globals, spv::OpVariable,
                {w.pointerType(spv::StorageClassUniform, st), var, spv::StorageClassUniform});
         w.name(var, "cgc_uniforms");
-        w.decorate(var, spv::DecorationDescriptorSet, {0});
+        w.decorate(var, spv::DecorationDescriptorSet, {descriptorSet});
         w.decorate(var, spv::DecorationBinding, {0});
         w.uniformBlock = var;
         allGlobals.push_back(var);
@@ -302,12 +306,12 @@ SpirvOutput generate(Module& m, const Profile& profile) {
         emitOp(w.globals, spv::OpVariable,
                {w.type(g->type()), var, spv::StorageClassUniformConstant});
         w.name(var, g->name());
-        w.decorate(var, spv::DecorationDescriptorSet, {0});
+        w.decorate(var, spv::DecorationDescriptorSet, {descriptorSet});
         w.decorate(var, spv::DecorationBinding, {uint32_t(binding)});
         w.globalIds[g] = var;
         allGlobals.push_back(var);
         const std::string& cg = g->uniform().cgName;
-        out.uniforms[g] = {cg.empty() ? g->name() : cg, 0, binding, -1};
+        out.uniforms[g] = {cg.empty() ? g->name() : cg, int(descriptorSet), binding, -1};
     }
 
     // Stage interface and statics.
@@ -398,7 +402,7 @@ SpirvOutput generate(Module& m, const Profile& profile) {
 }
 
 std::string disassemble(const std::vector<uint32_t>& words, uint32_t spirvVersion) {
-    spvtools::SpirvTools tools(envFor(spirvVersion));
+    spvtools::SpirvTools tools(targetEnvFor(spirvVersion));
     std::string text, errors;
     tools.SetMessageConsumer([&](spv_message_level_t, const char*, const spv_position_t&,
                                  const char* msg) { errors += std::string(msg) + "\n"; });
@@ -410,7 +414,7 @@ std::string disassemble(const std::vector<uint32_t>& words, uint32_t spirvVersio
 }
 
 std::string validate(const std::vector<uint32_t>& words, uint32_t spirvVersion) {
-    spvtools::SpirvTools tools(envFor(spirvVersion));
+    spvtools::SpirvTools tools(targetEnvFor(spirvVersion));
     std::string errors;
     tools.SetMessageConsumer(
         [&](spv_message_level_t, const char*, const spv_position_t& pos, const char* msg) {

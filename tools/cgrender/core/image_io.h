@@ -4,6 +4,10 @@
 // files are written top row first like every image viewer expects, so writeImage flips.
 // The format follows the extension: .png (8-bit, values clamped to 0..1 and rounded),
 // .exr (32-bit float; OpenImageIO's OpenEXR plugin), .pfm (32-bit float, Portable Float Map).
+// Notes: PNG alpha is straight (unassociated) both ways, never premultiplied. PFM is read and
+// written here, not by OpenImageIO; it holds RGB only, so alpha is dropped on write and reads
+// back as 1, and its rows are stored bottom first as the PFM format prescribes (other readers
+// still show it upright).
 #pragma once
 
 #include <optional>
@@ -35,10 +39,13 @@ struct ImageComparison {
 };
 
 // Compares two images channel by channel. `tolerance` decides pixelsOverTolerance only.
+// Different sizes: sameSize = false and the other fields stay zero. A NaN against a number
+// counts as an infinite difference; NaN against NaN as none.
 ImageComparison compareImages(const Image& a, const Image& b, double tolerance);
 
 // A diff image for a failed comparison: |a - b| per channel, scaled by `gain` and clamped,
 // alpha 1; pixels over the tolerance are painted magenta so small errors stand out.
+// Images of different sizes are aligned at the top-left; pixels only one of them has are magenta.
 Image diffImage(const Image& a, const Image& b, double tolerance, double gain = 4.0);
 
 } // namespace cgrender

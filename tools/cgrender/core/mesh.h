@@ -7,6 +7,11 @@
 // counter-clockwise seen from outside (OpenGL's default front face). The `quad` is special:
 // it already lies in clip space (z = 0, w = 1, x and y in -1..1), so a fragment program can be
 // rendered with no matrices at all.
+//
+// Texture orientation: cube side faces, sphere and torus have +v towards +y; the sphere's and
+// torus's u = 0/1 seam is at -z (u = 0.5 faces +z), v = 0 at the sphere's south pole; the plane
+// has u along +x and v along -z. The sphere's collapsed pole triangles are omitted (so one
+// duplicate vertex at each pole is unreferenced).
 #pragma once
 
 #include <cstdint>

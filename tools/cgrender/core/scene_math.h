@@ -67,17 +67,27 @@ struct SceneState {
 //   lightColor -> float3; globalAmbient ambientColor ambient -> float3
 //   texViewProj textureViewProj lightViewProj_tex -> bias * lightProj * lightView, where bias
 //       maps x, y from -1..1 to 0..1 (and leaves z, w): the book's projective-texture matrix
+//   screenTexViewProj -> bias * proj * view of the pass camera: a world point's texcoords in
+//       a target rendered by an earlier pass from the same camera (volume ray casting)
 //   lightViewProj -> lightProj * lightView (no bias)
+// "view"/"proj" (and the eye position) are those of the pass camera: the eye with aspect
+// scene.aspect, or, when viewFromLight, the light camera. The light's projection always uses
+// aspect 1 (a square projector / shadow map), so a pass rendered from the light and the
+// texViewProj / lightViewProj that later read its result agree.
 // `rows` x `columns` is the shape of the program's uniform: 4 x 4 for float4x4, 1 x 3 for a
 // float3, 1 x 1 for a scalar. A float4 position gets w = 1, a float3x3 matrix the upper-left
 // 3x3; a shape the name cannot fill (a float2 lightPosition, a float4 for a matrix) returns
-// nullopt. The result has rows * columns floats.
+// nullopt. Matrices accept 3 or 4 rows by 3 or 4 columns (the top-left block of the 4x4);
+// vectors accept 1 x 3 or 1 x 4; anything else (scalars included) is nullopt. The result has
+// rows * columns floats.
 std::optional<std::vector<float>> conventionalUniform(const std::string& name, int rows, int columns,
                                                       const SceneState& scene);
 
 // Parses an object transform such as "rotate=30,0,1,0 translate=0,-1,0 scale=2" (applied in
 // the order written, each to the result of the previous: translate last moves the rotated
-// object). Empty string -> identity. Returns nullopt and sets `error` on a bad spec.
+// object). Operations: rotate=degrees,ax,ay,az (right-handed, any nonzero axis),
+// translate=x,y,z, scale=s or scale=x,y,z (nonzero), separated by whitespace, plain decimal
+// numbers. Empty string -> identity. Returns nullopt and sets `error` on a bad spec.
 std::optional<glm::mat4> parseTransform(const std::string& spec, std::string& error);
 
 } // namespace cgrender

@@ -27,17 +27,26 @@ struct TextureData {
 // SPEC grammar (a `--texture NAME=SPEC` value, or a scene file's texture line):
 //   checker[:N[:r,g,b,a:r,g,b,a]]   2D, 256x256, N x N squares (default 8), black/white default;
 //                                   nearest filtering; square (0,0) (lower-left) is colour 1
-//   gradient                        2D, 256x256, r = u, g = v, b = 0.5, a = 1
+//                                   (default black), its neighbours colour 2 (default white)
+//   gradient                        2D, 256x256, r = u, g = v, b = 0.5, a = 1 (at texel centres)
 //   image:PATH                      2D, from an image file read with OpenImageIO (any channel
 //                                   count: grey -> rgb, missing alpha -> 1)
 //   envcube[:N]                     Cube, N x N faces (default 128): a procedural sky/ground
 //                                   environment -- blue sky above, brown ground below, a white
 //                                   horizon band, and each face tinted so faces are distinct
+//                                   (y is up; face texel (i, row j) holds the colour of the
+//                                   direction the Vulkan face-selection rule maps to
+//                                   s = (i+0.5)/N, t = (j+0.5)/N: upload row 0 first, no flip;
+//                                   textures.cpp documents the table, the sun and clouds)
 //   phantom[:N]                     3D, N^3 (default 64): synthetic CT-like phantom -- an
 //                                   ellipsoidal "skull" shell (bright, opaque-ish), soft tissue
-//                                   inside (faint), two denser spheres; alpha = density
+//                                   inside (faint), two denser spheres; alpha = density, rgb =
+//                                   material colour (not premultiplied); x fastest, then y rows,
+//                                   then z slices, each from coordinate 0 up
 //   solid:r,g,b,a                   2D, 1x1 constant colour
 //   1d-gradient                     1D, 256 texels, r = g = b = u
+// Filtering/wrapping: checker and solid nearest + repeat; image linear + repeat; gradient,
+// 1d-gradient, envcube and phantom linear + clamp to edge.
 // (Outputs of earlier passes, `pass:NAME`, are resolved by the renderer, not here.)
 // Returns nullopt and sets `error` on a bad spec or unreadable file.
 std::optional<TextureData> makeTexture(const std::string& spec, std::string& error);

@@ -1,0 +1,442 @@
+// Procedural and file textures (tools/cgrender/core/textures.h).
+#include "core/image_io.h"
+#include "core/textures.h"
+
+#include <OpenImageIO/imageio.h>
+#include <gtest/gtest.h>
+
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <random>
+#include <unistd.h>
+
+namespace {
+
+using cgrender::TextureData;
+using cgrender::TextureKind;
+
+TextureData make(const std::string& spec) {
+    std::string error;
+    std::optional<TextureData> t = cgrender::makeTexture(spec, error);
+    EXPECT_TRUE(t.has_value()) << spec << ": " << error;
+    return t ? *t : TextureData{};
+}
+
+const float* texel(const TextureData& t, int x, int y, int z = 0) {
+    return &t.texels[((size_t(z) * size_t(t.height) + size_t(y)) * size_t(t.width) + size_t(x)) *
+                     4];
+}
+
+void expectRgba(const float* p, float r, float g, float b, float a, float eps = 1e-6f) {
+    EXPECT_NEAR(p[0], r, eps);
+    EXPECT_NEAR(p[1], g, eps);
+    EXPECT_NEAR(p[2], b, eps);
+    EXPECT_NEAR(p[3], a, eps);
+}
+
+void expectConsistent(const TextureData& t) {
+    EXPECT_EQ(t.texels.size(), size_t(t.width) * size_t(t.height) * size_t(t.depth) * 4);
+}
+
+std::filesystem::path tempDir() {
+    std::filesystem::path dir = std::filesystem::path(::testing::TempDir()) /
+                                ("cgrender_textures_test_" + std::to_string(::getpid()));
+    std::filesystem::create_directories(dir);
+    return dir;
+}
+
+TEST(Textures, CheckerDefault) {
+    TextureData t = make("checker");
+    EXPECT_EQ(t.kind, TextureKind::Tex2D);
+    EXPECT_EQ(t.width, 256);
+    EXPECT_EQ(t.height, 256);
+    EXPECT_EQ(t.depth, 1);
+    EXPECT_FALSE(t.linearFilter);
+    expectConsistent(t);
+    // 8 x 8 squares of 32 texels; square (0, 0) at the lower left (memory row 0) is colour 1
+    // (black), its neighbours colour 2 (white).
+    expectRgba(texel(t, 0, 0), 0, 0, 0, 1);
+    expectRgba(texel(t, 31, 31), 0, 0, 0, 1);
+    expectRgba(texel(t, 32, 0), 1, 1, 1, 1);
+    expectRgba(texel(t, 0, 32), 1, 1, 1, 1);
+    expectRgba(texel(t, 32, 32), 0, 0, 0, 1);
+    expectRgba(texel(t, 255, 0), 1, 1, 1, 1);
+    expectRgba(texel(t, 255, 255), 0, 0, 0, 1);
+}
+
+TEST(Textures, CheckerCustom) {
+    TextureData t = make("checker:2:1,0,0,1:0,0,1,0.5");
+    expectConsistent(t);
+    expectRgba(texel(t, 0, 0), 1, 0, 0, 1);
+    expectRgba(texel(t, 127, 127), 1, 0, 0, 1);
+    expectRgba(texel(t, 128, 0), 0, 0, 1, 0.5f);
+    expectRgba(texel(t, 0, 128), 0, 0, 1, 0.5f);
+    expectRgba(texel(t, 200, 200), 1, 0, 0, 1);
+
+    TextureData four = make("checker:4");
+    expectRgba(texel(four, 63, 0), 0, 0, 0, 1);
+    expectRgba(texel(four, 64, 0), 1, 1, 1, 1);
+}
+
+TEST(Textures, Gradient) {
+    TextureData t = make("gradient");
+    EXPECT_EQ(t.kind, TextureKind::Tex2D);
+    EXPECT_EQ(t.width, 256);
+    EXPECT_EQ(t.height, 256);
+    EXPECT_TRUE(t.linearFilter);
+    expectConsistent(t);
+    // Texel centres: u = (x + 0.5) / 256, v = (y + 0.5) / 256 (row 0 is v near 0).
+    expectRgba(texel(t, 0, 0), 0.5f / 256, 0.5f / 256, 0.5f, 1);
+    expectRgba(texel(t, 255, 0), 255.5f / 256, 0.5f / 256, 0.5f, 1);
+    expectRgba(texel(t, 0, 255), 0.5f / 256, 255.5f / 256, 0.5f, 1);
+    expectRgba(texel(t, 128, 64), 128.5f / 256, 64.5f / 256, 0.5f, 1);
+}
+
+TEST(Textures, Gradient1D) {
+    TextureData t = make("1d-gradient");
+    EXPECT_EQ(t.kind, TextureKind::Tex1D);
+    EXPECT_EQ(t.width, 256);
+    EXPECT_EQ(t.height, 1);
+    EXPECT_EQ(t.depth, 1);
+    expectConsistent(t);
+    expectRgba(texel(t, 0, 0), 0.5f / 256, 0.5f / 256, 0.5f / 256, 1);
+    expectRgba(texel(t, 255, 0), 255.5f / 256, 255.5f / 256, 255.5f / 256, 1);
+    for (int x = 1; x < t.width; ++x) EXPECT_GT(texel(t, x, 0)[0], texel(t, x - 1, 0)[0]);
+}
+
+TEST(Textures, Solid) {
+    TextureData t = make("solid:0.25,0.5,0.75,0.125");
+    EXPECT_EQ(t.kind, TextureKind::Tex2D);
+    EXPECT_EQ(t.width, 1);
+    EXPECT_EQ(t.height, 1);
+    expectConsistent(t);
+    expectRgba(texel(t, 0, 0), 0.25f, 0.5f, 0.75f, 0.125f);
+}
+
+// --- envcube -------------------------------------------------------------------------------
+
+bool isSky(const float* p) {
+    return p[2] > p[0] + 0.15f;
+} // clearly blue
+bool isGround(const float* p) {
+    return p[0] > p[2] + 0.05f;
+} // brown/green: red over blue
+
+// Looks a direction up the way Vulkan does ("Cube Map Face Selection"), nearest texel.
+const float* cubeLookup(const TextureData& t, float x, float y, float z) {
+    float ax = std::fabs(x), ay = std::fabs(y), az = std::fabs(z);
+    int face;
+    float sc, tc, rc;
+    if (ax >= ay && ax >= az) {
+        face = x > 0 ? 0 : 1;
+        sc = x > 0 ? -z : z;
+        tc = -y;
+        rc = ax;
+    } else if (ay >= az) {
+        face = y > 0 ? 2 : 3;
+        sc = x;
+        tc = y > 0 ? z : -z;
+        rc = ay;
+    } else {
+        face = z > 0 ? 4 : 5;
+        sc = z > 0 ? x : -x;
+        tc = -y;
+        rc = az;
+    }
+    float s = 0.5f * (sc / rc + 1), tt = 0.5f * (tc / rc + 1);
+    int i = std::clamp(int(s * float(t.width)), 0, t.width - 1);
+    int j = std::clamp(int(tt * float(t.height)), 0, t.height - 1);
+    return texel(t, i, j, face);
+}
+
+TEST(Textures, EnvCubeLayout) {
+    TextureData t = make("envcube");
+    EXPECT_EQ(t.kind, TextureKind::Cube);
+    EXPECT_EQ(t.width, 128);
+    EXPECT_EQ(t.height, 128);
+    EXPECT_EQ(t.depth, 6);
+    EXPECT_EQ(t.texels.size(), size_t(128) * 128 * 6 * 4);
+    TextureData small = make("envcube:16");
+    EXPECT_EQ(small.width, 16);
+    EXPECT_EQ(small.height, 16);
+    EXPECT_EQ(small.texels.size(), size_t(16) * 16 * 6 * 4);
+    for (float v : t.texels) {
+        EXPECT_GE(v, 0.0f);
+        EXPECT_LE(v, 1.0f);
+    }
+}
+
+TEST(Textures, EnvCubeFaceCentres) {
+    TextureData t = make("envcube:64");
+    // +Y (layer 2) looks up: sky, and a deeper blue than the horizon; -Y (layer 3): ground.
+    const float* up = texel(t, 32, 32, 2);
+    const float* down = texel(t, 32, 32, 3);
+    EXPECT_TRUE(isSky(up)) << up[0] << "," << up[1] << "," << up[2];
+    EXPECT_TRUE(isGround(down)) << down[0] << "," << down[1] << "," << down[2];
+    // The side faces' centres look at the horizon: the bright band (all channels high).
+    for (int face : {0, 1, 4, 5}) {
+        const float* h = texel(t, 31, 31, face);
+        EXPECT_GT(h[0], 0.8f) << "face " << face;
+        EXPECT_GT(h[1], 0.8f) << "face " << face;
+        EXPECT_GT(h[2], 0.8f) << "face " << face;
+    }
+    // Faces are tinted differently.
+    for (int a = 0; a < 6; ++a)
+        for (int b = a + 1; b < 6; ++b) {
+            const float* pa = texel(t, 32, 32, a);
+            const float* pb = texel(t, 32, 32, b);
+            bool same = pa[0] == pb[0] && pa[1] == pb[1] && pa[2] == pb[2];
+            EXPECT_FALSE(same) << "faces " << a << " and " << b;
+        }
+}
+
+TEST(Textures, EnvCubeOrientationMatchesVulkanFaceSelection) {
+    // Through the spec's face-selection table: every direction clearly above the horizon must
+    // find sky and every one clearly below must find ground, on every face -- this fails if a
+    // face is stored upside down or mirrored in t.
+    TextureData t = make("envcube:64");
+    const float dirs[][3] = {{1, 0, 0},       {-1, 0, 0},       {0, 0, 1},       {0, 0, -1},
+                             {0.7f, 0, 0.7f}, {-0.7f, 0, 0.3f}, {0.2f, 0, -0.9f}};
+    for (const auto& d : dirs) {
+        for (float y : {0.5f, 0.8f, 2.0f}) {
+            const float* above = cubeLookup(t, d[0], y, d[2]);
+            const float* below = cubeLookup(t, d[0], -y, d[2]);
+            EXPECT_TRUE(isSky(above)) << d[0] << "," << y << "," << d[2];
+            EXPECT_TRUE(isGround(below)) << d[0] << "," << -y << "," << d[2];
+        }
+    }
+    // Sky gets deeper towards the zenith.
+    EXPECT_LT(cubeLookup(t, 0.05f, 1, 0.02f)[0], cubeLookup(t, 1, 0.3f, 0)[0]);
+}
+
+TEST(Textures, EnvCubeIsContinuousAcrossFaceEdges) {
+    // Directions just either side of a cube edge (on different faces) see nearly the same
+    // colour away from grid lines -- the faces are oriented consistently with each other.
+    TextureData t = make("envcube:128");
+    const float eps = 0.02f;
+    struct Pair {
+        float a[3], b[3];
+    } pairs[] = {
+        {{1, 0.45f + 0.01f, 1 - eps}, {1 - eps, 0.45f + 0.01f, 1}}, // +X | +Z
+        {{-1, 0.6f, 1 - eps}, {-1 + eps, 0.6f, 1}},                 // -X | +Z
+        {{0.3f, 1 - eps, 1}, {0.3f, 1, 1 - eps}},                   // +Z | +Y
+        {{0.3f, -1 + eps, -1}, {0.3f, -1, -1 + eps}},               // -Z | -Y
+        {{1, -0.5f, -1 + eps}, {1 - eps, -0.5f, -1}},               // +X | -Z
+    };
+    for (const Pair& p : pairs) {
+        const float* ca = cubeLookup(t, p.a[0], p.a[1], p.a[2]);
+        const float* cb = cubeLookup(t, p.b[0], p.b[1], p.b[2]);
+        for (int c = 0; c < 3; ++c) EXPECT_NEAR(ca[c], cb[c], 0.2f) << "channel " << c;
+        EXPECT_EQ(isSky(ca), isSky(cb));
+        EXPECT_EQ(isGround(ca), isGround(cb));
+    }
+}
+
+TEST(Textures, EnvCubeSunIsWhereDocumented) {
+    // The sun, normalize(0.6, 0.55, 0.58), is white; its mirror images are not.
+    TextureData t = make("envcube:128");
+    const float* sun = cubeLookup(t, 0.6f, 0.55f, 0.58f);
+    EXPECT_GT(sun[0], 0.95f);
+    EXPECT_GT(sun[1], 0.95f);
+    EXPECT_GT(sun[2], 0.95f);
+    for (const auto& m :
+         {std::array<float, 3>{-0.6f, 0.55f, 0.58f}, std::array<float, 3>{0.6f, 0.55f, -0.58f},
+          std::array<float, 3>{-0.6f, 0.55f, -0.58f}}) {
+        const float* p = cubeLookup(t, m[0], m[1], m[2]);
+        EXPECT_LT(std::min({p[0], p[1], p[2]}), 0.9f) << m[0] << "," << m[1] << "," << m[2];
+    }
+}
+
+TEST(Textures, EnvCubeCloudsAreWhereDocumented) {
+    // Clouds are whitish (low saturation) at their documented directions, and their mirror
+    // images are plain sky: this pins the orientation of the +Y face too.
+    TextureData t = make("envcube:128");
+    auto saturation = [](const float* p) { return p[2] - p[0]; };
+    const std::array<float, 3> clouds[] = {{0.35f, 0.85f, -0.4f}, {-0.55f, 0.7f, 0.2f}};
+    for (const auto& c : clouds) {
+        float on = saturation(cubeLookup(t, c[0], c[1], c[2]));
+        EXPECT_LT(on, 0.15f) << c[0] << "," << c[1] << "," << c[2];
+        for (const auto& m :
+             {std::array<float, 3>{-c[0], c[1], c[2]}, std::array<float, 3>{c[0], c[1], -c[2]}}) {
+            float off = saturation(cubeLookup(t, m[0], m[1], m[2]));
+            EXPECT_GT(off, on + 0.2f) << m[0] << "," << m[1] << "," << m[2];
+        }
+    }
+}
+
+TEST(Textures, EnvCubeGroundCheckerFollowsDirection) {
+    // Below the horizon the ground plane y = -1 carries squares of 0.5 whose parity
+    // floor(2x/-y) + floor(2z/-y) is documented (odd: darker). Looked up the Vulkan way, every
+    // face showing ground must agree -- a face mirrored in s or t scrambles the parity.
+    TextureData t = make("envcube:128");
+    std::mt19937 rng(1234);
+    std::uniform_real_distribution<float> u(-1.0f, 1.0f);
+    double light[6] = {}, dark[6] = {};
+    int nLight[6] = {}, nDark[6] = {};
+    for (int n = 0; n < 200000; ++n) {
+        float x = u(rng), y = -std::fabs(u(rng)), z = u(rng);
+        float len = std::sqrt(x * x + y * y + z * z);
+        if (len < 0.2f || len > 1.0f || -y / len < 0.3f) continue;
+        double px = 2.0 * x / -y, pz = 2.0 * z / -y;
+        // Stay clear of square borders (and so of bilinear/nearest ambiguity).
+        if (std::fabs(px - std::round(px)) < 0.1 || std::fabs(pz - std::round(pz)) < 0.1) continue;
+        bool odd = (long(std::floor(px)) + long(std::floor(pz))) % 2 != 0;
+        float ax = std::fabs(x), ay = std::fabs(y), az = std::fabs(z);
+        int face = (ax >= ay && ax >= az) ? (x > 0 ? 0 : 1) : (ay >= az ? 3 : (z > 0 ? 4 : 5));
+        const float* p = cubeLookup(t, x, y, z);
+        float lum = p[0] + p[1] + p[2];
+        (odd ? dark : light)[face] += lum;
+        ++(odd ? nDark : nLight)[face];
+    }
+    for (int face : {0, 1, 3, 4, 5}) {
+        ASSERT_GT(nLight[face], 200) << "face " << face;
+        ASSERT_GT(nDark[face], 200) << "face " << face;
+        double ratio = (dark[face] / nDark[face]) / (light[face] / nLight[face]);
+        EXPECT_LT(ratio, 0.85) << "face " << face << ": dark squares are not darker";
+    }
+}
+
+// --- phantom -------------------------------------------------------------------------------
+
+TEST(Textures, Phantom) {
+    auto start = std::chrono::steady_clock::now();
+    TextureData t = make("phantom");
+    double ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    EXPECT_LT(ms, 1000.0) << "phantom:64 took " << ms << " ms";
+    EXPECT_EQ(t.kind, TextureKind::Tex3D);
+    EXPECT_EQ(t.width, 64);
+    EXPECT_EQ(t.height, 64);
+    EXPECT_EQ(t.depth, 64);
+    expectConsistent(t);
+    // Centre: faint soft tissue. Corners: nothing.
+    float centre = texel(t, 32, 32, 32)[3];
+    EXPECT_GT(centre, 0.0f);
+    EXPECT_LT(centre, 0.2f);
+    expectRgba(texel(t, 0, 0, 0), 0, 0, 0, 0);
+    expectRgba(texel(t, 63, 63, 63), 0, 0, 0, 0);
+    expectRgba(texel(t, 63, 32, 32), 0, 0, 0, 0);
+    // Along +y from the centre we cross the skull shell: a dense, warm-white layer.
+    float densest = 0;
+    for (int y = 32; y < 64; ++y) densest = std::max(densest, texel(t, 32, y, 32)[3]);
+    EXPECT_NEAR(densest, 0.6f, 1e-6f);
+    // Some voxels belong to the inner spheres (alpha 0.4).
+    int inner = 0;
+    for (size_t i = 3; i < t.texels.size(); i += 4) {
+        float a = t.texels[i];
+        EXPECT_GE(a, 0.0f);
+        EXPECT_LE(a, 1.0f);
+        if (std::fabs(a - 0.4f) < 1e-6f) ++inner;
+    }
+    EXPECT_GT(inner, 100);
+}
+
+TEST(Textures, PhantomSmallSizes) {
+    TextureData t = make("phantom:8");
+    EXPECT_EQ(t.width, 8);
+    EXPECT_EQ(t.depth, 8);
+    expectConsistent(t);
+    TextureData one = make("phantom:1");
+    expectConsistent(one);
+    EXPECT_EQ(one.texels.size(), 4u);
+}
+
+// --- image:PATH ----------------------------------------------------------------------------
+
+TEST(Textures, ImageFileIsFlippedBottomRowFirst) {
+    std::filesystem::path path = tempDir() / "texture_src.png";
+    cgrender::Image image;
+    image.width = 3;
+    image.height = 2;
+    image.pixels.assign(3 * 2 * 4, 1.0f);
+    float* topLeft = const_cast<float*>(image.at(0, 0));
+    topLeft[0] = 1, topLeft[1] = 0, topLeft[2] = 0;
+    float* bottomRight = const_cast<float*>(image.at(2, 1));
+    bottomRight[0] = 0, bottomRight[1] = 0, bottomRight[2] = 1;
+    std::string error;
+    ASSERT_TRUE(cgrender::writeImage(path.string(), image, error)) << error;
+
+    TextureData t = make("image:" + path.string());
+    EXPECT_EQ(t.kind, TextureKind::Tex2D);
+    EXPECT_EQ(t.width, 3);
+    EXPECT_EQ(t.height, 2);
+    expectConsistent(t);
+    // Memory row 0 is the bottom of the picture: the top-left pixel is in the last row.
+    expectRgba(texel(t, 0, 1), 1, 0, 0, 1);
+    expectRgba(texel(t, 2, 0), 0, 0, 1, 1);
+    expectRgba(texel(t, 0, 0), 1, 1, 1, 1);
+}
+
+TEST(Textures, ImageFileGreyExpandsToRgb) {
+    std::filesystem::path path = tempDir() / "grey.png";
+    const unsigned char grey[2 * 2] = {0, 255, 51, 102}; // top row first
+    auto out = OIIO::ImageOutput::create(path.string());
+    ASSERT_TRUE(out);
+    OIIO::ImageSpec spec(2, 2, 1, OIIO::TypeDesc::UINT8);
+    ASSERT_TRUE(out->open(path.string(), spec));
+    ASSERT_TRUE(out->write_image(OIIO::TypeDesc::UINT8, grey));
+    ASSERT_TRUE(out->close());
+
+    TextureData t = make("image:" + path.string());
+    ASSERT_EQ(t.width, 2);
+    ASSERT_EQ(t.height, 2);
+    expectRgba(texel(t, 0, 1), 0, 0, 0, 1);
+    expectRgba(texel(t, 1, 1), 1, 1, 1, 1);
+    expectRgba(texel(t, 0, 0), 0.2f, 0.2f, 0.2f, 1);
+    expectRgba(texel(t, 1, 0), 0.4f, 0.4f, 0.4f, 1);
+}
+
+// --- errors and defaults -------------------------------------------------------------------
+
+TEST(Textures, BadSpecs) {
+    const char* bad[] = {"",
+                         "nonsense",
+                         "checker:0",
+                         "checker:x",
+                         "checker:8:1,0,0,1",
+                         "checker:8:1,0,0:0,0,0,1",
+                         "checker:8:1,0,0,1:0,0,0,1:extra",
+                         "gradient:3",
+                         "1d-gradient:2",
+                         "solid",
+                         "solid:1,2,3",
+                         "solid:1,2,3,4,5",
+                         "solid:a,b,c,d",
+                         "envcube:0",
+                         "envcube:-4",
+                         "envcube:12x",
+                         "envcube:8:9",
+                         "phantom:0",
+                         "phantom:100000",
+                         "image:",
+                         "image:/nonexistent/dir/no_such_texture.png"};
+    for (const char* spec : bad) {
+        std::string error;
+        std::optional<TextureData> t = cgrender::makeTexture(spec, error);
+        EXPECT_FALSE(t.has_value()) << "'" << spec << "' was accepted";
+        EXPECT_FALSE(error.empty()) << "'" << spec << "' gave no message";
+    }
+    std::string error;
+    cgrender::makeTexture("image:/nonexistent/dir/no_such_texture.png", error);
+    EXPECT_NE(error.find("no_such_texture.png"), std::string::npos) << error;
+}
+
+TEST(Textures, Defaults) {
+    EXPECT_STREQ(cgrender::defaultTextureSpec(TextureKind::Tex1D), "1d-gradient");
+    EXPECT_STREQ(cgrender::defaultTextureSpec(TextureKind::Tex2D), "checker");
+    EXPECT_STREQ(cgrender::defaultTextureSpec(TextureKind::Tex3D), "phantom");
+    EXPECT_STREQ(cgrender::defaultTextureSpec(TextureKind::Cube), "envcube");
+    for (TextureKind k :
+         {TextureKind::Tex1D, TextureKind::Tex2D, TextureKind::Tex3D, TextureKind::Cube}) {
+        TextureData t = cgrender::defaultTexture(k);
+        EXPECT_EQ(t.kind, k);
+        expectConsistent(t);
+        EXPECT_FALSE(t.texels.empty());
+        TextureData bySpec = make(cgrender::defaultTextureSpec(k));
+        EXPECT_EQ(t.texels, bySpec.texels);
+    }
+}
+
+} // namespace

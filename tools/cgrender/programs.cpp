@@ -1,0 +1,116 @@
+// Compiles Cg through cgc (and for the GLSL path, glslang); see programs.h.
+//
+// GLSL path details: cgc's GLSL has loose `uniform` declarations, which Vulkan GLSL forbids;
+// glslang's relaxed Vulkan rules gather them into one default uniform block, placed here at
+// binding 0 of the stage's set like cgc's own cgc_Uniforms. Samplers keep cgc's binding when
+// it emitted one (layout(binding = N) from register(sN)), otherwise glslang assigns free
+// bindings; either way the renderer reads the bindings back from the module.
+#include "programs.h"
+
+#include <glslang/Public/ResourceLimits.h>
+#include <glslang/Public/ShaderLang.h>
+#include <glslang/SPIRV/GlslangToSpv.h>
+
+#include <cstdio>
+#include <memory>
+#include <stdexcept>
+
+namespace cgrender {
+
+namespace {
+
+const char* kBuiltinVertexProgram = R"(
+void main_v(float4 position : POSITION,
+            float4 texcoord : TEXCOORD0,
+            out float4 oPosition : POSITION,
+            out float4 oTexcoord : TEXCOORD0)
+{
+    oPosition = position;
+    oTexcoord = texcoord;
+}
+)";
+
+void initGlslang() {
+    static const bool done = [] {
+        glslang::InitializeProcess();
+        std::atexit([] { glslang::FinalizeProcess(); });
+        return true;
+    }();
+    (void)done;
+}
+
+std::vector<uint32_t> glslToSpirv(const std::string& glsl, bool vertex, uint32_t set,
+                                  const std::string& what) {
+    initGlslang();
+    EShLanguage stage = vertex ? EShLangVertex : EShLangFragment;
+    glslang::TShader shader(stage);
+    const char* src = glsl.c_str();
+    shader.setStrings(&src, 1);
+    shader.setEnvInput(glslang::EShSourceGlsl, stage, glslang::EShClientVulkan, 100);
+    shader.setEnvClient(glslang::EShClientVulkan, glslang::EShTargetVulkan_1_0);
+    shader.setEnvTarget(glslang::EShTargetSpv, glslang::EShTargetSpv_1_0);
+    shader.setEnvInputVulkanRulesRelaxed();
+    shader.setGlobalUniformBlockName("cgc_Uniforms");
+    shader.setGlobalUniformSet(set);
+    shader.setGlobalUniformBinding(0);
+    shader.setResourceSetBinding({std::to_string(set)});
+    shader.setAutoMapBindings(true);
+    shader.setAutoMapLocations(true);
+    auto messages = EShMessages(EShMsgSpvRules | EShMsgVulkanRules);
+    if (!shader.parse(GetDefaultResources(), 450, false, messages))
+        throw std::runtime_error("glslang rejected cgc's GLSL for " + what + ":\n" +
+                                 shader.getInfoLog() + "\n" + glsl);
+    glslang::TProgram program;
+    program.addShader(&shader);
+    if (!program.link(messages) || !program.mapIO())
+        throw std::runtime_error("glslang could not link cgc's GLSL for " + what + ":\n" +
+                                 program.getInfoLog());
+    std::vector<uint32_t> words;
+    glslang::SpvOptions options;
+    options.generateDebugInfo = false;
+    options.disableOptimizer = true;
+    glslang::GlslangToSpv(*program.getIntermediate(stage), words, &options);
+    return words;
+}
+
+} // namespace
+
+CompiledStage compileStage(const std::string& file, const std::string& entry, bool vertex,
+                           CompilePath path, bool optimize) {
+    cgc::CompileOptions opts;
+    opts.entry = entry;
+    if (path == CompilePath::Spirv) {
+        opts.profile = vertex ? "spirvv" : "spirvf";
+        opts.optimize = optimize;
+    } else {
+        opts.profile = vertex ? "glslv" : "glslf";
+        opts.profileOptions.push_back("version=450");
+    }
+    std::string name = file.empty() ? "<builtin-vs>" : file;
+    cgc::CompileResult r = file.empty() ? cgc::compileSource(kBuiltinVertexProgram, name, opts)
+                                        : cgc::compileFile(file, opts);
+    if (!r.diagnosticText.empty()) std::fputs(r.diagnosticText.c_str(), stderr);
+    std::string what = name + " (" + opts.profile + ", entry " + entry + ")";
+    if (!r.success) throw std::runtime_error("compiling " + what + " failed");
+
+    CompiledStage out;
+    out.vertex = vertex;
+    out.descriptorSet = vertex ? 0 : 1;
+    out.reflection = r.reflection;
+    out.spirv = path == CompilePath::Spirv ? r.spirv : glslToSpirv(r.output, vertex, out.descriptorSet, what);
+    if (out.spirv.empty()) throw std::runtime_error("compiling " + what + " produced no code");
+    out.layout = readModuleLayout(out.spirv);
+    for (const UniformBlock& b : out.layout.blocks)
+        if (b.set != out.descriptorSet || b.binding != 0)
+            throw std::runtime_error(what + ": uniform block at set " + std::to_string(b.set) +
+                                     " binding " + std::to_string(b.binding) +
+                                     ", expected set " + std::to_string(out.descriptorSet) +
+                                     " binding 0");
+    for (const SamplerBinding& s : out.layout.samplers)
+        if (s.set != out.descriptorSet)
+            throw std::runtime_error(what + ": sampler " + s.name + " in set " +
+                                     std::to_string(s.set));
+    return out;
+}
+
+} // namespace cgrender

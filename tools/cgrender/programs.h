@@ -1,0 +1,30 @@
+// Compiling a Cg program for cgrender, by either path:
+//   spirv -- cgc's SPIR-V backend (profiles spirvv/spirvf), the words used as they are;
+//   glsl  -- cgc's GLSL backend (glslv/glslf, version=450), then glslang to SPIR-V for Vulkan.
+// The second path checks the GLSL backend on a real driver: both must render the same image.
+#pragma once
+
+#include "cgc/compiler.h"
+#include "core/spirv_layout.h"
+
+#include <string>
+#include <vector>
+
+namespace cgrender {
+
+enum class CompilePath { Spirv, Glsl };
+
+struct CompiledStage {
+    bool vertex = true;
+    std::vector<uint32_t> spirv;
+    cgc::Reflection reflection; // cgc's (Cg names, semantics, locations, defaults)
+    ModuleLayout layout;        // from the final SPIR-V (block offsets, sampler bindings)
+    uint32_t descriptorSet = 0; // the set this stage's resources live in (0 vertex, 1 fragment)
+};
+
+// Compiles FILE:ENTRY (an empty file: the built-in pass-through vertex program). Prints cgc's
+// diagnostics to stderr; throws std::runtime_error when the compile fails.
+CompiledStage compileStage(const std::string& file, const std::string& entry, bool vertex,
+                           CompilePath path, bool optimize);
+
+} // namespace cgrender

@@ -1,0 +1,600 @@
+// Scene rendering on Vulkan (see renderer.h for the conventions).
+#include "renderer.h"
+
+#include "core/textures.h"
+#include "vulkan_context.h"
+
+#include <algorithm>
+#include <array>
+#include <cstddef>
+#include <deque>
+#include <cstdio>
+#include <cstring>
+#include <map>
+#include <memory>
+#include <set>
+#include <stdexcept>
+
+namespace cgrender {
+
+namespace {
+
+constexpr uint32_t kVertexStride = sizeof(Vertex);
+
+// Where a vertex input location reads from the mesh's Vertex.
+struct AttributeSource {
+    uint32_t offset;
+    VkFormat format;
+};
+
+bool attributeFor(int location, AttributeSource& out) {
+    switch (location) {
+    case 0: out = {offsetof(Vertex, position), VK_FORMAT_R32G32B32A32_SFLOAT}; return true;
+    case 2: out = {offsetof(Vertex, normal), VK_FORMAT_R32G32B32_SFLOAT}; return true;
+    case 3:
+    case 4: out = {offsetof(Vertex, color), VK_FORMAT_R32G32B32A32_SFLOAT}; return true;
+    case 14: out = {offsetof(Vertex, tangent), VK_FORMAT_R32G32B32_SFLOAT}; return true;
+    case 15: out = {offsetof(Vertex, binormal), VK_FORMAT_R32G32B32_SFLOAT}; return true;
+    default:
+        if (location >= 8 && location <= 13) {
+            out = {offsetof(Vertex, texcoord), VK_FORMAT_R32G32B32A32_SFLOAT};
+            return true;
+        }
+        return false;
+    }
+}
+
+TextureKind kindOf(SamplerDim d) {
+    switch (d) {
+    case SamplerDim::Dim1D: return TextureKind::Tex1D;
+    case SamplerDim::Dim3D: return TextureKind::Tex3D;
+    case SamplerDim::Cube: return TextureKind::Cube;
+    default: return TextureKind::Tex2D;
+    }
+}
+
+const char* kindName(TextureKind k) {
+    switch (k) {
+    case TextureKind::Tex1D: return "1D";
+    case TextureKind::Tex2D: return "2D";
+    case TextureKind::Tex3D: return "3D";
+    case TextureKind::Cube: return "cube";
+    }
+    return "?";
+}
+
+struct BoundTexture {
+    VkImageView view = VK_NULL_HANDLE;
+    VkSampler sampler = VK_NULL_HANDLE;
+    TextureKind kind = TextureKind::Tex2D;
+};
+
+struct PassTarget {
+    GpuImage* color = nullptr;
+    GpuImage* depth = nullptr;
+    VkRenderPass renderPass = VK_NULL_HANDLE;
+    VkFramebuffer framebuffer = VK_NULL_HANDLE;
+    uint32_t width = 0, height = 0;
+};
+
+struct MeshBuffers {
+    HostBuffer* vertices = nullptr;
+    HostBuffer* indices = nullptr;
+    uint32_t indexCount = 0;
+};
+
+class SceneRenderer {
+public:
+    SceneRenderer(const Scene& scene, const RenderOptions& options)
+        : scene_(scene), options_(options), vk_(options.device) {}
+
+    RenderResult run() {
+        RenderResult result;
+        result.deviceName = vk_.deviceName();
+        if (options_.verbose) std::fprintf(stderr, "cgrender: device %s\n", vk_.deviceName().c_str());
+
+        const Pass* output = &scene_.passes.back();
+        for (const Pass& p : scene_.passes)
+            if (p.name == scene_.output) output = &p;
+
+        VkCommandBuffer cmd = vk_.allocateCommandBuffer();
+        VkCommandBufferBeginInfo bi{};
+        bi.sType = VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO;
+        CGR_VK(vkBeginCommandBuffer(cmd, &bi));
+        std::set<std::string> usedSettings;
+        std::set<std::string> givenSettings;
+        for (const Pass& pass : scene_.passes) {
+            recordPass(cmd, pass, usedSettings, givenSettings);
+            if (options_.verbose) std::fprintf(stderr, "cgrender: pass %s recorded\n", pass.name.c_str());
+        }
+        const PassTarget& out = targets_.at(output->name);
+        HostBuffer& readback = recordReadback(cmd, out, output->format);
+        CGR_VK(vkEndCommandBuffer(cmd));
+
+        for (const std::string& s : givenSettings)
+            if (!usedSettings.count(s)) warn("--set " + s + ": the programs have no uniform of that name");
+
+        vk_.submitAndWait(cmd, 120);
+        for (int i = 0; i < options_.frames; ++i) result.frameTimesMs.push_back(vk_.submitAndWait(cmd, 120));
+
+        result.image.width = int(out.width);
+        result.image.height = int(out.height);
+        size_t n = size_t(out.width) * out.height * 4;
+        result.image.pixels.resize(n);
+        if (output->format == TargetFormat::RGBA8) {
+            const auto* px = static_cast<const uint8_t*>(readback.mapped);
+            for (size_t i = 0; i < n; ++i) result.image.pixels[i] = float(px[i]) / 255.0f;
+        } else {
+            std::memcpy(result.image.pixels.data(), readback.mapped, n * 4);
+        }
+        result.warnings = warnings_;
+        return result;
+    }
+
+private:
+    void warn(const std::string& w) {
+        if (std::find(warnings_.begin(), warnings_.end(), w) == warnings_.end()) warnings_.push_back(w);
+    }
+
+    const CompiledStage& program(const ProgramRef& ref, bool vertex) {
+        std::string key = (vertex ? "v:" : "f:") + ref.file + ":" + ref.entry;
+        auto it = programs_.find(key);
+        if (it == programs_.end())
+            it = programs_
+                     .emplace(key, compileStage(ref.file, ref.file.empty() ? "main_v" : ref.entry,
+                                                vertex, options_.path, options_.optimize))
+                     .first;
+        return it->second;
+    }
+
+    const MeshBuffers& mesh(const std::string& name, TexcoordMode mode) {
+        std::string key = name + (mode == TexcoordMode::Object ? ":object" : "");
+        auto it = meshes_.find(key);
+        if (it != meshes_.end()) return it->second;
+        auto m = makeMesh(name, mode);
+        if (!m) throw std::runtime_error("unknown mesh '" + name + "'");
+        MeshBuffers b;
+        b.vertices = &vk_.createBuffer(m->vertices.size() * sizeof(Vertex), VK_BUFFER_USAGE_VERTEX_BUFFER_BIT);
+        std::memcpy(b.vertices->mapped, m->vertices.data(), m->vertices.size() * sizeof(Vertex));
+        b.indices = &vk_.createBuffer(m->indices.size() * 4, VK_BUFFER_USAGE_INDEX_BUFFER_BIT);
+        std::memcpy(b.indices->mapped, m->indices.data(), m->indices.size() * 4);
+        b.indexCount = uint32_t(m->indices.size());
+        return meshes_.emplace(key, b).first->second;
+    }
+
+    BoundTexture texture(const std::string& spec) {
+        if (spec.rfind("pass:", 0) == 0) {
+            auto it = targets_.find(spec.substr(5));
+            if (it == targets_.end()) throw std::runtime_error(spec + ": no earlier pass of that name");
+            if (!passSampler_) passSampler_ = vk_.createSampler(true, true);
+            return {it->second.color->view, passSampler_, TextureKind::Tex2D};
+        }
+        auto it = textures_.find(spec);
+        if (it != textures_.end()) return it->second;
+        std::string error;
+        auto data = makeTexture(spec, error);
+        if (!data) throw std::runtime_error("texture '" + spec + "': " + error);
+        VkFormat format = VK_FORMAT_R32G32B32A32_SFLOAT;
+        if (data->linearFilter && !vk_.supportsLinearFilter(format)) format = VK_FORMAT_R16G16B16A16_SFLOAT;
+        VkImageType type = VK_IMAGE_TYPE_2D;
+        VkImageViewType view = VK_IMAGE_VIEW_TYPE_2D;
+        uint32_t layers = 1, depth = 1;
+        VkImageCreateFlags flags = 0;
+        switch (data->kind) {
+        case TextureKind::Tex1D: type = VK_IMAGE_TYPE_1D, view = VK_IMAGE_VIEW_TYPE_1D; break;
+        case TextureKind::Tex2D: break;
+        case TextureKind::Tex3D:
+            type = VK_IMAGE_TYPE_3D, view = VK_IMAGE_VIEW_TYPE_3D, depth = uint32_t(data->depth);
+            break;
+        case TextureKind::Cube:
+            view = VK_IMAGE_VIEW_TYPE_CUBE, layers = 6, flags = VK_IMAGE_CREATE_CUBE_COMPATIBLE_BIT;
+            break;
+        }
+        GpuImage& img = vk_.createImage(type, view, format, uint32_t(data->width), uint32_t(data->height),
+                                        depth, layers,
+                                        VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT,
+                                        VK_IMAGE_ASPECT_COLOR_BIT, flags);
+        vk_.uploadImage(img, data->texels);
+        BoundTexture t{img.view, vk_.createSampler(data->linearFilter, data->clampToEdge), data->kind};
+        return textures_.emplace(spec, t).first->second;
+    }
+
+    PassTarget& target(const Pass& pass) {
+        PassTarget t;
+        t.width = uint32_t(pass.width ? pass.width : scene_.width);
+        t.height = uint32_t(pass.height ? pass.height : scene_.height);
+        VkFormat colorFormat =
+            pass.format == TargetFormat::RGBA8 ? VK_FORMAT_R8G8B8A8_UNORM : VK_FORMAT_R32G32B32A32_SFLOAT;
+        t.color = &vk_.createImage(VK_IMAGE_TYPE_2D, VK_IMAGE_VIEW_TYPE_2D, colorFormat, t.width, t.height, 1,
+                                   1,
+                                   VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT |
+                                       VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
+                                   VK_IMAGE_ASPECT_COLOR_BIT);
+        t.depth = &vk_.createImage(VK_IMAGE_TYPE_2D, VK_IMAGE_VIEW_TYPE_2D, VK_FORMAT_D32_SFLOAT, t.width,
+                                   t.height, 1, 1, VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT,
+                                   VK_IMAGE_ASPECT_DEPTH_BIT);
+        VkAttachmentDescription att[2]{};
+        att[0].format = colorFormat;
+        att[0].samples = VK_SAMPLE_COUNT_1_BIT;
+        att[0].loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
+        att[0].storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+        att[0].stencilLoadOp = VK_ATTACHMENT_LOAD_OP_DONT_CARE;
+        att[0].stencilStoreOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
+        att[0].initialLayout = VK_IMAGE_LAYOUT_UNDEFINED;
+        att[0].finalLayout = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;
+        att[1] = att[0];
+        att[1].format = VK_FORMAT_D32_SFLOAT;
+        att[1].storeOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
+        att[1].finalLayout = VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL;
+        VkAttachmentReference colorRef{0, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL};
+        VkAttachmentReference depthRef{1, VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL};
+        VkSubpassDescription sub{};
+        sub.pipelineBindPoint = VK_PIPELINE_BIND_POINT_GRAPHICS;
+        sub.colorAttachmentCount = 1;
+        sub.pColorAttachments = &colorRef;
+        sub.pDepthStencilAttachment = &depthRef;
+        // Earlier passes' targets are sampled by later ones, and the output is copied out.
+        VkSubpassDependency deps[2]{};
+        deps[0].srcSubpass = VK_SUBPASS_EXTERNAL;
+        deps[0].dstSubpass = 0;
+        deps[0].srcStageMask = VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_TRANSFER_BIT |
+                               VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT |
+                               VK_PIPELINE_STAGE_LATE_FRAGMENT_TESTS_BIT;
+        deps[0].dstStageMask = VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT |
+                               VK_PIPELINE_STAGE_EARLY_FRAGMENT_TESTS_BIT;
+        deps[0].srcAccessMask = 0;
+        deps[0].dstAccessMask = VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT |
+                                VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT;
+        deps[1].srcSubpass = 0;
+        deps[1].dstSubpass = VK_SUBPASS_EXTERNAL;
+        deps[1].srcStageMask = VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT;
+        deps[1].dstStageMask = VK_PIPELINE_STAGE_VERTEX_SHADER_BIT | VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT |
+                               VK_PIPELINE_STAGE_TRANSFER_BIT;
+        deps[1].srcAccessMask = VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT;
+        deps[1].dstAccessMask = VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_TRANSFER_READ_BIT;
+        VkRenderPassCreateInfo rpi{};
+        rpi.sType = VK_STRUCTURE_TYPE_RENDER_PASS_CREATE_INFO;
+        rpi.attachmentCount = 2;
+        rpi.pAttachments = att;
+        rpi.subpassCount = 1;
+        rpi.pSubpasses = &sub;
+        rpi.dependencyCount = 2;
+        rpi.pDependencies = deps;
+        VkRenderPass rp;
+        CGR_VK(vkCreateRenderPass(vk_.device(), &rpi, nullptr, &rp));
+        t.renderPass = vk_.own(rp);
+        VkImageView views[2] = {t.color->view, t.depth->view};
+        VkFramebufferCreateInfo fi{};
+        fi.sType = VK_STRUCTURE_TYPE_FRAMEBUFFER_CREATE_INFO;
+        fi.renderPass = t.renderPass;
+        fi.attachmentCount = 2;
+        fi.pAttachments = views;
+        fi.width = t.width;
+        fi.height = t.height;
+        fi.layers = 1;
+        VkFramebuffer fb;
+        CGR_VK(vkCreateFramebuffer(vk_.device(), &fi, nullptr, &fb));
+        t.framebuffer = vk_.own(fb);
+        return targets_.emplace(pass.name, t).first->second;
+    }
+
+    // The texture spec bound to a sampler: the pass's binding, else the scene's, else the
+    // default for its type (with a warning).
+    std::string textureSpecFor(const Pass& pass, const CompiledStage& stage, const SamplerBinding& s,
+                               std::set<std::string>& matched) {
+        std::string cgName = s.name;
+        for (const auto& r : stage.reflection.samplers)
+            if (r.glslName == s.name) cgName = r.cgName;
+        for (const auto* list : {&pass.textures, &scene_.textures})
+            for (const TextureBinding& b : *list)
+                if (b.sampler == cgName || b.sampler == s.name) {
+                    matched.insert(b.sampler);
+                    return b.spec;
+                }
+        TextureKind k = kindOf(s.dim);
+        warn("sampler '" + cgName + "' has no texture; using " + defaultTextureSpec(k));
+        return defaultTextureSpec(k);
+    }
+
+    void recordPass(VkCommandBuffer cmd, const Pass& pass, std::set<std::string>& usedSettings,
+                    std::set<std::string>& givenSettings) {
+        const CompiledStage& vs = program(pass.vs, true);
+        const CompiledStage& fs = program(pass.fs, false);
+        for (const SamplerBinding& s : vs.layout.samplers)
+            if (s.dim == SamplerDim::Rect || s.dim == SamplerDim::Other)
+                throw std::runtime_error("sampler " + s.name + ": only 1D, 2D, 3D and cube samplers are supported");
+        for (const SamplerBinding& s : fs.layout.samplers)
+            if (s.dim == SamplerDim::Rect || s.dim == SamplerDim::Other)
+                throw std::runtime_error("sampler " + s.name + ": only 1D, 2D, 3D and cube samplers are supported");
+
+        // Textures first: uploading submits work of its own.
+        std::set<std::string> matched;
+        std::map<std::pair<uint32_t, uint32_t>, BoundTexture> bound;
+        for (const CompiledStage* st : {&vs, &fs})
+            for (const SamplerBinding& s : st->layout.samplers) {
+                BoundTexture t = texture(textureSpecFor(pass, *st, s, matched));
+                if (t.kind != kindOf(s.dim))
+                    throw std::runtime_error("pass " + pass.name + ": sampler '" + s.name + "' is " +
+                                             kindName(kindOf(s.dim)) + " but its texture is " +
+                                             kindName(t.kind));
+                bound[{s.set, s.binding}] = t;
+            }
+        for (const TextureBinding& b : pass.textures)
+            if (!matched.count(b.sampler))
+                warn("texture for '" + b.sampler + "' in pass " + pass.name + ": the programs have no such sampler");
+
+        PassTarget& t = target(pass);
+
+        // Descriptor set layouts: set 0 vertex, set 1 fragment.
+        VkDescriptorSetLayout layouts[2];
+        const CompiledStage* stages[2] = {&vs, &fs};
+        for (int i = 0; i < 2; ++i) {
+            std::vector<VkDescriptorSetLayoutBinding> bindings;
+            VkShaderStageFlags flag = i == 0 ? VK_SHADER_STAGE_VERTEX_BIT : VK_SHADER_STAGE_FRAGMENT_BIT;
+            for (const UniformBlock& b : stages[i]->layout.blocks)
+                bindings.push_back({b.binding, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, flag, nullptr});
+            for (const SamplerBinding& s : stages[i]->layout.samplers)
+                bindings.push_back({s.binding, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, flag, nullptr});
+            VkDescriptorSetLayoutCreateInfo li{};
+            li.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO;
+            li.bindingCount = uint32_t(bindings.size());
+            li.pBindings = bindings.data();
+            CGR_VK(vkCreateDescriptorSetLayout(vk_.device(), &li, nullptr, &layouts[i]));
+            vk_.own(layouts[i]);
+        }
+        VkPipelineLayoutCreateInfo pli{};
+        pli.sType = VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO;
+        pli.setLayoutCount = 2;
+        pli.pSetLayouts = layouts;
+        VkPipelineLayout pipelineLayout;
+        CGR_VK(vkCreatePipelineLayout(vk_.device(), &pli, nullptr, &pipelineLayout));
+        vk_.own(pipelineLayout);
+        VkPipeline pipeline = createPipeline(pass, vs, fs, pipelineLayout, t.renderPass);
+
+        // One descriptor set per stage per draw.
+        uint32_t draws = uint32_t(pass.draws.size());
+        VkDescriptorPoolSize sizes[2] = {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 2 * draws},
+                                         {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 32 * draws}};
+        VkDescriptorPoolCreateInfo pci{};
+        pci.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO;
+        pci.maxSets = 2 * draws;
+        pci.poolSizeCount = 2;
+        pci.pPoolSizes = sizes;
+        VkDescriptorPool pool;
+        CGR_VK(vkCreateDescriptorPool(vk_.device(), &pci, nullptr, &pool));
+        vk_.own(pool);
+
+        VkClearValue clears[2]{};
+        for (int k = 0; k < 4; ++k) clears[0].color.float32[k] = pass.clear[k];
+        clears[1].depthStencil = {1.0f, 0};
+        VkRenderPassBeginInfo rbi{};
+        rbi.sType = VK_STRUCTURE_TYPE_RENDER_PASS_BEGIN_INFO;
+        rbi.renderPass = t.renderPass;
+        rbi.framebuffer = t.framebuffer;
+        rbi.renderArea = {{0, 0}, {t.width, t.height}};
+        rbi.clearValueCount = 2;
+        rbi.pClearValues = clears;
+
+        // Fill every draw's uniforms and descriptor sets before recording.
+        std::vector<std::array<VkDescriptorSet, 2>> sets(draws);
+        for (uint32_t d = 0; d < draws; ++d) {
+            const Draw& draw = pass.draws[d];
+            SceneState state;
+            state.eye = scene_.eye;
+            state.light = scene_.light;
+            state.aspect = float(t.width) / float(t.height);
+            state.viewFromLight = pass.fromLight;
+            state.world = draw.world;
+            std::vector<UniformSetting> settings = scene_.sets;
+            settings.insert(settings.end(), pass.sets.begin(), pass.sets.end());
+            settings.insert(settings.end(), draw.sets.begin(), draw.sets.end());
+            for (auto& s : settings) givenSettings.insert(s.name);
+            VkDescriptorSetAllocateInfo ai{};
+            ai.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO;
+            ai.descriptorPool = pool;
+            ai.descriptorSetCount = 2;
+            ai.pSetLayouts = layouts;
+            CGR_VK(vkAllocateDescriptorSets(vk_.device(), &ai, sets[d].data()));
+            for (int i = 0; i < 2; ++i) {
+                std::vector<VkWriteDescriptorSet> writes;
+                std::deque<VkDescriptorBufferInfo> bufferInfos;
+                std::deque<VkDescriptorImageInfo> imageInfos;
+                for (const UniformBlock& b : stages[i]->layout.blocks) {
+                    UniformFillReport report;
+                    std::vector<uint8_t> bytes;
+                    fillUniformBlock(stages[i]->reflection, b, settings, state, bytes, report);
+                    for (auto& e : report.errors) throw std::runtime_error(e);
+                    for (auto& w : report.warnings) warn(w);
+                    usedSettings.insert(report.usedSettings.begin(), report.usedSettings.end());
+                    if (options_.verbose && d == 0)
+                        for (auto& n : report.sceneBound)
+                            std::fprintf(stderr, "cgrender: pass %s: %s from the scene\n", pass.name.c_str(),
+                                         n.c_str());
+                    HostBuffer& ubo = vk_.createBuffer(std::max<size_t>(bytes.size(), 16),
+                                                       VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT);
+                    std::memcpy(ubo.mapped, bytes.data(), bytes.size());
+                    bufferInfos.push_back({ubo.buffer, 0, VK_WHOLE_SIZE});
+                    VkWriteDescriptorSet w{};
+                    w.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET;
+                    w.dstSet = sets[d][size_t(i)];
+                    w.dstBinding = b.binding;
+                    w.descriptorCount = 1;
+                    w.descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
+                    w.pBufferInfo = &bufferInfos.back();
+                    writes.push_back(w);
+                }
+                for (const SamplerBinding& s : stages[i]->layout.samplers) {
+                    const BoundTexture& tex = bound.at({s.set, s.binding});
+                    imageInfos.push_back({tex.sampler, tex.view, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL});
+                    VkWriteDescriptorSet w{};
+                    w.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET;
+                    w.dstSet = sets[d][size_t(i)];
+                    w.dstBinding = s.binding;
+                    w.descriptorCount = 1;
+                    w.descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
+                    w.pImageInfo = &imageInfos.back();
+                    writes.push_back(w);
+                }
+                if (!writes.empty())
+                    vkUpdateDescriptorSets(vk_.device(), uint32_t(writes.size()), writes.data(), 0, nullptr);
+            }
+        }
+
+        vkCmdBeginRenderPass(cmd, &rbi, VK_SUBPASS_CONTENTS_INLINE);
+        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
+        for (uint32_t d = 0; d < draws; ++d) {
+            const Draw& draw = pass.draws[d];
+            const MeshBuffers& m = mesh(draw.mesh, draw.texcoords);
+            vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelineLayout, 0, 2, sets[d].data(),
+                                    0, nullptr);
+            VkDeviceSize off = 0;
+            vkCmdBindVertexBuffers(cmd, 0, 1, &m.vertices->buffer, &off);
+            vkCmdBindIndexBuffer(cmd, m.indices->buffer, 0, VK_INDEX_TYPE_UINT32);
+            vkCmdDrawIndexed(cmd, m.indexCount, 1, 0, 0, 0);
+        }
+        vkCmdEndRenderPass(cmd);
+    }
+
+    VkPipeline createPipeline(const Pass& pass, const CompiledStage& vs, const CompiledStage& fs,
+                              VkPipelineLayout layout, VkRenderPass renderPass) {
+        VkPipelineShaderStageCreateInfo stages[2]{};
+        const CompiledStage* programs[2] = {&vs, &fs};
+        for (int i = 0; i < 2; ++i) {
+            stages[i].sType = VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO;
+            stages[i].stage = i == 0 ? VK_SHADER_STAGE_VERTEX_BIT : VK_SHADER_STAGE_FRAGMENT_BIT;
+            stages[i].module = vk_.createShaderModule(programs[i]->spirv);
+            stages[i].pName = "main"; // both paths name the entry point "main"
+        }
+        std::vector<VkVertexInputAttributeDescription> attrs;
+        for (const auto& in : vs.reflection.inputs) {
+            if (in.location < 0) continue; // built-in
+            AttributeSource src;
+            if (!attributeFor(in.location, src))
+                throw std::runtime_error("vertex input '" + in.cgName + "' (" + in.semantic +
+                                         ") is not provided by cgrender's meshes");
+            attrs.push_back({uint32_t(in.location), 0, src.format, src.offset});
+        }
+        VkVertexInputBindingDescription binding{0, kVertexStride, VK_VERTEX_INPUT_RATE_VERTEX};
+        VkPipelineVertexInputStateCreateInfo vi{};
+        vi.sType = VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO;
+        vi.vertexBindingDescriptionCount = 1;
+        vi.pVertexBindingDescriptions = &binding;
+        vi.vertexAttributeDescriptionCount = uint32_t(attrs.size());
+        vi.pVertexAttributeDescriptions = attrs.data();
+        VkPipelineInputAssemblyStateCreateInfo ia{};
+        ia.sType = VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO;
+        ia.topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
+        const PassTarget& t = targets_.at(pass.name);
+        VkViewport viewport{0, 0, float(t.width), float(t.height), 0, 1};
+        VkRect2D scissor{{0, 0}, {t.width, t.height}};
+        VkPipelineViewportStateCreateInfo vps{};
+        vps.sType = VK_STRUCTURE_TYPE_PIPELINE_VIEWPORT_STATE_CREATE_INFO;
+        vps.viewportCount = 1;
+        vps.pViewports = &viewport;
+        vps.scissorCount = 1;
+        vps.pScissors = &scissor;
+        VkPipelineRasterizationStateCreateInfo rs{};
+        rs.sType = VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_STATE_CREATE_INFO;
+        rs.polygonMode = VK_POLYGON_MODE_FILL;
+        rs.cullMode = pass.cull == CullMode::None   ? VK_CULL_MODE_NONE
+                      : pass.cull == CullMode::Back ? VK_CULL_MODE_BACK_BIT
+                                                    : VK_CULL_MODE_FRONT_BIT;
+        rs.frontFace = VK_FRONT_FACE_CLOCKWISE; // GL's counter-clockwise, seen through the y flip
+        rs.lineWidth = 1;
+        VkPipelineMultisampleStateCreateInfo ms{};
+        ms.sType = VK_STRUCTURE_TYPE_PIPELINE_MULTISAMPLE_STATE_CREATE_INFO;
+        ms.rasterizationSamples = VK_SAMPLE_COUNT_1_BIT;
+        VkPipelineDepthStencilStateCreateInfo ds{};
+        ds.sType = VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO;
+        ds.depthTestEnable = pass.depthTest;
+        ds.depthWriteEnable = pass.depthTest;
+        ds.depthCompareOp = VK_COMPARE_OP_LESS;
+        VkPipelineColorBlendAttachmentState cba{};
+        cba.colorWriteMask = VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT | VK_COLOR_COMPONENT_B_BIT |
+                             VK_COLOR_COMPONENT_A_BIT;
+        if (pass.alphaBlend) {
+            cba.blendEnable = VK_TRUE;
+            cba.srcColorBlendFactor = VK_BLEND_FACTOR_SRC_ALPHA;
+            cba.dstColorBlendFactor = VK_BLEND_FACTOR_ONE_MINUS_SRC_ALPHA;
+            cba.colorBlendOp = VK_BLEND_OP_ADD;
+            cba.srcAlphaBlendFactor = VK_BLEND_FACTOR_ONE;
+            cba.dstAlphaBlendFactor = VK_BLEND_FACTOR_ONE_MINUS_SRC_ALPHA;
+            cba.alphaBlendOp = VK_BLEND_OP_ADD;
+        }
+        VkPipelineColorBlendStateCreateInfo cb{};
+        cb.sType = VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO;
+        cb.attachmentCount = 1;
+        cb.pAttachments = &cba;
+        VkGraphicsPipelineCreateInfo pi{};
+        pi.sType = VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO;
+        pi.stageCount = 2;
+        pi.pStages = stages;
+        pi.pVertexInputState = &vi;
+        pi.pInputAssemblyState = &ia;
+        pi.pViewportState = &vps;
+        pi.pRasterizationState = &rs;
+        pi.pMultisampleState = &ms;
+        pi.pDepthStencilState = &ds;
+        pi.pColorBlendState = &cb;
+        pi.layout = layout;
+        pi.renderPass = renderPass;
+        VkPipeline p;
+        CGR_VK(vkCreateGraphicsPipelines(vk_.device(), VK_NULL_HANDLE, 1, &pi, nullptr, &p));
+        return vk_.own(p);
+    }
+
+    HostBuffer& recordReadback(VkCommandBuffer cmd, const PassTarget& t, TargetFormat format) {
+        VkDeviceSize bytes = VkDeviceSize(t.width) * t.height * (format == TargetFormat::RGBA8 ? 4 : 16);
+        HostBuffer& buf = vk_.createBuffer(bytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT);
+        VkImageMemoryBarrier b{};
+        b.sType = VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER;
+        b.oldLayout = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;
+        b.newLayout = VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL;
+        b.srcQueueFamilyIndex = b.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+        b.image = t.color->image;
+        b.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
+        b.srcAccessMask = VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT;
+        b.dstAccessMask = VK_ACCESS_TRANSFER_READ_BIT;
+        vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT, VK_PIPELINE_STAGE_TRANSFER_BIT, 0,
+                             0, nullptr, 0, nullptr, 1, &b);
+        VkBufferImageCopy region{};
+        region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+        region.imageExtent = {t.width, t.height, 1};
+        vkCmdCopyImageToBuffer(cmd, t.color->image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, buf.buffer, 1, &region);
+        VkBufferMemoryBarrier hb{};
+        hb.sType = VK_STRUCTURE_TYPE_BUFFER_MEMORY_BARRIER;
+        hb.srcAccessMask = VK_ACCESS_TRANSFER_WRITE_BIT;
+        hb.dstAccessMask = VK_ACCESS_HOST_READ_BIT;
+        hb.srcQueueFamilyIndex = hb.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+        hb.buffer = buf.buffer;
+        hb.size = VK_WHOLE_SIZE;
+        vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_HOST_BIT, 0, 0, nullptr, 1,
+                             &hb, 0, nullptr);
+        // Back to the layout the render pass leaves it in, so the command buffer can be replayed.
+        b.oldLayout = VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL;
+        b.newLayout = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;
+        b.srcAccessMask = VK_ACCESS_TRANSFER_READ_BIT;
+        b.dstAccessMask = 0;
+        vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_BOTTOM_OF_PIPE_BIT, 0, 0,
+                             nullptr, 0, nullptr, 1, &b);
+        return buf;
+    }
+
+    const Scene& scene_;
+    RenderOptions options_;
+    VulkanContext vk_;
+    std::map<std::string, CompiledStage> programs_;
+    std::map<std::string, MeshBuffers> meshes_;
+    std::map<std::string, BoundTexture> textures_;
+    std::map<std::string, PassTarget> targets_;
+    VkSampler passSampler_ = VK_NULL_HANDLE;
+    std::vector<std::string> warnings_;
+};
+
+} // namespace
+
+RenderResult renderScene(const Scene& scene, const RenderOptions& options) {
+    return SceneRenderer(scene, options).run();
+}
+
+} // namespace cgrender

@@ -1,0 +1,101 @@
+// The Vulkan objects cgrender needs, with their lifetimes in one place.
+//
+// Design note: everything is created on one device and destroyed by ~VulkanContext in reverse
+// order, so an exception anywhere in a render leaves nothing behind. Host-visible coherent
+// buffers are used for vertices, uniforms and readback (lavapipe's memory is all host memory);
+// images are optimal-tiled and filled through a staging buffer. Waits are bounded: a render
+// that does not finish within the timeout ends the process instead of hanging it.
+#pragma once
+
+#include <vulkan/vulkan.h>
+
+#include <cstdint>
+#include <deque>
+#include <string>
+#include <vector>
+
+namespace cgrender {
+
+// Throws std::runtime_error naming the call when `r` is not VK_SUCCESS.
+void vkCheck(VkResult r, const char* what);
+#define CGR_VK(call) ::cgrender::vkCheck((call), #call)
+
+struct HostBuffer {
+    VkBuffer buffer = VK_NULL_HANDLE;
+    VkDeviceMemory memory = VK_NULL_HANDLE;
+    void* mapped = nullptr;
+    VkDeviceSize size = 0;
+};
+
+struct GpuImage {
+    VkImage image = VK_NULL_HANDLE;
+    VkDeviceMemory memory = VK_NULL_HANDLE;
+    VkImageView view = VK_NULL_HANDLE;
+    VkFormat format = VK_FORMAT_UNDEFINED;
+    uint32_t width = 0, height = 0, depth = 1, layers = 1;
+};
+
+class VulkanContext {
+public:
+    // Picks the device whose name contains `deviceName` (case-insensitive); with an empty
+    // name, lavapipe ("llvmpipe") when present, else the first device with a graphics queue.
+    explicit VulkanContext(const std::string& deviceName);
+    ~VulkanContext();
+    VulkanContext(const VulkanContext&) = delete;
+    VulkanContext& operator=(const VulkanContext&) = delete;
+
+    VkDevice device() const { return device_; }
+    VkPhysicalDevice physicalDevice() const { return phys_; }
+    const std::string& deviceName() const { return deviceName_; }
+    std::vector<std::string> listDevices() const;
+
+    HostBuffer& createBuffer(VkDeviceSize size, VkBufferUsageFlags usage);
+    GpuImage& createImage(VkImageType type, VkImageViewType viewType, VkFormat format,
+                          uint32_t width, uint32_t height, uint32_t depth, uint32_t layers,
+                          VkImageUsageFlags usage, VkImageAspectFlags aspect,
+                          VkImageCreateFlags flags = 0);
+    // Fills a sampled image from RGBA float texels (layers after one another) and leaves it in
+    // SHADER_READ_ONLY_OPTIMAL.
+    void uploadImage(GpuImage& image, const std::vector<float>& texels);
+    VkSampler createSampler(bool linear, bool clampToEdge);
+    bool supportsLinearFilter(VkFormat format) const;
+
+    // Owned objects of other kinds, destroyed with the context.
+    VkRenderPass own(VkRenderPass rp) { renderPasses_.push_back(rp); return rp; }
+    VkFramebuffer own(VkFramebuffer fb) { framebuffers_.push_back(fb); return fb; }
+    VkShaderModule createShaderModule(const std::vector<uint32_t>& words);
+    VkDescriptorSetLayout own(VkDescriptorSetLayout l) { setLayouts_.push_back(l); return l; }
+    VkPipelineLayout own(VkPipelineLayout l) { pipelineLayouts_.push_back(l); return l; }
+    VkPipeline own(VkPipeline p) { pipelines_.push_back(p); return p; }
+    VkDescriptorPool own(VkDescriptorPool p) { pools_.push_back(p); return p; }
+
+    VkCommandBuffer allocateCommandBuffer();
+    // Submits and waits at most `timeoutSeconds`; on timeout prints a message and exits(1)
+    // without tearing down (the device may be stuck). Returns the wall time in milliseconds.
+    double submitAndWait(VkCommandBuffer cmd, double timeoutSeconds);
+
+private:
+    uint32_t memoryType(uint32_t bits, VkMemoryPropertyFlags want) const;
+
+    VkInstance instance_ = VK_NULL_HANDLE;
+    VkPhysicalDevice phys_ = VK_NULL_HANDLE;
+    VkDevice device_ = VK_NULL_HANDLE;
+    VkQueue queue_ = VK_NULL_HANDLE;
+    uint32_t queueFamily_ = 0;
+    std::string deviceName_;
+    VkPhysicalDeviceMemoryProperties memProps_{};
+    VkCommandPool cmdPool_ = VK_NULL_HANDLE;
+    VkFence fence_ = VK_NULL_HANDLE;
+    std::deque<HostBuffer> buffers_; // deques: references handed out stay valid
+    std::deque<GpuImage> images_;
+    std::vector<VkSampler> samplers_;
+    std::vector<VkRenderPass> renderPasses_;
+    std::vector<VkFramebuffer> framebuffers_;
+    std::vector<VkShaderModule> modules_;
+    std::vector<VkDescriptorSetLayout> setLayouts_;
+    std::vector<VkPipelineLayout> pipelineLayouts_;
+    std::vector<VkPipeline> pipelines_;
+    std::vector<VkDescriptorPool> pools_;
+};
+
+} // namespace cgrender
