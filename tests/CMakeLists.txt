@@ -39,4 +39,9 @@ if(TARGET cgrender)
   add_test(NAME render_smoke COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/render/render_smoke.sh
            $<TARGET_FILE:cgrender> ${CMAKE_CURRENT_BINARY_DIR}/render_scratch)
   set_tests_properties(render_smoke PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0" TIMEOUT 300)
+  # Every book scene through both compile paths, against tests/golden/render (UPDATE_GOLDEN=1
+  # rewrites them).
+  add_test(NAME render_golden COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/render/golden_images.sh
+           $<TARGET_FILE:cgrender> $<TARGET_FILE:cgimgdiff> ${CMAKE_CURRENT_BINARY_DIR}/render_golden)
+  set_tests_properties(render_golden PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0" TIMEOUT 900)
 endif()

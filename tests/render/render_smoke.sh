@@ -4,9 +4,10 @@
 # Prints "ok - name" / "not ok - name" per test, then "N passed, M failed";
 # exits non-zero if any test failed.  Every cgrender run is under `timeout 60`.
 #
-# Orientation (see tools/cgrender/main.cpp): the quad's vertex (x,y) has
-# texcoord ((x+1)/2, (y+1)/2) and Vulkan's clip space is y-down, so the
-# top-left pixel (0,0) gets uv ~ (0,0) and the bottom-right pixel uv ~ (1,1).
+# Orientation (tools/cgrender/renderer.h): OpenGL's. The quad's vertex (x,y) has
+# texcoord ((x+1)/2, (y+1)/2) and clip y = +1 is the top of the picture, so the
+# bottom-left pixel gets uv ~ (0,0) and the top-right uv ~ (1,1); probes are given
+# top-left first like the written files.
 set -u
 CGRENDER=${1:?usage: render_smoke.sh CGRENDER SCRATCH_DIR}
 SCRATCH=${2:?usage: render_smoke.sh CGRENDER SCRATCH_DIR}
@@ -26,16 +27,16 @@ probe_near() {
         exit 0 }'
 }
 
-# (1) uv gradient
+# (1) uv gradient, OpenGL orientation
 cat > "$SCRATCH/uv.cg" <<'CG'
 float4 main_f(float2 uv : TEXCOORD0) : COLOR { return float4(uv, 0.25, 1); }
 CG
 out=$(timeout 60 "$CGRENDER" --fs "$SCRATCH/uv.cg:main_f" --size 64x64 \
       --probe 0,0 --probe 63,63 --probe 32,32 --probe 63,0 -o "$SCRATCH/uv.png" 2>&1)
 rc=$?
-if [ $rc -eq 0 ] && probe_near "$out" 0,0 "0 0 0.25 1" 0.03 && probe_near "$out" 63,63 "1 1 0.25 1" 0.03 \
-   && probe_near "$out" 32,32 "0.5 0.5 0.25 1" 0.03 && probe_near "$out" 63,0 "1 0 0.25 1" 0.03; then
-    ok "uv gradient (top-left uv=0,0; bottom-right uv=1,1)"
+if [ $rc -eq 0 ] && probe_near "$out" 0,0 "0 1 0.25 1" 0.03 && probe_near "$out" 63,63 "1 0 0.25 1" 0.03 \
+   && probe_near "$out" 32,32 "0.5 0.5 0.25 1" 0.03 && probe_near "$out" 63,0 "1 1 0.25 1" 0.03; then
+    ok "uv gradient (bottom-left uv=0,0; top-right uv=1,1)"
 else
     notok "uv gradient (rc=$rc)" "$out"
 fi
@@ -56,7 +57,7 @@ else
     notok "uniform float4/float via --set (rc=$rc)" "$out"
 fi
 
-# (2b) uniforms default to zero; vertex program given with --vs and a vertex-stage uniform
+# (2b) a vertex program with its own uniform: the quad moved into the upper-right quadrant (y up)
 cat > "$SCRATCH/vs.cg" <<'CG'
 uniform float2 offset;
 void main_v(float4 position : POSITION, out float4 oPosition : POSITION, out float4 col : COLOR0)
@@ -65,13 +66,78 @@ CG
 cat > "$SCRATCH/col.cg" <<'CG'
 float4 main_f(float4 c : COLOR0) : COLOR { return c; }
 CG
-out=$(timeout 60 "$CGRENDER" --vs "$SCRATCH/vs.cg:main_v" --fs "$SCRATCH/col.cg:main_f" --size 64x64 \
-      --clear 0,0,1,1 --set offset=0.5,0.5 --probe 10,10 --probe 50,50 2>&1)
+for path in spirv glsl; do
+    out=$(timeout 60 "$CGRENDER" --vs "$SCRATCH/vs.cg:main_v" --fs "$SCRATCH/col.cg:main_f" --size 64x64 \
+          --path $path --clear 0,0,1,1 --set offset=0.5,0.5 --probe 50,10 --probe 10,50 --probe 50,50 2>&1)
+    rc=$?
+    if [ $rc -eq 0 ] && probe_near "$out" 50,10 "1 0 0 1" 0.01 && probe_near "$out" 10,50 "0 0 1 1" 0.01 \
+       && probe_near "$out" 50,50 "0 0 1 1" 0.01; then
+        ok "--vs with a vertex uniform, --clear, y up ($path)"
+    else
+        notok "--vs with a vertex uniform, --clear, y up ($path, rc=$rc)" "$out"
+    fi
+done
+
+# (2c) matrices are given row by row, as Cg writes them; struct members and array elements by path
+cat > "$SCRATCH/mat.cg" <<'CG'
+struct Params { float3 a; float w[2]; };
+float4 main_f(float2 uv : TEXCOORD0, uniform float4x4 M, uniform Params p) : COLOR
+{ return float4(mul(M, float4(1, 0, 0, 0)).xyz * 0.1, p.w[1]) + float4(p.a, 0); }
+CG
+for path in spirv glsl; do
+    out=$(timeout 60 "$CGRENDER" --fs "$SCRATCH/mat.cg:main_f" --size 8x8 --path $path \
+          --set M=1,0,0,0,2,0,0,0,3,0,0,0,4,0,0,0 --set p.a=0.5,0,0 --set 'p.w[1]=0.75' --set p.w=0,0.25 \
+          --probe 4,4 2>&1)
+    rc=$?
+    # column 0 of M is (1,2,3)^T: mul(M, x) = (1,2,3,4); later settings win, so w[1] = 0.25.
+    if [ $rc -eq 0 ] && probe_near "$out" 4,4 "0.6 0.2 0.3 0.25" 0.01; then
+        ok "matrix rows, struct path and array element (--set, $path)"
+    else
+        notok "matrix rows, struct path and array element (--set, $path, rc=$rc)" "$out"
+    fi
+done
+
+# (2d) a float target keeps values outside 0..1; defaults apply; unknown --set is a warning
+cat > "$SCRATCH/float.cg" <<'CG'
+uniform float gain = 2.5;
+float4 main_f(float2 uv : TEXCOORD0) : COLOR { return float4(gain, -1, 0.125, 1); }
+CG
+out=$(timeout 60 "$CGRENDER" --fs "$SCRATCH/float.cg:main_f" --size 8x8 --format rgba32f \
+      --set nosuch=1 --probe 1,1 -o "$SCRATCH/float.exr" 2>&1)
 rc=$?
-if [ $rc -eq 0 ] && probe_near "$out" 10,10 "0 0 1 1" 0.01 && probe_near "$out" 50,50 "1 0 0 1" 0.01; then
-    ok "--vs with a vertex uniform, --clear"
+if [ $rc -eq 0 ] && probe_near "$out" 1,1 "2.5 -1 0.125 1" 0.0001 \
+   && grep -q "warning: --set nosuch: the programs have no uniform of that name" <<<"$out" && [ -s "$SCRATCH/float.exr" ]; then
+    ok "rgba32f target, Cg default value, warning for an unknown --set, .exr output"
 else
-    notok "--vs with a vertex uniform, --clear (rc=$rc)" "$out"
+    notok "rgba32f target, Cg default value, unknown --set warning (rc=$rc)" "$out"
+fi
+
+# (2e) an unset uniform without a default is a warning (and reads zero)
+out=$(timeout 60 "$CGRENDER" --fs "$SCRATCH/uniform.cg:main_f" --size 8x8 --set scale=1 --probe 1,1 2>&1)
+rc=$?
+if [ $rc -eq 0 ] && grep -q "warning: uniform 'tint' (float4) is not set and has no default" <<<"$out" \
+   && probe_near "$out" 1,1 "0 0 0 0" 0.001; then
+    ok "unset uniform -> warning, zero"
+else
+    notok "unset uniform -> warning, zero (rc=$rc)" "$out"
+fi
+
+# (2f) meshes with depth: a sphere in front of a plane, scene matrices bound automatically
+cat > "$SCRATCH/normal.cg" <<'CG'
+void main_v(float4 p : POSITION, float3 n : NORMAL, out float4 o : POSITION, out float3 c : TEXCOORD0,
+            uniform float4x4 modelViewProj) { o = mul(modelViewProj, p); c = n * 0.5 + 0.5; }
+float4 main_f(float3 c : TEXCOORD0) : COLOR { return float4(c, 1); }
+CG
+out=$(timeout 60 "$CGRENDER" --vs "$SCRATCH/normal.cg:main_v" --fs "$SCRATCH/normal.cg:main_f" --mesh sphere \
+      --size 64x64 --probe 32,32 --probe 2,2 --probe 54,32 --probe 32,12 2>&1)
+rc=$?
+# The centre faces the camera (normal ~ +z, slightly up); the right rim has normal ~ +x, the
+# top rim ~ +y (the picture is not mirrored or upside down); the corner is the clear colour.
+if [ $rc -eq 0 ] && probe_near "$out" 32,32 "0.5 0.66 0.97 1" 0.06 && probe_near "$out" 2,2 "0 0 0 1" 0.001 \
+   && probe_near "$out" 54,32 "0.91 0.58 0.76 1" 0.08 && probe_near "$out" 32,12 "0.51 0.94 0.74 1" 0.08; then
+    ok "sphere mesh with modelViewProj from the default camera"
+else
+    notok "sphere mesh with modelViewProj from the default camera (rc=$rc)" "$out"
 fi
 
 # (3) compile error -> exit 1 with a cgc diagnostic
@@ -86,17 +152,52 @@ else
     notok "compile error -> exit 1 with C1008 diagnostic (rc=$rc)" "$err"
 fi
 
-# (3b) samplers are not supported yet -> exit 1
+# (3b) textures: a bound solid colour, a checker by name, and an unbound sampler (default + warning)
 cat > "$SCRATCH/samp.cg" <<'CG'
 sampler2D s;
-float4 main_f(float2 uv : TEXCOORD0) : COLOR { return tex2D(s, uv); }
+samplerCUBE env;
+float4 main_f(float2 uv : TEXCOORD0) : COLOR { return tex2D(s, uv) * 0.5 + texCUBE(env, float3(0, 1, 0)) * 0.0; }
 CG
-err=$(timeout 60 "$CGRENDER" --fs "$SCRATCH/samp.cg:main_f" --size 8x8 2>&1 >/dev/null)
+out=$(timeout 60 "$CGRENDER" --fs "$SCRATCH/samp.cg:main_f" --size 8x8 --texture s=solid:1,0.5,0,1 --probe 3,3 2>&1)
 rc=$?
-if [ $rc -eq 1 ] && grep -q 'samplers are not supported' <<<"$err"; then
-    ok "sampler -> exit 1"
+if [ $rc -eq 0 ] && probe_near "$out" 3,3 "0.5 0.25 0 0.5" 0.01 \
+   && grep -q "warning: sampler 'env' has no texture; using envcube" <<<"$out"; then
+    ok "bound texture, default for an unbound sampler (warning)"
 else
-    notok "sampler -> exit 1 (rc=$rc)" "$err"
+    notok "bound texture, default for an unbound sampler (rc=$rc)" "$out"
+fi
+err=$(timeout 60 "$CGRENDER" --fs "$SCRATCH/samp.cg:main_f" --size 8x8 --texture env=checker 2>&1 >/dev/null)
+rc=$?
+if [ $rc -eq 1 ] && grep -q "sampler 'env' is cube but its texture is 2D" <<<"$err"; then
+    ok "texture of the wrong kind -> exit 1"
+else
+    notok "texture of the wrong kind -> exit 1 (rc=$rc)" "$err"
+fi
+
+# (3c) bad scene file -> exit 1 naming file and line; unknown device -> exit 1 listing devices
+printf 'pass a\nfs x.cg:main_f\ndraw teapot\n' > "$SCRATCH/bad.scene"
+err=$(timeout 60 "$CGRENDER" "$SCRATCH/bad.scene" 2>&1 >/dev/null)
+rc=$?
+if [ $rc -eq 1 ] && grep -q "bad.scene:3: unknown mesh 'teapot'" <<<"$err"; then
+    ok "scene file error -> exit 1 with file:line"
+else
+    notok "scene file error -> exit 1 with file:line (rc=$rc)" "$err"
+fi
+err=$(timeout 60 "$CGRENDER" --fs "$SCRATCH/uv.cg:main_f" --device no-such-gpu 2>&1 >/dev/null)
+rc=$?
+if [ $rc -eq 1 ] && grep -q "no Vulkan device named like 'no-such-gpu'; devices:" <<<"$err"; then
+    ok "--device with an unknown name -> exit 1, devices listed"
+else
+    notok "--device with an unknown name -> exit 1 (rc=$rc)" "$err"
+fi
+
+# (3d) --frames reports a median frame time
+out=$(timeout 60 "$CGRENDER" --fs "$SCRATCH/uv.cg:main_f" --size 32x32 --frames 3 2>&1)
+rc=$?
+if [ $rc -eq 0 ] && grep -Eq '^frames 3: median [0-9.]+ ms' <<<"$out"; then
+    ok "--frames timing report"
+else
+    notok "--frames timing report (rc=$rc)" "$out"
 fi
 
 # (4) the PNG from (1) exists and reads back

@@ -32,7 +32,7 @@ TEST(SceneFile, ParsesPassesDrawsAndSettings) {
     EXPECT_NE(err.find("t.scene:21"), std::string::npos) << err;
 
     s = parse("size 64x32\ncamera position=1,2,3 fov=30\nlight position=0,5,0 color=1,0.5,0\n"
-              "set Kd=1,0,0\noutput main\n"
+              "set Kd=1,0,0\noutput main\nopaque on\n"
               "pass shadow\nview light\nformat rgba32f\nsize 128x128\nclear 1,1,1,1\ncull front\n"
               "vs prog.cg:main_v\nfs /abs/prog.cg:main_f\n"
               "draw plane scale=2 translate=0,-1,0 set:Kd=0,1,0\ndraw sphere texcoords=object\n"
@@ -70,6 +70,7 @@ TEST(SceneFile, ParsesPassesDrawsAndSettings) {
     ASSERT_EQ(b.draws.size(), 1u); // a pass without draws draws the quad
     EXPECT_EQ(b.draws[0].mesh, "quad");
     EXPECT_EQ(s->output, "main");
+    EXPECT_TRUE(s->opaqueOutput);
 }
 
 TEST(SceneFile, ReportsErrorsWithTheLine) {

@@ -29,6 +29,7 @@ const char* kUsage =
     "  --clear r,g,b,a       clear colour (default 0,0,0,1)\n"
     "  --cull none|back|front, --depth on|off, --blend off|alpha\n"
     "  -o FILE               write the image (.png, .exr, .pfm)\n"
+    "  --opaque              write the image with alpha 1 (as a window shows it)\n"
     "  --probe X,Y           print the RGBA of pixel X,Y (0,0 = top left); repeatable\n"
     "  --device NAME         Vulkan device whose name contains NAME (default: lavapipe)\n"
     "  --list-devices        print the Vulkan devices and exit\n"
@@ -53,6 +54,7 @@ struct CommandLine {
     std::vector<std::pair<int, int>> probes;
     RenderOptions render;
     bool listDevices = false;
+    bool opaque = false;
 };
 
 CommandLine parseArgs(int argc, char** argv) {
@@ -142,6 +144,8 @@ CommandLine parseArgs(int argc, char** argv) {
             long n = std::strtol(v.c_str(), &end, 10);
             if (v.empty() || *end || n < 1 || n > 10000) usageError("--frames takes 1..10000");
             c.render.frames = int(n);
+        } else if (a == "--opaque") {
+            c.opaque = true;
         } else if (a == "-O") {
             c.render.optimize = true;
         } else if (a == "-v" || a == "--verbose") {
@@ -189,6 +193,8 @@ int run(int argc, char** argv) {
     }
     Scene scene = buildScene(c);
     RenderResult r = renderScene(scene, c.render);
+    if (scene.opaqueOutput || c.opaque)
+        for (size_t i = 3; i < r.image.pixels.size(); i += 4) r.image.pixels[i] = 1.0f;
     for (const std::string& w : r.warnings) std::fprintf(stderr, "cgrender: warning: %s\n", w.c_str());
     if (!c.out.empty()) {
         std::string err;

@@ -55,6 +55,9 @@ std::vector<uint32_t> glslToSpirv(const std::string& glsl, bool vertex, uint32_t
     shader.setGlobalUniformBinding(0);
     shader.setResourceSetBinding({std::to_string(set)});
     shader.setAutoMapBindings(true);
+    // Binding 0 is the uniform block's; samplers start at 1 as in cgc's SPIR-V.
+    shader.setShiftBinding(glslang::EResTexture, 1);
+    shader.setShiftBinding(glslang::EResSampler, 1);
     shader.setAutoMapLocations(true);
     auto messages = EShMessages(EShMsgSpvRules | EShMsgVulkanRules);
     if (!shader.parse(GetDefaultResources(), 450, false, messages))

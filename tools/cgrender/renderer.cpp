@@ -139,11 +139,21 @@ private:
     const CompiledStage& program(const ProgramRef& ref, bool vertex) {
         std::string key = (vertex ? "v:" : "f:") + ref.file + ":" + ref.entry;
         auto it = programs_.find(key);
-        if (it == programs_.end())
-            it = programs_
-                     .emplace(key, compileStage(ref.file, ref.file.empty() ? "main_v" : ref.entry,
-                                                vertex, options_.path, options_.optimize))
-                     .first;
+        if (it != programs_.end()) return it->second;
+        it = programs_
+                 .emplace(key, compileStage(ref.file, ref.file.empty() ? "main_v" : ref.entry, vertex,
+                                            options_.path, options_.optimize))
+                 .first;
+        if (options_.verbose) {
+            const ModuleLayout& l = it->second.layout;
+            for (const UniformBlock& b : l.blocks)
+                for (const UniformLeaf& leaf : b.leaves)
+                    std::fprintf(stderr, "cgrender: %s: set %u binding %u offset %4u %dx%d %s\n", key.c_str(), b.set,
+                                 b.binding, leaf.offset, leaf.rows, leaf.columns, leaf.path.c_str());
+            for (const SamplerBinding& s : l.samplers)
+                std::fprintf(stderr, "cgrender: %s: set %u binding %u sampler %s\n", key.c_str(), s.set, s.binding,
+                             s.name.c_str());
+        }
         return it->second;
     }
 

@@ -200,6 +200,12 @@ private:
             if (k == "camera") return cameraArgs(w, scene_.eye, nullptr);
             if (k == "light") return cameraArgs(w, scene_.light.camera, &scene_.light);
             if (k == "output") return wantArgs(w, 1) && (scene_.output = w[1], true);
+            if (k == "opaque") {
+                if (!wantArgs(w, 1)) return false;
+                if (w[1] != "on" && w[1] != "off") return fail("opaque is 'on' or 'off'");
+                scene_.opaqueOutput = w[1] == "on";
+                return true;
+            }
             return fail("unknown scene directive '" + k + "' (pass directives come after 'pass NAME')");
         }
         if (k == "vs" || k == "fs") {

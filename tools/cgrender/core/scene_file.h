@@ -61,6 +61,9 @@ struct Scene {
     std::vector<TextureBinding> textures; // for every pass
     std::vector<Pass> passes;
     std::string output; // pass whose target is the result; empty: the last pass
+    // Write the result with alpha 1, as a window shows a framebuffer: for programs whose
+    // alpha output is not meant as coverage (listing 24 writes its accumulated opacity).
+    bool opaqueOutput = false;
 };
 
 // Parses a scene file (format: docs/scenes.md). Relative program and image paths are taken
