@@ -79,7 +79,7 @@ if(Vulkan_FOUND AND OIIO_FOUND AND glm_FOUND AND glslang_FOUND)
   file(GLOB cgrender_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tools/cgrender/*.cpp)
   add_executable(cgrender ${cgrender_srcs})
   target_link_libraries(cgrender PRIVATE cgrender_core Vulkan::Vulkan glslang::glslang
-                        glslang::glslang-default-resource-limits glslang::SPIRV)
+                        glslang::glslang-default-resource-limits glslang::SPIRV SPIRV-Tools-static)
   add_executable(cgimgdiff tools/cgimgdiff/main.cpp)
   target_link_libraries(cgimgdiff PRIVATE cgrender_core)
 else()

@@ -10,6 +10,7 @@
 #include <glslang/Public/ResourceLimits.h>
 #include <glslang/Public/ShaderLang.h>
 #include <glslang/SPIRV/GlslangToSpv.h>
+#include <spirv-tools/libspirv.hpp>
 
 #include <cstdio>
 #include <memory>
@@ -73,6 +74,15 @@ std::vector<uint32_t> glslToSpirv(const std::string& glsl, bool vertex, uint32_t
     options.generateDebugInfo = false;
     options.disableOptimizer = true;
     glslang::GlslangToSpv(*program.getIntermediate(stage), words, &options);
+    // cgc validates its own SPIR-V; glslang's output for cgc's GLSL is checked the same way.
+    spvtools::SpirvTools tools(SPV_ENV_VULKAN_1_0);
+    std::string problems;
+    tools.SetMessageConsumer([&](spv_message_level_t, const char*, const spv_position_t& pos,
+                                 const char* msg) {
+        problems += "word " + std::to_string(pos.index) + ": " + msg + "\n";
+    });
+    if (!tools.Validate(words))
+        throw std::runtime_error("glslang's SPIR-V for " + what + " does not validate:\n" + problems);
     return words;
 }
 
