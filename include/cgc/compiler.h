@@ -33,6 +33,10 @@ struct CompileOptions {
     bool dumpIr = false;         // put the IR text in CompileResult::ir
     bool noWarnings = false;     // -nowarn
     bool strict = false;         // -strict: warnings are errors
+    // -O: run SPIRV-Tools' performance passes on spirvv/spirvf output (validated again
+    // afterwards; names of the uniform block members and samplers are kept). No effect on
+    // GLSL profiles.
+    bool optimize = false;
     // Reads #include files; defaults to the file system.
     SourceManager::Loader loader;
 };
@@ -45,6 +49,16 @@ struct ReflectedVariable {
     std::string semantic; // binding semantic, upper-case; empty if none
     int location = -1;    // for stage inputs/outputs
     int arraySize = 0;    // 0 = not an array
+    // Uniforms: the default value the Cg runtime applies when the application sets none
+    // (`uniform float3 Kd = {0.8, 0.3, 0.2};`, or an entry parameter's `uniform float n = 32`).
+    // Empty = no default (or an initializer that is not a compile-time constant). Otherwise
+    // the whole constant, flattened in Cg element order and converted to the uniform's type
+    // (`= 0.5` on a float3 gives 0.5, 0.5, 0.5; ints become exact doubles, bools 0/1):
+    // vectors in component order, matrices row by row (Cg rows, whatever the emitted code's
+    // layout), arrays element by element, structs member by member. A struct or array uniform
+    // is one entry, so its value holds every member / element; were a struct uniform reflected
+    // as separate dotted members, each member entry would carry its own part.
+    std::vector<double> defaultValue;
 };
 
 struct Reflection {

@@ -44,6 +44,7 @@ void fillReflection(const ir::Module& m,
         case ir::AddressSpace::Uniform:
             v.cgName = g->uniform().cgName;
             v.semantic = g->uniform().semantic;
+            v.defaultValue = g->uniform().defaultValue;
             (t->isSampler() ? r.samplers : r.uniforms).push_back(v);
             break;
         case ir::AddressSpace::Input:
@@ -116,6 +117,19 @@ CompileResult compileImpl(SourceManager& sm, uint32_t file, const CompileOptions
         if (!problems.empty()) {
             diags.error("C9998", {}, "internal compiler error: invalid SPIR-V: " + problems);
             return finish();
+        }
+        if (options.optimize) {
+            std::string failure = spirv::optimize(out.words, profile->spirvVersion);
+            if (!failure.empty()) {
+                diags.error("C9998", {}, "internal compiler error: SPIR-V optimizer: " + failure);
+                return finish();
+            }
+            problems = spirv::validate(out.words, profile->spirvVersion);
+            if (!problems.empty()) {
+                diags.error("C9998", {},
+                            "internal compiler error: invalid SPIR-V after -O: " + problems);
+                return finish();
+            }
         }
         std::map<const ir::Instruction*, std::string> names;
         for (const auto& [var, placement] : out.uniforms) names[var] = placement.name;

@@ -168,6 +168,11 @@ struct UniformInfo {
     std::string semantic;        // user semantic on a uniform, if any
     std::string registerBinding; // register(c0) / TEXUNIT2 ...
     int samplerUnit = -1;        // samplers: texture unit from register(sN)/TEXUNITn
+    // The uniform's default (`uniform float3 Kd = {0.8, 0.3, 0.2};`, or an entry parameter's
+    // `= 32`), evaluated by lowering and flattened in Cg element order: vector components,
+    // matrices row by row, arrays element by element, structs member by member; converted to
+    // the uniform's scalar kind (bool 0/1, ints exact). Empty: no (constant) default.
+    std::vector<double> defaultValue;
 };
 
 class Instruction : public Value {

@@ -453,6 +453,12 @@ private:
         if (!u.semantic.empty()) s += " @semantic(" + u.semantic + ")";
         if (!u.registerBinding.empty()) s += " @register(" + u.registerBinding + ")";
         if (u.samplerUnit >= 0) s += " @sampler_unit(" + std::to_string(u.samplerUnit) + ")";
+        if (!u.defaultValue.empty()) {
+            s += " @default(";
+            for (size_t k = 0; k < u.defaultValue.size(); ++k)
+                s += (k ? ", " : "") + shortestNumber(u.defaultValue[k], true);
+            s += ")";
+        }
         return s;
     }
 };

@@ -265,10 +265,48 @@ CG
 }
 case_not_implemented_options() {
     write_vp a.cg
-    cgc -profile glslv -O3 -fastmath -unroll all -looplimit 10 a.cg
+    cgc -profile glslv -fastmath -unroll all -looplimit 10 a.cg
     expect_rc 0 && out_has '#version' &&
-        err_has 'cgc: warning: option "-O3" is not implemented; ignored' &&
+        err_has 'cgc: warning: option "-fastmath" is not implemented; ignored' &&
         err_has 'option "-unroll" is not implemented'
+}
+write_optimizable_fp() {
+    cat >"$1" <<'CG'
+float4 main(float2 uv : TEXCOORD0, uniform sampler2D tex, uniform float4 tint,
+            uniform float weights[4]) : COLOR
+{
+    float sum = 0;
+    for (int i = 0; i < 4; i++) sum += weights[i];
+    return tex2D(tex, uv) * tint * sum;
+}
+CG
+}
+# spirv_magic FILE: FILE starts with the SPIR-V magic number (little-endian).
+spirv_magic() {
+    [ "$(od -An -tx1 -N4 "$1" | tr -d ' ')" = 03022307 ] || why "$1 is not SPIR-V"
+}
+case_spirv_optimize() {
+    write_optimizable_fp a.cg
+    cgc -profile spirvf a.cg -o plain.spv && expect_rc 0 && spirv_magic plain.spv &&
+        cgc -profile spirvf -O a.cg -o opt.spv && expect_rc 0 && err_empty && spirv_magic opt.spv &&
+        { [ "$(wc -c <opt.spv)" -le "$(wc -c <plain.spv)" ] || why "-O output is larger"; } &&
+        { ! cmp -s plain.spv opt.spv || why "-O changed nothing"; } &&
+        cgc -profile spirvf -O2 a.cg -o opt2.spv && expect_rc 0 &&
+        { cmp -s opt.spv opt2.spv || why "-O2 differs from -O"; } &&
+        cgc -profile spirvf -O3 -O0 a.cg -o off.spv && expect_rc 0 &&
+        { cmp -s plain.spv off.spv || why "-O0 did not turn -O off"; }
+}
+case_spirv_optimize_names() {
+    write_optimizable_fp a.cg
+    cgc -profile spirvf -O -po text a.cg
+    expect_rc 0 && out_has 'OpMemberName %cgc_Uniforms 0 "tint"' &&
+        out_has 'OpMemberName %cgc_Uniforms 1 "weights"' && out_has 'OpName %tex "tex"'
+}
+case_glsl_ignores_optimize() {
+    write_vp a.cg
+    cgc -profile glslv a.cg -o plain.vert && expect_rc 0 &&
+        cgc -profile glslv -O a.cg -o opt.vert && expect_rc 0 && err_empty &&
+        { cmp -s plain.vert opt.vert || why "-O changed GLSL output"; }
 }
 case_nowarn_numbers() {
     write_vp a.cg
@@ -307,7 +345,8 @@ for c in help long_help version version_short profiles unknown_option missing_ar
     output_dash_is_stdout output_unwritable compile_error compile_error_stdout listing_file \
     listing_file_success preprocess_define preprocess_define_separate preprocess_undefine \
     include_dir profile_option_version profileopts_long_form spirv_binary spirv_text entry_select \
-    not_implemented_options nowarn_numbers nowarn quiet nocode nocode_error ir; do
+    not_implemented_options spirv_optimize spirv_optimize_names glsl_ignores_optimize \
+    nowarn_numbers nowarn quiet nocode nocode_error ir; do
     t "$c"
 done
 

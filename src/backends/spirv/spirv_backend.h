@@ -42,4 +42,12 @@ std::string disassemble(const std::vector<uint32_t>& words, uint32_t spirvVersio
 // SPIRV-Tools validation for the Vulkan environment matching the version; empty = valid.
 std::string validate(const std::vector<uint32_t>& words, uint32_t spirvVersion);
 
+// `-O`: SPIRV-Tools' performance passes (spvtools::Optimizer::RegisterPerformancePasses) for
+// the same Vulkan environment as validate(). Bindings are preserved, so the uniform block
+// `cgc_Uniforms` with its OpMemberNames and every sampler variable with its OpName stay
+// even where optimisation leaves them unread (hosts find them by name). Replaces `words`
+// on success; returns the optimizer's messages on failure (then `words` is unchanged).
+// Validate the result again: the optimizer does not promise valid output.
+std::string optimize(std::vector<uint32_t>& words, uint32_t spirvVersion);
+
 } // namespace cgc::spirv

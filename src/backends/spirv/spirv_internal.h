@@ -14,6 +14,7 @@
 #include "profiles/profile.h"
 #include "spirv_backend.h"
 
+#include <spirv-tools/libspirv.h>
 #include <spirv/unified1/GLSL.std.450.h>
 #include <spirv/unified1/spirv.hpp>
 
@@ -150,5 +151,8 @@ private:
     uint32_t emitCall(const ir::Instruction& inst);
     void collectVars(const ir::Block* b);
 };
+
+// The Vulkan environment for a SPIR-V version: validation, disassembly and -O agree.
+spv_target_env targetEnvFor(uint32_t version);
 
 } // namespace cgc::spirv
