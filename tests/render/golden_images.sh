@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
 # Golden images of the book's programs: every scene in tests/scenes is rendered through both
-# compile paths (cgc's SPIR-V, and cgc's GLSL compiled by glslang) on the Vulkan device
-# (lavapipe in CI). The SPIR-V render must match tests/golden/render/<scene>.png, and the two
-# paths must match each other, within the tolerance below; a mismatch writes a diff image
-# (magenta = over tolerance) to SCRATCH/<scene>.diff.png.
+# compile paths (cgc's SPIR-V, and cgc's GLSL compiled by glslang) and through cgc's SPIR-V
+# optimised with -O, on the Vulkan device (lavapipe in CI). The SPIR-V render must match
+# tests/golden/render/<scene>.png, and the other two must match it, within the tolerance below;
+# a mismatch writes a diff image (magenta = over tolerance) to SCRATCH/<scene>.*diff.png.
 #
 # usage: golden_images.sh CGRENDER CGIMGDIFF SCRATCH_DIR
 # UPDATE_GOLDEN=1 rewrites the golden images from the SPIR-V renders (review them before
@@ -27,7 +27,7 @@ notok() { echo "not ok - $1"; fail=$((fail + 1)); [ -n "${2:-}" ] && sed 's/^/# 
 
 for scene in "$ROOT"/tests/scenes/*.scene; do
     name=$(basename "$scene" .scene)
-    spv="$SCRATCH/$name.png"; glsl="$SCRATCH/$name.glsl.png"
+    spv="$SCRATCH/$name.png"; glsl="$SCRATCH/$name.glsl.png"; opt="$SCRATCH/$name.opt.png"
     if ! out=$(timeout 120 "$CGRENDER" "$scene" -o "$spv" 2>&1); then
         notok "$name: render (spirv)" "$out"; continue
     fi
@@ -36,6 +36,9 @@ for scene in "$ROOT"/tests/scenes/*.scene; do
     fi
     if ! out=$(timeout 120 "$CGRENDER" "$scene" --path glsl -o "$glsl" 2>&1); then
         notok "$name: render (glsl)" "$out"; continue
+    fi
+    if ! out=$(timeout 120 "$CGRENDER" "$scene" -O -o "$opt" 2>&1); then
+        notok "$name: render (spirv -O)" "$out"; continue
     fi
     if [ "${UPDATE_GOLDEN:-0}" = 1 ]; then
         cp "$spv" "$GOLDEN/$name.png"
@@ -55,6 +58,12 @@ for scene in "$ROOT"/tests/scenes/*.scene; do
         ok "$name: SPIR-V and GLSL paths agree ($cmp)"
     else
         notok "$name: SPIR-V and GLSL paths disagree (a backend bug); diff in $SCRATCH/$name.paths.diff.png" "$cmp"
+    fi
+    if cmp=$("$CGIMGDIFF" "$spv" "$opt" --tolerance $TOL --max-over $MAXOVER \
+             --diff "$SCRATCH/$name.opt.diff.png" 2>&1); then
+        ok "$name: -O renders the same ($cmp)"
+    else
+        notok "$name: -O changes the picture; diff in $SCRATCH/$name.opt.diff.png" "$cmp"
     fi
 done
 echo "$pass passed, $fail failed"

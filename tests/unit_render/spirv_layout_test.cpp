@@ -92,10 +92,10 @@ TEST(SpirvLayout, CgcBlockOffsetsMatchTheDocumentedStd140) {
 }
 
 TEST(SpirvLayout, VertexProgramsUseSetZero) {
-    ModuleLayout l = readModuleLayout(compileSpirv(
-        "float4 main_v(float4 p : POSITION, uniform float4x4 modelViewProj) : POSITION"
-        " { return mul(modelViewProj, p); }",
-        "spirvv", "main_v"));
+    ModuleLayout l = readModuleLayout(
+        compileSpirv("float4 main_v(float4 p : POSITION, uniform float4x4 modelViewProj) : POSITION"
+                     " { return mul(modelViewProj, p); }",
+                     "spirvv", "main_v"));
     ASSERT_EQ(l.blocks.size(), 1u);
     EXPECT_EQ(l.blocks[0].set, 0u);
     ASSERT_EQ(l.blocks[0].leaves.size(), 1u);

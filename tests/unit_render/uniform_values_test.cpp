@@ -100,8 +100,9 @@ TEST(UniformValues, WrongCountsAndMissingMembersAreErrors) {
 }
 
 TEST(UniformValues, DefaultsApplyWhenNothingIsSet) {
-    Compiled c = compile("uniform float3 Kd = {0.25, 0.5, 0.75};\n"
-                         "float4 main_f(uniform float s = 2) : COLOR { return float4(Kd * s, 1); }");
+    Compiled c =
+        compile("uniform float3 Kd = {0.25, 0.5, 0.75};\n"
+                "float4 main_f(uniform float s = 2) : COLOR { return float4(Kd * s, 1); }");
     std::vector<uint8_t> buf;
     UniformFillReport rep;
     fillUniformBlock(c.result.reflection, c.layout.blocks.at(0), {}, SceneState{}, buf, rep);
@@ -109,7 +110,8 @@ TEST(UniformValues, DefaultsApplyWhenNothingIsSet) {
     EXPECT_EQ(floatAt(buf, leaf(c, "Kd").offset + 8), 0.75f);
     EXPECT_EQ(floatAt(buf, leaf(c, "s").offset), 2.0f);
     // A setting overrides the default.
-    fillUniformBlock(c.result.reflection, c.layout.blocks.at(0), {setting("s=3")}, SceneState{}, buf, rep);
+    fillUniformBlock(c.result.reflection, c.layout.blocks.at(0), {setting("s=3")}, SceneState{},
+                     buf, rep);
     EXPECT_EQ(floatAt(buf, leaf(c, "s").offset), 3.0f);
 }
 
@@ -119,8 +121,8 @@ TEST(UniformValues, AliasesTakeSceneValues) {
     SceneState scene;
     std::vector<uint8_t> viaAlias, direct;
     UniformFillReport rep;
-    fillUniformBlock(c.result.reflection, c.layout.blocks.at(0), {setting("texViewProj=@lightViewProj")},
-                     scene, viaAlias, rep);
+    fillUniformBlock(c.result.reflection, c.layout.blocks.at(0),
+                     {setting("texViewProj=@lightViewProj")}, scene, viaAlias, rep);
     EXPECT_TRUE(rep.errors.empty());
     fillUniformBlock(c.result.reflection, c.layout.blocks.at(0), {}, scene, direct, rep);
     EXPECT_NE(viaAlias, direct); // texViewProj has the bias, lightViewProj not
@@ -129,9 +131,10 @@ TEST(UniformValues, AliasesTakeSceneValues) {
     const UniformLeaf& l = leaf(c, "texViewProj");
     for (int r = 0; r < 4; ++r)
         for (int col = 0; col < 4; ++col)
-            EXPECT_FLOAT_EQ(floatAt(viaAlias, l.elementOffset(r, col)), (*expected)[size_t(r * 4 + col)]);
-    fillUniformBlock(c.result.reflection, c.layout.blocks.at(0), {setting("texViewProj=@nonsense")}, scene,
-                     viaAlias, rep);
+            EXPECT_FLOAT_EQ(floatAt(viaAlias, l.elementOffset(r, col)),
+                            (*expected)[size_t(r * 4 + col)]);
+    fillUniformBlock(c.result.reflection, c.layout.blocks.at(0), {setting("texViewProj=@nonsense")},
+                     scene, viaAlias, rep);
     EXPECT_FALSE(rep.errors.empty());
 }
 

@@ -23,7 +23,8 @@ const char* kUsage =
     "  --world TRANSFORM     object transform, e.g. \"rotate=30,0,1,0 translate=0,0.5,0\"\n"
     "  --view eye|light      render from the eye camera (default) or the light\n"
     "  --set NAME=v,...      uniform value (Cg order; struct paths and array elements allowed)\n"
-    "  --texture NAME=SPEC   checker[:N] gradient image:PATH envcube[:N] phantom[:N] solid:r,g,b,a\n"
+    "  --texture NAME=SPEC   checker[:N] gradient image:PATH envcube[:N] phantom[:N] "
+    "solid:r,g,b,a\n"
     "  --size WxH            target size (default 256x256)\n"
     "  --format rgba8|rgba32f\n"
     "  --clear r,g,b,a       clear colour (default 0,0,0,1)\n"
@@ -44,7 +45,7 @@ const char* kUsage =
 
 struct CommandLine {
     std::string sceneFile;
-    Pass pass;          // the one pass of a command-line scene
+    Pass pass; // the one pass of a command-line scene
     Draw draw;
     bool passGiven = false;
     std::vector<UniformSetting> sets;
@@ -73,9 +74,12 @@ CommandLine parseArgs(int argc, char** argv) {
             c.passGiven = true;
         } else if (a == "--path") {
             std::string v = next();
-            if (v == "spirv") c.render.path = CompilePath::Spirv;
-            else if (v == "glsl") c.render.path = CompilePath::Glsl;
-            else usageError("--path is spirv or glsl");
+            if (v == "spirv")
+                c.render.path = CompilePath::Spirv;
+            else if (v == "glsl")
+                c.render.path = CompilePath::Glsl;
+            else
+                usageError("--path is spirv or glsl");
         } else if (a == "--mesh") {
             c.draw.mesh = next();
             auto& names = meshNames();
@@ -84,9 +88,12 @@ CommandLine parseArgs(int argc, char** argv) {
             c.passGiven = true;
         } else if (a == "--texcoords") {
             std::string v = next();
-            if (v == "surface") c.draw.texcoords = TexcoordMode::Surface;
-            else if (v == "object") c.draw.texcoords = TexcoordMode::Object;
-            else usageError("--texcoords is surface or object");
+            if (v == "surface")
+                c.draw.texcoords = TexcoordMode::Surface;
+            else if (v == "object")
+                c.draw.texcoords = TexcoordMode::Object;
+            else
+                usageError("--texcoords is surface or object");
         } else if (a == "--world") {
             auto m = parseTransform(next(), err);
             if (!m) usageError("--world: " + err);
@@ -109,18 +116,25 @@ CommandLine parseArgs(int argc, char** argv) {
             if (!parseSize(v, c.width, c.height)) usageError("bad --size '" + v + "'");
         } else if (a == "--format") {
             std::string v = next();
-            if (v == "rgba8") c.pass.format = TargetFormat::RGBA8;
-            else if (v == "rgba32f") c.pass.format = TargetFormat::RGBA32F;
-            else usageError("--format is rgba8 or rgba32f");
+            if (v == "rgba8")
+                c.pass.format = TargetFormat::RGBA8;
+            else if (v == "rgba32f")
+                c.pass.format = TargetFormat::RGBA32F;
+            else
+                usageError("--format is rgba8 or rgba32f");
         } else if (a == "--clear") {
             std::string v = next();
             if (!parseFloatList(v, 4, c.pass.clear)) usageError("--clear needs r,g,b,a");
         } else if (a == "--cull") {
             std::string v = next();
-            if (v == "none") c.pass.cull = CullMode::None;
-            else if (v == "back") c.pass.cull = CullMode::Back;
-            else if (v == "front") c.pass.cull = CullMode::Front;
-            else usageError("--cull is none, back or front");
+            if (v == "none")
+                c.pass.cull = CullMode::None;
+            else if (v == "back")
+                c.pass.cull = CullMode::Back;
+            else if (v == "front")
+                c.pass.cull = CullMode::Front;
+            else
+                usageError("--cull is none, back or front");
         } else if (a == "--depth" || a == "--blend") {
             std::string v = next();
             bool on = v == "on" || v == "alpha";
@@ -132,7 +146,8 @@ CommandLine parseArgs(int argc, char** argv) {
             std::string v = next();
             int x = 0, y = 0;
             char extra = 0;
-            if (std::sscanf(v.c_str(), "%d,%d%c", &x, &y, &extra) != 2) usageError("bad --probe '" + v + "'");
+            if (std::sscanf(v.c_str(), "%d,%d%c", &x, &y, &extra) != 2)
+                usageError("bad --probe '" + v + "'");
             c.probes.push_back({x, y});
         } else if (a == "--device") {
             c.render.device = next();
@@ -165,7 +180,8 @@ CommandLine parseArgs(int argc, char** argv) {
 Scene buildScene(const CommandLine& c) {
     Scene scene;
     if (!c.sceneFile.empty()) {
-        if (c.passGiven) usageError("--vs/--fs/--mesh describe a one-pass scene; not with a scene file");
+        if (c.passGiven)
+            usageError("--vs/--fs/--mesh describe a one-pass scene; not with a scene file");
         std::string err;
         auto s = parseSceneFile(c.sceneFile, err);
         if (!s) throw std::runtime_error(err);
@@ -195,22 +211,24 @@ int run(int argc, char** argv) {
     RenderResult r = renderScene(scene, c.render);
     if (scene.opaqueOutput || c.opaque)
         for (size_t i = 3; i < r.image.pixels.size(); i += 4) r.image.pixels[i] = 1.0f;
-    for (const std::string& w : r.warnings) std::fprintf(stderr, "cgrender: warning: %s\n", w.c_str());
+    for (const std::string& w : r.warnings)
+        std::fprintf(stderr, "cgrender: warning: %s\n", w.c_str());
     if (!c.out.empty()) {
         std::string err;
         if (!writeImage(c.out, r.image, err)) throw std::runtime_error(err);
     }
     for (auto [x, y] : c.probes) {
         if (x < 0 || y < 0 || x >= r.image.width || y >= r.image.height)
-            throw std::runtime_error("probe " + std::to_string(x) + "," + std::to_string(y) + " outside the image");
+            throw std::runtime_error("probe " + std::to_string(x) + "," + std::to_string(y) +
+                                     " outside the image");
         const float* p = r.image.at(x, y);
         std::printf("probe %d,%d: %.4f %.4f %.4f %.4f\n", x, y, p[0], p[1], p[2], p[3]);
     }
     if (!r.frameTimesMs.empty()) {
         std::vector<double> t = r.frameTimesMs;
         std::sort(t.begin(), t.end());
-        std::printf("frames %zu: median %.3f ms, min %.3f ms, max %.3f ms (%s)\n", t.size(), t[t.size() / 2],
-                    t.front(), t.back(), r.deviceName.c_str());
+        std::printf("frames %zu: median %.3f ms, min %.3f ms, max %.3f ms (%s)\n", t.size(),
+                    t[t.size() / 2], t.front(), t.back(), r.deviceName.c_str());
     }
     std::fflush(stdout);
     return 0;

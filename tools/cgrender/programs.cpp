@@ -77,12 +77,13 @@ std::vector<uint32_t> glslToSpirv(const std::string& glsl, bool vertex, uint32_t
     // cgc validates its own SPIR-V; glslang's output for cgc's GLSL is checked the same way.
     spvtools::SpirvTools tools(SPV_ENV_VULKAN_1_0);
     std::string problems;
-    tools.SetMessageConsumer([&](spv_message_level_t, const char*, const spv_position_t& pos,
-                                 const char* msg) {
-        problems += "word " + std::to_string(pos.index) + ": " + msg + "\n";
-    });
+    tools.SetMessageConsumer(
+        [&](spv_message_level_t, const char*, const spv_position_t& pos, const char* msg) {
+            problems += "word " + std::to_string(pos.index) + ": " + msg + "\n";
+        });
     if (!tools.Validate(words))
-        throw std::runtime_error("glslang's SPIR-V for " + what + " does not validate:\n" + problems);
+        throw std::runtime_error("glslang's SPIR-V for " + what + " does not validate:\n" +
+                                 problems);
     return words;
 }
 
@@ -110,15 +111,15 @@ CompiledStage compileStage(const std::string& file, const std::string& entry, bo
     out.vertex = vertex;
     out.descriptorSet = vertex ? 0 : 1;
     out.reflection = r.reflection;
-    out.spirv = path == CompilePath::Spirv ? r.spirv : glslToSpirv(r.output, vertex, out.descriptorSet, what);
+    out.spirv = path == CompilePath::Spirv ? r.spirv
+                                           : glslToSpirv(r.output, vertex, out.descriptorSet, what);
     if (out.spirv.empty()) throw std::runtime_error("compiling " + what + " produced no code");
     out.layout = readModuleLayout(out.spirv);
     for (const UniformBlock& b : out.layout.blocks)
         if (b.set != out.descriptorSet || b.binding != 0)
             throw std::runtime_error(what + ": uniform block at set " + std::to_string(b.set) +
-                                     " binding " + std::to_string(b.binding) +
-                                     ", expected set " + std::to_string(out.descriptorSet) +
-                                     " binding 0");
+                                     " binding " + std::to_string(b.binding) + ", expected set " +
+                                     std::to_string(out.descriptorSet) + " binding 0");
     for (const SamplerBinding& s : out.layout.samplers)
         if (s.set != out.descriptorSet)
             throw std::runtime_error(what + ": sampler " + s.name + " in set " +

@@ -7,9 +7,9 @@
 #include <algorithm>
 #include <array>
 #include <cstddef>
-#include <deque>
 #include <cstdio>
 #include <cstring>
+#include <deque>
 #include <map>
 #include <memory>
 #include <set>
@@ -29,12 +29,22 @@ struct AttributeSource {
 
 bool attributeFor(int location, AttributeSource& out) {
     switch (location) {
-    case 0: out = {offsetof(Vertex, position), VK_FORMAT_R32G32B32A32_SFLOAT}; return true;
-    case 2: out = {offsetof(Vertex, normal), VK_FORMAT_R32G32B32_SFLOAT}; return true;
+    case 0:
+        out = {offsetof(Vertex, position), VK_FORMAT_R32G32B32A32_SFLOAT};
+        return true;
+    case 2:
+        out = {offsetof(Vertex, normal), VK_FORMAT_R32G32B32_SFLOAT};
+        return true;
     case 3:
-    case 4: out = {offsetof(Vertex, color), VK_FORMAT_R32G32B32A32_SFLOAT}; return true;
-    case 14: out = {offsetof(Vertex, tangent), VK_FORMAT_R32G32B32_SFLOAT}; return true;
-    case 15: out = {offsetof(Vertex, binormal), VK_FORMAT_R32G32B32_SFLOAT}; return true;
+    case 4:
+        out = {offsetof(Vertex, color), VK_FORMAT_R32G32B32A32_SFLOAT};
+        return true;
+    case 14:
+        out = {offsetof(Vertex, tangent), VK_FORMAT_R32G32B32_SFLOAT};
+        return true;
+    case 15:
+        out = {offsetof(Vertex, binormal), VK_FORMAT_R32G32B32_SFLOAT};
+        return true;
     default:
         if (location >= 8 && location <= 13) {
             out = {offsetof(Vertex, texcoord), VK_FORMAT_R32G32B32A32_SFLOAT};
@@ -46,19 +56,27 @@ bool attributeFor(int location, AttributeSource& out) {
 
 TextureKind kindOf(SamplerDim d) {
     switch (d) {
-    case SamplerDim::Dim1D: return TextureKind::Tex1D;
-    case SamplerDim::Dim3D: return TextureKind::Tex3D;
-    case SamplerDim::Cube: return TextureKind::Cube;
-    default: return TextureKind::Tex2D;
+    case SamplerDim::Dim1D:
+        return TextureKind::Tex1D;
+    case SamplerDim::Dim3D:
+        return TextureKind::Tex3D;
+    case SamplerDim::Cube:
+        return TextureKind::Cube;
+    default:
+        return TextureKind::Tex2D;
     }
 }
 
 const char* kindName(TextureKind k) {
     switch (k) {
-    case TextureKind::Tex1D: return "1D";
-    case TextureKind::Tex2D: return "2D";
-    case TextureKind::Tex3D: return "3D";
-    case TextureKind::Cube: return "cube";
+    case TextureKind::Tex1D:
+        return "1D";
+    case TextureKind::Tex2D:
+        return "2D";
+    case TextureKind::Tex3D:
+        return "3D";
+    case TextureKind::Cube:
+        return "cube";
     }
     return "?";
 }
@@ -91,7 +109,8 @@ public:
     RenderResult run() {
         RenderResult result;
         result.deviceName = vk_.deviceName();
-        if (options_.verbose) std::fprintf(stderr, "cgrender: device %s\n", vk_.deviceName().c_str());
+        if (options_.verbose)
+            std::fprintf(stderr, "cgrender: device %s\n", vk_.deviceName().c_str());
 
         const Pass* output = &scene_.passes.back();
         for (const Pass& p : scene_.passes)
@@ -105,17 +124,20 @@ public:
         std::set<std::string> givenSettings;
         for (const Pass& pass : scene_.passes) {
             recordPass(cmd, pass, usedSettings, givenSettings);
-            if (options_.verbose) std::fprintf(stderr, "cgrender: pass %s recorded\n", pass.name.c_str());
+            if (options_.verbose)
+                std::fprintf(stderr, "cgrender: pass %s recorded\n", pass.name.c_str());
         }
         const PassTarget& out = targets_.at(output->name);
         HostBuffer& readback = recordReadback(cmd, out, output->format);
         CGR_VK(vkEndCommandBuffer(cmd));
 
         for (const std::string& s : givenSettings)
-            if (!usedSettings.count(s)) warn("--set " + s + ": the programs have no uniform of that name");
+            if (!usedSettings.count(s))
+                warn("--set " + s + ": the programs have no uniform of that name");
 
         vk_.submitAndWait(cmd, 120);
-        for (int i = 0; i < options_.frames; ++i) result.frameTimesMs.push_back(vk_.submitAndWait(cmd, 120));
+        for (int i = 0; i < options_.frames; ++i)
+            result.frameTimesMs.push_back(vk_.submitAndWait(cmd, 120));
 
         result.image.width = int(out.width);
         result.image.height = int(out.height);
@@ -133,7 +155,8 @@ public:
 
 private:
     void warn(const std::string& w) {
-        if (std::find(warnings_.begin(), warnings_.end(), w) == warnings_.end()) warnings_.push_back(w);
+        if (std::find(warnings_.begin(), warnings_.end(), w) == warnings_.end())
+            warnings_.push_back(w);
     }
 
     const CompiledStage& program(const ProgramRef& ref, bool vertex) {
@@ -141,18 +164,19 @@ private:
         auto it = programs_.find(key);
         if (it != programs_.end()) return it->second;
         it = programs_
-                 .emplace(key, compileStage(ref.file, ref.file.empty() ? "main_v" : ref.entry, vertex,
-                                            options_.path, options_.optimize))
+                 .emplace(key, compileStage(ref.file, ref.file.empty() ? "main_v" : ref.entry,
+                                            vertex, options_.path, options_.optimize))
                  .first;
         if (options_.verbose) {
             const ModuleLayout& l = it->second.layout;
             for (const UniformBlock& b : l.blocks)
                 for (const UniformLeaf& leaf : b.leaves)
-                    std::fprintf(stderr, "cgrender: %s: set %u binding %u offset %4u %dx%d %s\n", key.c_str(), b.set,
-                                 b.binding, leaf.offset, leaf.rows, leaf.columns, leaf.path.c_str());
+                    std::fprintf(stderr, "cgrender: %s: set %u binding %u offset %4u %dx%d %s\n",
+                                 key.c_str(), b.set, b.binding, leaf.offset, leaf.rows,
+                                 leaf.columns, leaf.path.c_str());
             for (const SamplerBinding& s : l.samplers)
-                std::fprintf(stderr, "cgrender: %s: set %u binding %u sampler %s\n", key.c_str(), s.set, s.binding,
-                             s.name.c_str());
+                std::fprintf(stderr, "cgrender: %s: set %u binding %u sampler %s\n", key.c_str(),
+                             s.set, s.binding, s.name.c_str());
         }
         return it->second;
     }
@@ -164,7 +188,8 @@ private:
         auto m = makeMesh(name, mode);
         if (!m) throw std::runtime_error("unknown mesh '" + name + "'");
         MeshBuffers b;
-        b.vertices = &vk_.createBuffer(m->vertices.size() * sizeof(Vertex), VK_BUFFER_USAGE_VERTEX_BUFFER_BIT);
+        b.vertices = &vk_.createBuffer(m->vertices.size() * sizeof(Vertex),
+                                       VK_BUFFER_USAGE_VERTEX_BUFFER_BIT);
         std::memcpy(b.vertices->mapped, m->vertices.data(), m->vertices.size() * sizeof(Vertex));
         b.indices = &vk_.createBuffer(m->indices.size() * 4, VK_BUFFER_USAGE_INDEX_BUFFER_BIT);
         std::memcpy(b.indices->mapped, m->indices.data(), m->indices.size() * 4);
@@ -175,7 +200,8 @@ private:
     BoundTexture texture(const std::string& spec) {
         if (spec.rfind("pass:", 0) == 0) {
             auto it = targets_.find(spec.substr(5));
-            if (it == targets_.end()) throw std::runtime_error(spec + ": no earlier pass of that name");
+            if (it == targets_.end())
+                throw std::runtime_error(spec + ": no earlier pass of that name");
             if (!passSampler_) passSampler_ = vk_.createSampler(true, true);
             return {it->second.color->view, passSampler_, TextureKind::Tex2D};
         }
@@ -185,14 +211,18 @@ private:
         auto data = makeTexture(spec, error);
         if (!data) throw std::runtime_error("texture '" + spec + "': " + error);
         VkFormat format = VK_FORMAT_R32G32B32A32_SFLOAT;
-        if (data->linearFilter && !vk_.supportsLinearFilter(format)) format = VK_FORMAT_R16G16B16A16_SFLOAT;
+        if (data->linearFilter && !vk_.supportsLinearFilter(format))
+            format = VK_FORMAT_R16G16B16A16_SFLOAT;
         VkImageType type = VK_IMAGE_TYPE_2D;
         VkImageViewType view = VK_IMAGE_VIEW_TYPE_2D;
         uint32_t layers = 1, depth = 1;
         VkImageCreateFlags flags = 0;
         switch (data->kind) {
-        case TextureKind::Tex1D: type = VK_IMAGE_TYPE_1D, view = VK_IMAGE_VIEW_TYPE_1D; break;
-        case TextureKind::Tex2D: break;
+        case TextureKind::Tex1D:
+            type = VK_IMAGE_TYPE_1D, view = VK_IMAGE_VIEW_TYPE_1D;
+            break;
+        case TextureKind::Tex2D:
+            break;
         case TextureKind::Tex3D:
             type = VK_IMAGE_TYPE_3D, view = VK_IMAGE_VIEW_TYPE_3D, depth = uint32_t(data->depth);
             break;
@@ -200,12 +230,13 @@ private:
             view = VK_IMAGE_VIEW_TYPE_CUBE, layers = 6, flags = VK_IMAGE_CREATE_CUBE_COMPATIBLE_BIT;
             break;
         }
-        GpuImage& img = vk_.createImage(type, view, format, uint32_t(data->width), uint32_t(data->height),
-                                        depth, layers,
-                                        VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT,
-                                        VK_IMAGE_ASPECT_COLOR_BIT, flags);
+        GpuImage& img = vk_.createImage(
+            type, view, format, uint32_t(data->width), uint32_t(data->height), depth, layers,
+            VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT, VK_IMAGE_ASPECT_COLOR_BIT,
+            flags);
         vk_.uploadImage(img, data->texels);
-        BoundTexture t{img.view, vk_.createSampler(data->linearFilter, data->clampToEdge), data->kind};
+        BoundTexture t{img.view, vk_.createSampler(data->linearFilter, data->clampToEdge),
+                       data->kind};
         return textures_.emplace(spec, t).first->second;
     }
 
@@ -213,16 +244,16 @@ private:
         PassTarget t;
         t.width = uint32_t(pass.width ? pass.width : scene_.width);
         t.height = uint32_t(pass.height ? pass.height : scene_.height);
-        VkFormat colorFormat =
-            pass.format == TargetFormat::RGBA8 ? VK_FORMAT_R8G8B8A8_UNORM : VK_FORMAT_R32G32B32A32_SFLOAT;
-        t.color = &vk_.createImage(VK_IMAGE_TYPE_2D, VK_IMAGE_VIEW_TYPE_2D, colorFormat, t.width, t.height, 1,
-                                   1,
-                                   VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT |
-                                       VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
+        VkFormat colorFormat = pass.format == TargetFormat::RGBA8 ? VK_FORMAT_R8G8B8A8_UNORM
+                                                                  : VK_FORMAT_R32G32B32A32_SFLOAT;
+        t.color = &vk_.createImage(VK_IMAGE_TYPE_2D, VK_IMAGE_VIEW_TYPE_2D, colorFormat, t.width,
+                                   t.height, 1, 1,
+                                   VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT |
+                                       VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
                                    VK_IMAGE_ASPECT_COLOR_BIT);
-        t.depth = &vk_.createImage(VK_IMAGE_TYPE_2D, VK_IMAGE_VIEW_TYPE_2D, VK_FORMAT_D32_SFLOAT, t.width,
-                                   t.height, 1, 1, VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT,
-                                   VK_IMAGE_ASPECT_DEPTH_BIT);
+        t.depth = &vk_.createImage(
+            VK_IMAGE_TYPE_2D, VK_IMAGE_VIEW_TYPE_2D, VK_FORMAT_D32_SFLOAT, t.width, t.height, 1, 1,
+            VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT, VK_IMAGE_ASPECT_DEPTH_BIT);
         VkAttachmentDescription att[2]{};
         att[0].format = colorFormat;
         att[0].samples = VK_SAMPLE_COUNT_1_BIT;
@@ -247,18 +278,20 @@ private:
         VkSubpassDependency deps[2]{};
         deps[0].srcSubpass = VK_SUBPASS_EXTERNAL;
         deps[0].dstSubpass = 0;
-        deps[0].srcStageMask = VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_TRANSFER_BIT |
+        deps[0].srcStageMask = VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT |
+                               VK_PIPELINE_STAGE_TRANSFER_BIT |
                                VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT |
                                VK_PIPELINE_STAGE_LATE_FRAGMENT_TESTS_BIT;
         deps[0].dstStageMask = VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT |
                                VK_PIPELINE_STAGE_EARLY_FRAGMENT_TESTS_BIT;
         deps[0].srcAccessMask = 0;
-        deps[0].dstAccessMask = VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT |
-                                VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT;
+        deps[0].dstAccessMask =
+            VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT;
         deps[1].srcSubpass = 0;
         deps[1].dstSubpass = VK_SUBPASS_EXTERNAL;
         deps[1].srcStageMask = VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT;
-        deps[1].dstStageMask = VK_PIPELINE_STAGE_VERTEX_SHADER_BIT | VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT |
+        deps[1].dstStageMask = VK_PIPELINE_STAGE_VERTEX_SHADER_BIT |
+                               VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT |
                                VK_PIPELINE_STAGE_TRANSFER_BIT;
         deps[1].srcAccessMask = VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT;
         deps[1].dstAccessMask = VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_TRANSFER_READ_BIT;
@@ -290,8 +323,8 @@ private:
 
     // The texture spec bound to a sampler: the pass's binding, else the scene's, else the
     // default for its type (with a warning).
-    std::string textureSpecFor(const Pass& pass, const CompiledStage& stage, const SamplerBinding& s,
-                               std::set<std::string>& matched) {
+    std::string textureSpecFor(const Pass& pass, const CompiledStage& stage,
+                               const SamplerBinding& s, std::set<std::string>& matched) {
         std::string cgName = s.name;
         for (const auto& r : stage.reflection.samplers)
             if (r.glslName == s.name) cgName = r.cgName;
@@ -312,10 +345,12 @@ private:
         const CompiledStage& fs = program(pass.fs, false);
         for (const SamplerBinding& s : vs.layout.samplers)
             if (s.dim == SamplerDim::Rect || s.dim == SamplerDim::Other)
-                throw std::runtime_error("sampler " + s.name + ": only 1D, 2D, 3D and cube samplers are supported");
+                throw std::runtime_error("sampler " + s.name +
+                                         ": only 1D, 2D, 3D and cube samplers are supported");
         for (const SamplerBinding& s : fs.layout.samplers)
             if (s.dim == SamplerDim::Rect || s.dim == SamplerDim::Other)
-                throw std::runtime_error("sampler " + s.name + ": only 1D, 2D, 3D and cube samplers are supported");
+                throw std::runtime_error("sampler " + s.name +
+                                         ": only 1D, 2D, 3D and cube samplers are supported");
 
         // Textures first: uploading submits work of its own.
         std::set<std::string> matched;
@@ -324,14 +359,15 @@ private:
             for (const SamplerBinding& s : st->layout.samplers) {
                 BoundTexture t = texture(textureSpecFor(pass, *st, s, matched));
                 if (t.kind != kindOf(s.dim))
-                    throw std::runtime_error("pass " + pass.name + ": sampler '" + s.name + "' is " +
-                                             kindName(kindOf(s.dim)) + " but its texture is " +
-                                             kindName(t.kind));
+                    throw std::runtime_error("pass " + pass.name + ": sampler '" + s.name +
+                                             "' is " + kindName(kindOf(s.dim)) +
+                                             " but its texture is " + kindName(t.kind));
                 bound[{s.set, s.binding}] = t;
             }
         for (const TextureBinding& b : pass.textures)
             if (!matched.count(b.sampler))
-                warn("texture for '" + b.sampler + "' in pass " + pass.name + ": the programs have no such sampler");
+                warn("texture for '" + b.sampler + "' in pass " + pass.name +
+                     ": the programs have no such sampler");
 
         PassTarget& t = target(pass);
 
@@ -340,11 +376,14 @@ private:
         const CompiledStage* stages[2] = {&vs, &fs};
         for (int i = 0; i < 2; ++i) {
             std::vector<VkDescriptorSetLayoutBinding> bindings;
-            VkShaderStageFlags flag = i == 0 ? VK_SHADER_STAGE_VERTEX_BIT : VK_SHADER_STAGE_FRAGMENT_BIT;
+            VkShaderStageFlags flag =
+                i == 0 ? VK_SHADER_STAGE_VERTEX_BIT : VK_SHADER_STAGE_FRAGMENT_BIT;
             for (const UniformBlock& b : stages[i]->layout.blocks)
-                bindings.push_back({b.binding, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, flag, nullptr});
+                bindings.push_back(
+                    {b.binding, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, flag, nullptr});
             for (const SamplerBinding& s : stages[i]->layout.samplers)
-                bindings.push_back({s.binding, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, flag, nullptr});
+                bindings.push_back(
+                    {s.binding, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, flag, nullptr});
             VkDescriptorSetLayoutCreateInfo li{};
             li.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO;
             li.bindingCount = uint32_t(bindings.size());
@@ -418,8 +457,8 @@ private:
                     usedSettings.insert(report.usedSettings.begin(), report.usedSettings.end());
                     if (options_.verbose && d == 0)
                         for (auto& n : report.sceneBound)
-                            std::fprintf(stderr, "cgrender: pass %s: %s from the scene\n", pass.name.c_str(),
-                                         n.c_str());
+                            std::fprintf(stderr, "cgrender: pass %s: %s from the scene\n",
+                                         pass.name.c_str(), n.c_str());
                     HostBuffer& ubo = vk_.createBuffer(std::max<size_t>(bytes.size(), 16),
                                                        VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT);
                     std::memcpy(ubo.mapped, bytes.data(), bytes.size());
@@ -435,7 +474,8 @@ private:
                 }
                 for (const SamplerBinding& s : stages[i]->layout.samplers) {
                     const BoundTexture& tex = bound.at({s.set, s.binding});
-                    imageInfos.push_back({tex.sampler, tex.view, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL});
+                    imageInfos.push_back(
+                        {tex.sampler, tex.view, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL});
                     VkWriteDescriptorSet w{};
                     w.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET;
                     w.dstSet = sets[d][size_t(i)];
@@ -446,7 +486,8 @@ private:
                     writes.push_back(w);
                 }
                 if (!writes.empty())
-                    vkUpdateDescriptorSets(vk_.device(), uint32_t(writes.size()), writes.data(), 0, nullptr);
+                    vkUpdateDescriptorSets(vk_.device(), uint32_t(writes.size()), writes.data(), 0,
+                                           nullptr);
             }
         }
 
@@ -455,8 +496,8 @@ private:
         for (uint32_t d = 0; d < draws; ++d) {
             const Draw& draw = pass.draws[d];
             const MeshBuffers& m = mesh(draw.mesh, draw.texcoords);
-            vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelineLayout, 0, 2, sets[d].data(),
-                                    0, nullptr);
+            vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelineLayout, 0, 2,
+                                    sets[d].data(), 0, nullptr);
             VkDeviceSize off = 0;
             vkCmdBindVertexBuffers(cmd, 0, 1, &m.vertices->buffer, &off);
             vkCmdBindIndexBuffer(cmd, m.indices->buffer, 0, VK_INDEX_TYPE_UINT32);
@@ -520,8 +561,8 @@ private:
         ds.depthWriteEnable = pass.depthTest;
         ds.depthCompareOp = VK_COMPARE_OP_LESS;
         VkPipelineColorBlendAttachmentState cba{};
-        cba.colorWriteMask = VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT | VK_COLOR_COMPONENT_B_BIT |
-                             VK_COLOR_COMPONENT_A_BIT;
+        cba.colorWriteMask = VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT |
+                             VK_COLOR_COMPONENT_B_BIT | VK_COLOR_COMPONENT_A_BIT;
         if (pass.alphaBlend) {
             cba.blendEnable = VK_TRUE;
             cba.srcColorBlendFactor = VK_BLEND_FACTOR_SRC_ALPHA;
@@ -554,7 +595,8 @@ private:
     }
 
     HostBuffer& recordReadback(VkCommandBuffer cmd, const PassTarget& t, TargetFormat format) {
-        VkDeviceSize bytes = VkDeviceSize(t.width) * t.height * (format == TargetFormat::RGBA8 ? 4 : 16);
+        VkDeviceSize bytes =
+            VkDeviceSize(t.width) * t.height * (format == TargetFormat::RGBA8 ? 4 : 16);
         HostBuffer& buf = vk_.createBuffer(bytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT);
         VkImageMemoryBarrier b{};
         b.sType = VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER;
@@ -565,12 +607,13 @@ private:
         b.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
         b.srcAccessMask = VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT;
         b.dstAccessMask = VK_ACCESS_TRANSFER_READ_BIT;
-        vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT, VK_PIPELINE_STAGE_TRANSFER_BIT, 0,
-                             0, nullptr, 0, nullptr, 1, &b);
+        vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT,
+                             VK_PIPELINE_STAGE_TRANSFER_BIT, 0, 0, nullptr, 0, nullptr, 1, &b);
         VkBufferImageCopy region{};
         region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
         region.imageExtent = {t.width, t.height, 1};
-        vkCmdCopyImageToBuffer(cmd, t.color->image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, buf.buffer, 1, &region);
+        vkCmdCopyImageToBuffer(cmd, t.color->image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+                               buf.buffer, 1, &region);
         VkBufferMemoryBarrier hb{};
         hb.sType = VK_STRUCTURE_TYPE_BUFFER_MEMORY_BARRIER;
         hb.srcAccessMask = VK_ACCESS_TRANSFER_WRITE_BIT;
@@ -578,15 +621,16 @@ private:
         hb.srcQueueFamilyIndex = hb.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
         hb.buffer = buf.buffer;
         hb.size = VK_WHOLE_SIZE;
-        vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_HOST_BIT, 0, 0, nullptr, 1,
-                             &hb, 0, nullptr);
+        vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_HOST_BIT, 0, 0,
+                             nullptr, 1, &hb, 0, nullptr);
         // Back to the layout the render pass leaves it in, so the command buffer can be replayed.
         b.oldLayout = VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL;
         b.newLayout = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;
         b.srcAccessMask = VK_ACCESS_TRANSFER_READ_BIT;
         b.dstAccessMask = 0;
-        vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_BOTTOM_OF_PIPE_BIT, 0, 0,
-                             nullptr, 0, nullptr, 1, &b);
+        vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT,
+                             VK_PIPELINE_STAGE_BOTTOM_OF_PIPE_BIT, 0, 0, nullptr, 0, nullptr, 1,
+                             &b);
         return buf;
     }
 

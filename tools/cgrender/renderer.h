@@ -27,9 +27,9 @@ namespace cgrender {
 
 struct RenderOptions {
     CompilePath path = CompilePath::Spirv;
-    bool optimize = false;  // cgc -O (SPIR-V path)
-    std::string device;     // substring of the device name; empty: lavapipe if present
-    int frames = 0;         // > 0: render the scene this many more times, timing each
+    bool optimize = false; // cgc -O (SPIR-V path)
+    std::string device;    // substring of the device name; empty: lavapipe if present
+    int frames = 0;        // > 0: render the scene this many more times, timing each
     bool verbose = false;
 };
 

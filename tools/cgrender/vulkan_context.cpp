@@ -44,7 +44,8 @@ VulkanContext::VulkanContext(const std::string& wanted) {
     ici.pApplicationInfo = &app;
     VkResult r = vkCreateInstance(&ici, nullptr, &instance_);
     if (r != VK_SUCCESS)
-        throw std::runtime_error("cannot create a Vulkan instance (error " + std::to_string(int(r)) +
+        throw std::runtime_error("cannot create a Vulkan instance (error " +
+                                 std::to_string(int(r)) +
                                  "); is a Vulkan driver installed (mesa-vulkan-drivers)?");
     uint32_t n = 0;
     CGR_VK(vkEnumeratePhysicalDevices(instance_, &n, nullptr));
@@ -66,9 +67,10 @@ VulkanContext::VulkanContext(const std::string& wanted) {
     if (best < 0) {
         std::string have;
         for (auto& d : listDevices()) have += "\n  " + d;
-        throw std::runtime_error(wanted.empty() ? "no Vulkan device with a graphics queue"
-                                                : "no Vulkan device named like '" + wanted +
-                                                      "'; devices:" + (have.empty() ? " none" : have));
+        throw std::runtime_error(wanted.empty()
+                                     ? "no Vulkan device with a graphics queue"
+                                     : "no Vulkan device named like '" + wanted +
+                                           "'; devices:" + (have.empty() ? " none" : have));
     }
     phys_ = devices[size_t(best)];
     queueFamily_ = uint32_t(graphicsFamily(phys_));
@@ -231,9 +233,12 @@ void VulkanContext::uploadImage(GpuImage& img, const std::vector<float>& texels)
             int exp = int((f >> 23) & 0xff) - 127 + 15;
             uint32_t mant = f & 0x7fffffu;
             uint16_t h;
-            if (exp <= 0) h = uint16_t(sign);
-            else if (exp >= 31) h = uint16_t(sign | 0x7c00u);
-            else h = uint16_t(sign | uint32_t(exp) << 10 | (mant + 0x1000u) >> 13);
+            if (exp <= 0)
+                h = uint16_t(sign);
+            else if (exp >= 31)
+                h = uint16_t(sign | 0x7c00u);
+            else
+                h = uint16_t(sign | uint32_t(exp) << 10 | (mant + 0x1000u) >> 13);
             out[i] = h;
         }
     }
@@ -262,7 +267,8 @@ void VulkanContext::uploadImage(GpuImage& img, const std::vector<float>& texels)
     b.srcAccessMask = VK_ACCESS_TRANSFER_WRITE_BIT;
     b.dstAccessMask = VK_ACCESS_SHADER_READ_BIT;
     vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT,
-                         VK_PIPELINE_STAGE_VERTEX_SHADER_BIT | VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT,
+                         VK_PIPELINE_STAGE_VERTEX_SHADER_BIT |
+                             VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT,
                          0, 0, nullptr, 0, nullptr, 1, &b);
     CGR_VK(vkEndCommandBuffer(cmd));
     submitAndWait(cmd, 60);
@@ -324,7 +330,8 @@ double VulkanContext::submitAndWait(VkCommandBuffer cmd, double timeoutSeconds) 
         std::_Exit(1); // the device may be stuck: do not wait in teardown
     }
     vkCheck(r, "vkWaitForFences");
-    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+        .count();
 }
 
 } // namespace cgrender

@@ -61,13 +61,31 @@ public:
     bool supportsLinearFilter(VkFormat format) const;
 
     // Owned objects of other kinds, destroyed with the context.
-    VkRenderPass own(VkRenderPass rp) { renderPasses_.push_back(rp); return rp; }
-    VkFramebuffer own(VkFramebuffer fb) { framebuffers_.push_back(fb); return fb; }
+    VkRenderPass own(VkRenderPass rp) {
+        renderPasses_.push_back(rp);
+        return rp;
+    }
+    VkFramebuffer own(VkFramebuffer fb) {
+        framebuffers_.push_back(fb);
+        return fb;
+    }
     VkShaderModule createShaderModule(const std::vector<uint32_t>& words);
-    VkDescriptorSetLayout own(VkDescriptorSetLayout l) { setLayouts_.push_back(l); return l; }
-    VkPipelineLayout own(VkPipelineLayout l) { pipelineLayouts_.push_back(l); return l; }
-    VkPipeline own(VkPipeline p) { pipelines_.push_back(p); return p; }
-    VkDescriptorPool own(VkDescriptorPool p) { pools_.push_back(p); return p; }
+    VkDescriptorSetLayout own(VkDescriptorSetLayout l) {
+        setLayouts_.push_back(l);
+        return l;
+    }
+    VkPipelineLayout own(VkPipelineLayout l) {
+        pipelineLayouts_.push_back(l);
+        return l;
+    }
+    VkPipeline own(VkPipeline p) {
+        pipelines_.push_back(p);
+        return p;
+    }
+    VkDescriptorPool own(VkDescriptorPool p) {
+        pools_.push_back(p);
+        return p;
+    }
 
     VkCommandBuffer allocateCommandBuffer();
     // Submits and waits at most `timeoutSeconds`; on timeout prints a message and exits(1)

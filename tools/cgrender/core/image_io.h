@@ -32,8 +32,8 @@ std::optional<Image> readImage(const std::string& path, std::string& error);
 
 struct ImageComparison {
     bool sameSize = false;
-    double maxError = 0;      // largest per-channel absolute difference
-    double meanError = 0;     // mean over all channels of all pixels
+    double maxError = 0;          // largest per-channel absolute difference
+    double meanError = 0;         // mean over all channels of all pixels
     long pixelsOverTolerance = 0; // pixels with any channel differing by more than the tolerance
     int worstX = 0, worstY = 0;   // top-left-origin coordinates of the largest difference
 };

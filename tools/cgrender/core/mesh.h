@@ -31,7 +31,8 @@ struct Vertex {
 };
 
 enum class TexcoordMode {
-    Surface, // 2D (u, v) in 0..1 over the surface (sphere: longitude/latitude; quad: (x+1)/2, (y+1)/2)
+    Surface, // 2D (u, v) in 0..1 over the surface (sphere: longitude/latitude; quad: (x+1)/2,
+             // (y+1)/2)
     Object,  // 3D: (position.xyz + 1) / 2, w = 1 -- for volume rendering (cube spans 0..1)
 };
 

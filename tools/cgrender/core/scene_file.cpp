@@ -95,7 +95,8 @@ private:
 
     bool wantArgs(const std::vector<std::string>& w, size_t n) {
         if (w.size() == n + 1) return true;
-        return fail("'" + w[0] + "' takes " + std::to_string(n) + " argument" + (n == 1 ? "" : "s"));
+        return fail("'" + w[0] + "' takes " + std::to_string(n) + " argument" +
+                    (n == 1 ? "" : "s"));
     }
 
     bool cameraArgs(const std::vector<std::string>& w, Camera& cam, Light* light) {
@@ -105,13 +106,20 @@ private:
             std::string key = w[i].substr(0, eq), val = w[i].substr(eq + 1);
             float v[3];
             bool ok = true;
-            if (key == "position") ok = parseFloatList(val, 3, v), cam.position = {v[0], v[1], v[2]};
-            else if (key == "target") ok = parseFloatList(val, 3, v), cam.target = {v[0], v[1], v[2]};
-            else if (key == "up") ok = parseFloatList(val, 3, v), cam.up = {v[0], v[1], v[2]};
-            else if (key == "fov") ok = parseFloatList(val, 1, &cam.fovYDegrees);
-            else if (key == "near") ok = parseFloatList(val, 1, &cam.nearPlane);
-            else if (key == "far") ok = parseFloatList(val, 1, &cam.farPlane);
-            else if (light && key == "color") ok = parseFloatList(val, 3, v), light->color = {v[0], v[1], v[2]};
+            if (key == "position")
+                ok = parseFloatList(val, 3, v), cam.position = {v[0], v[1], v[2]};
+            else if (key == "target")
+                ok = parseFloatList(val, 3, v), cam.target = {v[0], v[1], v[2]};
+            else if (key == "up")
+                ok = parseFloatList(val, 3, v), cam.up = {v[0], v[1], v[2]};
+            else if (key == "fov")
+                ok = parseFloatList(val, 1, &cam.fovYDegrees);
+            else if (key == "near")
+                ok = parseFloatList(val, 1, &cam.nearPlane);
+            else if (key == "far")
+                ok = parseFloatList(val, 1, &cam.farPlane);
+            else if (light && key == "color")
+                ok = parseFloatList(val, 3, v), light->color = {v[0], v[1], v[2]};
             else if (light && key == "ambient")
                 ok = parseFloatList(val, 3, v), light->globalAmbient = {v[0], v[1], v[2]};
             else
@@ -206,7 +214,8 @@ private:
                 scene_.opaqueOutput = w[1] == "on";
                 return true;
             }
-            return fail("unknown scene directive '" + k + "' (pass directives come after 'pass NAME')");
+            return fail("unknown scene directive '" + k +
+                        "' (pass directives come after 'pass NAME')");
         }
         if (k == "vs" || k == "fs") {
             if (!wantArgs(w, 1)) return false;
@@ -224,9 +233,12 @@ private:
         }
         if (k == "format") {
             if (!wantArgs(w, 1)) return false;
-            if (w[1] == "rgba8") pass_->format = TargetFormat::RGBA8;
-            else if (w[1] == "rgba32f") pass_->format = TargetFormat::RGBA32F;
-            else return fail("format is 'rgba8' or 'rgba32f'");
+            if (w[1] == "rgba8")
+                pass_->format = TargetFormat::RGBA8;
+            else if (w[1] == "rgba32f")
+                pass_->format = TargetFormat::RGBA32F;
+            else
+                return fail("format is 'rgba8' or 'rgba32f'");
             return true;
         }
         if (k == "clear") {
@@ -236,16 +248,21 @@ private:
         }
         if (k == "cull") {
             if (!wantArgs(w, 1)) return false;
-            if (w[1] == "none") pass_->cull = CullMode::None;
-            else if (w[1] == "back") pass_->cull = CullMode::Back;
-            else if (w[1] == "front") pass_->cull = CullMode::Front;
-            else return fail("cull is 'none', 'back' or 'front'");
+            if (w[1] == "none")
+                pass_->cull = CullMode::None;
+            else if (w[1] == "back")
+                pass_->cull = CullMode::Back;
+            else if (w[1] == "front")
+                pass_->cull = CullMode::Front;
+            else
+                return fail("cull is 'none', 'back' or 'front'");
             return true;
         }
         if (k == "depth" || k == "blend") {
             if (!wantArgs(w, 1)) return false;
             bool on = w[1] == "on" || w[1] == "alpha";
-            if (!on && w[1] != "off") return fail(k + " is 'on' or 'off'" + (k == "blend" ? " ('alpha')" : ""));
+            if (!on && w[1] != "off")
+                return fail(k + " is 'on' or 'off'" + (k == "blend" ? " ('alpha')" : ""));
             (k == "depth" ? pass_->depthTest : pass_->alphaBlend) = on;
             return true;
         }

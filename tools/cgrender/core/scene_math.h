@@ -37,8 +37,12 @@ struct Camera {
 
 struct Light {
     // The light doubles as a spot/projector camera for texViewProj and shadow passes.
-    Camera camera{glm::vec3(2.5f, 4.0f, 2.5f), glm::vec3(0.0f), glm::vec3(0.0f, 1.0f, 0.0f),
-                  50.0f, 1.0f, 12.0f};
+    Camera camera{glm::vec3(2.5f, 4.0f, 2.5f),
+                  glm::vec3(0.0f),
+                  glm::vec3(0.0f, 1.0f, 0.0f),
+                  50.0f,
+                  1.0f,
+                  12.0f};
     glm::vec3 color{1.0f, 1.0f, 1.0f};
     glm::vec3 globalAmbient{0.1f, 0.1f, 0.1f};
 };
@@ -46,9 +50,9 @@ struct Light {
 struct SceneState {
     Camera eye;
     Light light;
-    float aspect = 1.0f;   // width / height of the render target
+    float aspect = 1.0f;        // width / height of the render target
     bool viewFromLight = false; // the pass renders from the light's camera
-    glm::mat4 world{1.0f};  // object -> world of the draw being rendered
+    glm::mat4 world{1.0f};      // object -> world of the draw being rendered
 };
 
 // Cg-order floats of a conventional uniform, or nullopt when `name` is not one.
@@ -80,8 +84,8 @@ struct SceneState {
 // nullopt. Matrices accept 3 or 4 rows by 3 or 4 columns (the top-left block of the 4x4);
 // vectors accept 1 x 3 or 1 x 4; anything else (scalars included) is nullopt. The result has
 // rows * columns floats.
-std::optional<std::vector<float>> conventionalUniform(const std::string& name, int rows, int columns,
-                                                      const SceneState& scene);
+std::optional<std::vector<float>> conventionalUniform(const std::string& name, int rows,
+                                                      int columns, const SceneState& scene);
 
 // Parses an object transform such as "rotate=30,0,1,0 translate=0,-1,0 scale=2" (applied in
 // the order written, each to the result of the previous: translate last moves the rotated

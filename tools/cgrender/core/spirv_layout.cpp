@@ -63,7 +63,8 @@ public:
             auto [storage, pointee] = info;
             auto set = decoration(var, spv::DecorationDescriptorSet);
             auto binding = decoration(var, spv::DecorationBinding);
-            if (storage == spv::StorageClassUniform && hasDecoration(pointee, spv::DecorationBlock)) {
+            if (storage == spv::StorageClassUniform &&
+                hasDecoration(pointee, spv::DecorationBlock)) {
                 UniformBlock block;
                 block.set = set;
                 block.binding = binding;
@@ -84,12 +85,24 @@ public:
                 s.set = set;
                 s.binding = binding;
                 switch (spv::Dim(image.operands.at(1))) {
-                case spv::Dim1D: s.dim = SamplerDim::Dim1D; break;
-                case spv::Dim2D: s.dim = SamplerDim::Dim2D; break;
-                case spv::Dim3D: s.dim = SamplerDim::Dim3D; break;
-                case spv::DimCube: s.dim = SamplerDim::Cube; break;
-                case spv::DimRect: s.dim = SamplerDim::Rect; break;
-                default: s.dim = SamplerDim::Other; break;
+                case spv::Dim1D:
+                    s.dim = SamplerDim::Dim1D;
+                    break;
+                case spv::Dim2D:
+                    s.dim = SamplerDim::Dim2D;
+                    break;
+                case spv::Dim3D:
+                    s.dim = SamplerDim::Dim3D;
+                    break;
+                case spv::DimCube:
+                    s.dim = SamplerDim::Cube;
+                    break;
+                case spv::DimRect:
+                    s.dim = SamplerDim::Rect;
+                    break;
+                default:
+                    s.dim = SamplerDim::Other;
+                    break;
                 }
                 out.samplers.push_back(s);
             }
@@ -148,7 +161,8 @@ private:
 
     const TypeInfo& type(uint32_t id) const {
         auto it = types_.find(id);
-        if (it == types_.end()) throw std::runtime_error("SPIR-V type %" + std::to_string(id) + " missing");
+        if (it == types_.end())
+            throw std::runtime_error("SPIR-V type %" + std::to_string(id) + " missing");
         return it->second;
     }
     std::string name(uint32_t id) const {
@@ -194,8 +208,8 @@ private:
             if (c == constants_.end()) throw std::runtime_error("array length is not a constant");
             uint32_t stride = decoration(t, spv::DecorationArrayStride);
             for (uint32_t i = 0; i < c->second; ++i)
-                flatten(ti.operands.at(0), offset + i * stride, path + "[" + std::to_string(i) + "]",
-                        member, block);
+                flatten(ti.operands.at(0), offset + i * stride,
+                        path + "[" + std::to_string(i) + "]", member, block);
             return;
         }
         case spv::OpTypeMatrix: {

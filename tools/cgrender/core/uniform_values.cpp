@@ -64,7 +64,8 @@ void writeValues(std::vector<uint8_t>& buffer, const std::vector<const UniformLe
     size_t i = 0;
     for (const UniformLeaf* leaf : leaves)
         for (int r = 0; r < leaf->rows; ++r)
-            for (int c = 0; c < leaf->columns; ++c) writeElement(buffer, *leaf, r, c, double(values[i++]));
+            for (int c = 0; c < leaf->columns; ++c)
+                writeElement(buffer, *leaf, r, c, double(values[i++]));
 }
 
 } // namespace
@@ -87,7 +88,8 @@ void fillUniformBlock(const cgc::Reflection& reflection, const UniformBlock& blo
                 sub = s.name.substr(emitted.size());
             else
                 continue;
-            std::vector<const UniformLeaf*> target = sub.empty() ? all : leavesUnder(block, emitted + sub);
+            std::vector<const UniformLeaf*> target =
+                sub.empty() ? all : leavesUnder(block, emitted + sub);
             report.usedSettings.insert(s.name);
             if (target.empty()) {
                 report.errors.push_back("--set " + s.name + ": '" + u.cgName + "' has no member '" +
@@ -133,8 +135,8 @@ void fillUniformBlock(const cgc::Reflection& reflection, const UniformBlock& blo
             else
                 report.warnings.push_back("uniform '" + u.cgName + "': default value has " +
                                           std::to_string(u.defaultValue.size()) +
-                                          " elements, the uniform " + std::to_string(elementCount(all)) +
-                                          "; using zeros");
+                                          " elements, the uniform " +
+                                          std::to_string(elementCount(all)) + "; using zeros");
             continue;
         }
         if (!partial)
