@@ -44,4 +44,14 @@ if(TARGET cgrender)
   add_test(NAME render_golden COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/render/golden_images.sh
            $<TARGET_FILE:cgrender> $<TARGET_FILE:cgimgdiff> ${CMAKE_CURRENT_BINARY_DIR}/render_golden)
   set_tests_properties(render_golden PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0" TIMEOUT 900)
+  # Every standard-library math function on lavapipe through both compile paths, against a
+  # double-precision reference (docs/stdlib-accuracy.md).
+  add_executable(stdlib_conformance_test ${CMAKE_CURRENT_SOURCE_DIR}/conformance/stdlib_conformance_test.cpp)
+  target_link_libraries(stdlib_conformance_test PRIVATE cgrender_core GTest::gtest_main)
+  target_compile_definitions(stdlib_conformance_test PRIVATE CGRENDER_PATH="$<TARGET_FILE:cgrender>")
+  add_dependencies(stdlib_conformance_test cgrender)
+  add_test(NAME stdlib_conformance COMMAND stdlib_conformance_test)
+  set_tests_properties(stdlib_conformance PROPERTIES
+    ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0;CGC_CONFORMANCE_DIR=${CMAKE_CURRENT_BINARY_DIR}/stdlib_conformance"
+    TIMEOUT 300)
 endif()

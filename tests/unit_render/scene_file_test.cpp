@@ -37,7 +37,7 @@ TEST(SceneFile, ParsesPassesDrawsAndSettings) {
               "vs prog.cg:main_v\nfs /abs/prog.cg:main_f\n"
               "draw plane scale=2 translate=0,-1,0 set:Kd=0,1,0\ndraw sphere texcoords=object\n"
               "pass main\nfs prog.cg:frag\ntexture shadowMap pass:shadow\n"
-              "texture decal image:pics/a.png\nblend alpha\ndepth off\n",
+              "texture decal image:pics/a.png\ntexture values data:in.exr\nblend alpha\ndepth off\n",
               err);
     ASSERT_TRUE(s) << err;
     EXPECT_EQ(s->width, 64);
@@ -62,7 +62,8 @@ TEST(SceneFile, ParsesPassesDrawsAndSettings) {
     EXPECT_EQ(a.draws[1].texcoords, TexcoordMode::Object);
     const Pass& b = s->passes[1];
     EXPECT_TRUE(b.vs.file.empty()); // built-in pass-through
-    ASSERT_EQ(b.textures.size(), 2u);
+    ASSERT_EQ(b.textures.size(), 3u);
+    EXPECT_EQ(b.textures[2].spec, "data:/base/in.exr");
     EXPECT_EQ(b.textures[0].spec, "pass:shadow");
     EXPECT_EQ(b.textures[1].spec, "image:/base/pics/a.png");
     EXPECT_TRUE(b.alphaBlend);

@@ -8,6 +8,8 @@
 #include <array>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <filesystem>
 #include <random>
 #include <unistd.h>
@@ -386,6 +388,89 @@ TEST(Textures, ImageFileGreyExpandsToRgb) {
     expectRgba(texel(t, 1, 1), 1, 1, 1, 1);
     expectRgba(texel(t, 0, 0), 0.2f, 0.2f, 0.2f, 1);
     expectRgba(texel(t, 1, 0), 0.4f, 0.4f, 0.4f, 1);
+}
+
+// --- data:PATH -----------------------------------------------------------------------------
+
+// Bit patterns the conformance suite feeds through data: textures: they must survive exactly.
+uint32_t bitsOf(float f) {
+    uint32_t u;
+    std::memcpy(&u, &f, 4);
+    return u;
+}
+
+float fromBits(uint32_t u) {
+    float f;
+    std::memcpy(&f, &u, 4);
+    return f;
+}
+
+TEST(Textures, DataFileIsExactNearestClampedBottomRowFirst) {
+    // Written with OIIO directly (file row 0 = top), so the row mapping is checked
+    // independently of writeImage: texel (i, memory row j) = pixel i of file row j counted
+    // from the bottom.
+    std::filesystem::path path = tempDir() / "data_src.exr";
+    const uint32_t special[] = {0x00000001u, 0x807fffffu, 0x7f800000u, 0xff800000u,
+                                0x7fc00000u, 0x80000000u, 0x7f7fffffu, 0x3f800001u};
+    const int w = 2, h = 3;
+    std::vector<float> file(size_t(w * h * 4));
+    for (int row = 0; row < h; ++row) // top row first
+        for (int x = 0; x < w; ++x)
+            for (int c = 0; c < 4; ++c)
+                file[size_t(((row * w) + x) * 4 + c)] = float(row * 100 + x * 10 + c);
+    for (int i = 0; i < 8; ++i) file[size_t(i)] = fromBits(special[i]); // top row
+    auto out = OIIO::ImageOutput::create(path.string());
+    ASSERT_TRUE(out);
+    OIIO::ImageSpec spec(w, h, 4, OIIO::TypeDesc::FLOAT);
+    spec.alpha_channel = 3;
+    ASSERT_TRUE(out->open(path.string(), spec));
+    ASSERT_TRUE(out->write_image(OIIO::TypeDesc::FLOAT, file.data()));
+    ASSERT_TRUE(out->close());
+
+    TextureData t = make("data:" + path.string());
+    EXPECT_EQ(t.kind, TextureKind::Tex2D);
+    EXPECT_EQ(t.width, w);
+    EXPECT_EQ(t.height, h);
+    EXPECT_FALSE(t.linearFilter);
+    EXPECT_TRUE(t.clampToEdge);
+    expectConsistent(t);
+    // File row 2 (the bottom) is memory row 0; file row 0 (the top) is memory row 2.
+    for (int j = 0; j < h; ++j)
+        for (int x = 0; x < w; ++x)
+            for (int c = 0; c < 4; ++c) {
+                const int fileRow = h - 1 - j;
+                if (fileRow == 0) continue;
+                EXPECT_EQ(texel(t, x, j)[c], float(fileRow * 100 + x * 10 + c))
+                    << "texel " << x << "," << j << " channel " << c;
+            }
+    // Denormals, infinities, NaN, -0 and FLT_MAX keep their bits (alpha included).
+    for (int i = 0; i < 8; ++i)
+        EXPECT_EQ(bitsOf(texel(t, i / 4, 2)[i % 4]), special[i]) << "value " << i;
+}
+
+TEST(Textures, DataFileRoundTripsThroughWriteImage) {
+    // What cgrender writes (.exr, 32-bit float) reads back as data: texel for pixel.
+    std::filesystem::path path = tempDir() / "data_roundtrip.exr";
+    cgrender::Image image;
+    image.width = 4;
+    image.height = 2;
+    image.pixels.resize(4 * 2 * 4);
+    for (size_t i = 0; i < image.pixels.size(); ++i)
+        image.pixels[i] = fromBits(0x3f800000u + uint32_t(i) * 7919u) * (i % 2 ? -1.f : 1.f);
+    std::string error;
+    ASSERT_TRUE(cgrender::writeImage(path.string(), image, error)) << error;
+    TextureData t = make("data:" + path.string());
+    ASSERT_EQ(t.texels.size(), image.pixels.size());
+    for (size_t i = 0; i < image.pixels.size(); ++i)
+        EXPECT_EQ(bitsOf(t.texels[i]), bitsOf(image.pixels[i])) << i;
+}
+
+TEST(Textures, DataSpecErrors) {
+    std::string error;
+    EXPECT_FALSE(cgrender::makeTexture("data:", error).has_value());
+    EXPECT_NE(error.find("missing path"), std::string::npos) << error;
+    EXPECT_FALSE(cgrender::makeTexture("data:/nonexistent/dir/no_such_data.exr", error));
+    EXPECT_NE(error.find("no_such_data.exr"), std::string::npos) << error;
 }
 
 // --- errors and defaults -------------------------------------------------------------------

@@ -3,6 +3,7 @@
 #include "core/scene_file.h"
 
 #include <cstdlib>
+#include <cstring>
 #include <fstream>
 #include <sstream>
 
@@ -135,7 +136,10 @@ private:
     bool texture(const std::vector<std::string>& w, std::vector<TextureBinding>& out) {
         if (!wantArgs(w, 2)) return false;
         std::string spec = w[2];
-        if (spec.rfind("image:", 0) == 0) spec = "image:" + joinPath(baseDir_, spec.substr(6));
+        for (const char* kind : {"image:", "data:"}) {
+            size_t n = std::strlen(kind);
+            if (spec.compare(0, n, kind) == 0) spec = kind + joinPath(baseDir_, spec.substr(n));
+        }
         if (spec.rfind("pass:", 0) == 0) {
             std::string name = spec.substr(5);
             bool earlier = false;

@@ -317,6 +317,28 @@ TextureData makePhantom(int n) {
 } // namespace
 
 std::optional<TextureData> makeTexture(const std::string& spec, std::string& error) {
+    // data:PATH: an image file's values exactly, for texel-exact input data (see textures.h).
+    if (spec.rfind("data:", 0) == 0) {
+        const std::string path = spec.substr(5);
+        if (path.empty()) {
+            error = "texture 'data:PATH': missing path";
+            return std::nullopt;
+        }
+        std::string readError;
+        std::optional<Image> image = readImage(path, readError);
+        if (!image) {
+            error = "texture '" + spec + "': " + readError;
+            return std::nullopt;
+        }
+        TextureData t;
+        t.kind = TextureKind::Tex2D;
+        t.width = image->width;
+        t.height = image->height;
+        t.texels = std::move(image->pixels); // memory row j = file row j counted from the bottom
+        t.linearFilter = false;
+        t.clampToEdge = true;
+        return t;
+    }
     // image:PATH first: a path may itself contain colons.
     if (spec.rfind("image:", 0) == 0) {
         std::string path = spec.substr(6);
@@ -394,7 +416,8 @@ std::optional<TextureData> makeTexture(const std::string& spec, std::string& err
         return makePhantom(n);
     }
     error = "unknown texture '" + spec +
-            "' (expected checker[:N[:r,g,b,a:r,g,b,a]], gradient, image:PATH, envcube[:N], "
+            "' (expected checker[:N[:r,g,b,a:r,g,b,a]], gradient, image:PATH, data:PATH, "
+            "envcube[:N], "
             "phantom[:N], solid:r,g,b,a or 1d-gradient)";
     return std::nullopt;
 }

@@ -31,6 +31,16 @@ struct TextureData {
 //   gradient                        2D, 256x256, r = u, g = v, b = 0.5, a = 1 (at texel centres)
 //   image:PATH                      2D, from an image file read with OpenImageIO (any channel
 //                                   count: grey -> rgb, missing alpha -> 1)
+//   data:PATH                       2D, an image file's values exactly, for input data (e.g.
+//                                   the stdlib conformance suite): nearest filtering, clamp to
+//                                   edge, no colour conversion, 32-bit float upload. Rows: the
+//                                   texel at (i, memory row j) is pixel i of the file's row j
+//                                   counted from the BOTTOM (the file's last row is memory row 0,
+//                                   texcoord v = (j + 0.5) / height); this is the same row order
+//                                   as image: and as cgrender writes its output, so a rendered
+//                                   .exr/.pfm read back as data: maps pixel (x, y) to texel (x, y).
+//                                   Exact for .exr (32-bit float channels) and .pfm (RGB; alpha
+//                                   reads as 1); 8-bit files give v / 255.
 //   envcube[:N]                     Cube, N x N faces (default 128): a procedural sky/ground
 //                                   environment -- blue sky above, brown ground below, a white
 //                                   horizon band, and each face tinted so faces are distinct
@@ -45,8 +55,8 @@ struct TextureData {
 //                                   then z slices, each from coordinate 0 up
 //   solid:r,g,b,a                   2D, 1x1 constant colour
 //   1d-gradient                     1D, 256 texels, r = g = b = u
-// Filtering/wrapping: checker and solid nearest + repeat; image linear + repeat; gradient,
-// 1d-gradient, envcube and phantom linear + clamp to edge.
+// Filtering/wrapping: checker and solid nearest + repeat; image linear + repeat; data nearest +
+// clamp to edge; gradient, 1d-gradient, envcube and phantom linear + clamp to edge.
 // (Outputs of earlier passes, `pass:NAME`, are resolved by the renderer, not here.)
 // Returns nullopt and sets `error` on a bad spec or unreadable file.
 std::optional<TextureData> makeTexture(const std::string& spec, std::string& error);
