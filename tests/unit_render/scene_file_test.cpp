@@ -31,14 +31,15 @@ TEST(SceneFile, ParsesPassesDrawsAndSettings) {
     EXPECT_FALSE(s);
     EXPECT_NE(err.find("t.scene:21"), std::string::npos) << err;
 
-    s = parse("size 64x32\ncamera position=1,2,3 fov=30\nlight position=0,5,0 color=1,0.5,0\n"
-              "set Kd=1,0,0\noutput main\nopaque on\n"
-              "pass shadow\nview light\nformat rgba32f\nsize 128x128\nclear 1,1,1,1\ncull front\n"
-              "vs prog.cg:main_v\nfs /abs/prog.cg:main_f\n"
-              "draw plane scale=2 translate=0,-1,0 set:Kd=0,1,0\ndraw sphere texcoords=object\n"
-              "pass main\nfs prog.cg:frag\ntexture shadowMap pass:shadow\n"
-              "texture decal image:pics/a.png\ntexture values data:in.exr\nblend alpha\ndepth off\n",
-              err);
+    s = parse(
+        "size 64x32\ncamera position=1,2,3 fov=30\nlight position=0,5,0 color=1,0.5,0\n"
+        "set Kd=1,0,0\noutput main\nopaque on\n"
+        "pass shadow\nview light\nformat rgba32f\nsize 128x128\nclear 1,1,1,1\ncull front\n"
+        "vs prog.cg:main_v\nfs /abs/prog.cg:main_f\n"
+        "draw plane scale=2 translate=0,-1,0 set:Kd=0,1,0\ndraw sphere texcoords=object\n"
+        "pass main\nfs prog.cg:frag\ntexture shadowMap pass:shadow\n"
+        "texture decal image:pics/a.png\ntexture values data:in.exr\nblend alpha\ndepth off\n",
+        err);
     ASSERT_TRUE(s) << err;
     EXPECT_EQ(s->width, 64);
     EXPECT_EQ(s->height, 32);
