@@ -54,4 +54,9 @@ if(TARGET cgrender)
   set_tests_properties(stdlib_conformance PROPERTIES
     ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0;CGC_CONFORMANCE_DIR=${CMAKE_CURRENT_BINARY_DIR}/stdlib_conformance"
     TIMEOUT 300)
+  # Cg language semantics: each tests/semantic/*.cg renders its hand-computed colour through
+  # both compile paths and compiles (validated by glslangValidator) for glslf 110/330/300es.
+  add_test(NAME semantic COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/semantic/run_semantic.sh
+           $<TARGET_FILE:cgc_cli> $<TARGET_FILE:cgrender> ${CMAKE_CURRENT_BINARY_DIR}/semantic_scratch)
+  set_tests_properties(semantic PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0" TIMEOUT 300)
 endif()

@@ -246,6 +246,7 @@ struct StructDecl : Node {
     std::vector<FunctionDecl*> methods;
     std::vector<std::string> interfaces; // `struct S : I { }`
     bool isInterface = false;            // `interface I { ... }`
+    StructDecl* implements = nullptr;    // sema: the interface named in `interfaces`
     bool isDefinition = true;            // false for `struct S;`
     const ir::Type* type = nullptr;      // sema:
 };

@@ -18,6 +18,7 @@
 #include <functional>
 #include <map>
 #include <optional>
+#include <tuple>
 
 namespace cgc {
 
@@ -44,8 +45,14 @@ public:
 private:
     // ---- declarations
     void declareGlobals();
-    void declareFunction(FunctionDecl* f);
-    void lowerBody(FunctionDecl* f);
+    // Concrete types of a function's unsized array parameters, for one specialization.
+    using ParamTypes = std::map<const VarDecl*, const ir::Type*>;
+    ir::Function* declareFunction(FunctionDecl* f, const ParamTypes& concrete = {});
+    void lowerBody(FunctionDecl* f, ir::Function* fn, const ParamTypes& concrete);
+    // The function called for f with these argument values: f itself, or (when f has unsized
+    // array parameters) its specialization for the arguments' array lengths.
+    ir::Function* calleeFor(FunctionDecl* f, const std::vector<ir::Value*>& args);
+    const ir::Type* paramType(const VarDecl* p) const;
     void buildEntryWrapper(FunctionDecl* entry);
     ir::Value* gatherInput(const ir::Type* t, const std::string& semantic, const std::string& name);
     void scatterOutput(ir::Value* v, const ir::Type* t, const std::string& semantic,
@@ -92,6 +99,13 @@ private:
     std::map<const FunctionDecl*, ir::Function*> functions_;
     std::vector<std::pair<VarDecl*, ir::Instruction*>> deferredGlobalInits_;
     FunctionDecl* currentFunction_ = nullptr; // for member functions' `this`
+    ir::Function* currentIrFunction_ = nullptr;
+    // Specializations of functions with unsized array parameters (spec, "Unsized Arrays":
+    // the parameter takes the size of the array passed), lowered after the other bodies.
+    std::map<std::pair<const FunctionDecl*, std::vector<const ir::Type*>>, ir::Function*>
+        specializations_;
+    std::vector<std::tuple<FunctionDecl*, ir::Function*, ParamTypes>> pendingBodies_;
+    ParamTypes concreteParams_; // of the body being lowered
     // The entry's uniform parameters: module uniforms that its body reads directly.
     std::map<const VarDecl*, ir::Instruction*> entryUniforms_;
 };
@@ -104,9 +118,31 @@ bool isOutParam(const VarDecl* p) {
     return p->quals.direction == ParamDirection::Out || p->quals.direction == ParamDirection::InOut;
 }
 
+bool isUnsizedArray(const ir::Type* t) {
+    return t && t->isArray() && t->arrayLength() == 0;
+}
+
+const StructDecl* interfaceOf(const ir::Type* t, const SemaResult& sema) {
+    if (!t || !t->isStruct()) return nullptr;
+    for (const StructDecl* s : sema.structs)
+        if (s->type == t && s->isInterface) return s;
+    return nullptr;
+}
+
+// A parameter whose type the argument decides: an unsized array or an interface.
+bool isGenericParam(const VarDecl* p, const SemaResult& sema) {
+    return isUnsizedArray(p->type) || interfaceOf(p->type, sema);
+}
+
+bool hasGenericParam(const FunctionDecl* f, const SemaResult& sema) {
+    for (const VarDecl* p : f->params)
+        if (isGenericParam(p, sema)) return true;
+    return false;
+}
+
 void Lowerer::run() {
     for (StructDecl* s : sema_.structs)
-        if (s->type) m_.addStruct(s->type);
+        if (s->type && !s->isInterface) m_.addStruct(s->type);
     declareGlobals();
     for (VarDecl* p : sema_.entry->params) {
         if (!isUniformParam(p)) continue;
@@ -118,8 +154,20 @@ void Lowerer::run() {
         if (p->init) info.defaultValue = uniformDefault(p->init, p->type);
         entryUniforms_[p] = u;
     }
-    for (FunctionDecl* f : sema_.reachable) declareFunction(f);
-    for (FunctionDecl* f : sema_.reachable) lowerBody(f);
+    // A function with unsized array parameters is lowered once per argument length set.
+    auto generic = [&](FunctionDecl* f) {
+        return (hasGenericParam(f, sema_) && f != sema_.entry) ||
+               (f->ownerStruct && f->ownerStruct->isInterface);
+    };
+    for (FunctionDecl* f : sema_.reachable)
+        if (!generic(f)) functions_[f] = declareFunction(f);
+    for (FunctionDecl* f : sema_.reachable)
+        if (!generic(f)) lowerBody(f, functions_[f], {});
+    while (!pendingBodies_.empty()) {
+        auto [f, fn, concrete] = pendingBodies_.back();
+        pendingBodies_.pop_back();
+        lowerBody(f, fn, concrete);
+    }
     buildEntryWrapper(sema_.entry);
 }
 
@@ -378,7 +426,47 @@ void Lowerer::declareGlobals() {
     }
 }
 
-void Lowerer::declareFunction(FunctionDecl* f) {
+const ir::Type* Lowerer::paramType(const VarDecl* p) const {
+    auto it = concreteParams_.find(p);
+    return it != concreteParams_.end() ? it->second : p->type;
+}
+
+ir::Function* Lowerer::calleeFor(FunctionDecl* f, const std::vector<ir::Value*>& args) {
+    if (f->ownerStruct && f->ownerStruct->isInterface && !args.empty()) {
+        // A call through an interface: the implementation of the object's struct type.
+        const ir::Type* objectType = args.front()->type();
+        for (const StructDecl* s : sema_.structs) {
+            if (s->type != objectType) continue;
+            for (FunctionDecl* m : s->methods)
+                if (m->name == f->name && m->body && m->params.size() == f->params.size())
+                    return calleeFor(m, args);
+        }
+        return nullptr;
+    }
+    if (!hasGenericParam(f, sema_) || f == sema_.entry) return functions_.at(f);
+    ParamTypes concrete;
+    std::vector<const ir::Type*> key;
+    size_t next = f->ownerStruct ? 1 : 0; // args include the object of a member call
+    for (const VarDecl* p : f->params) {
+        const ir::Type* t = p->type;
+        if (isGenericParam(p, sema_) && next < args.size()) {
+            const ir::Type* a = args[next]->type();
+            if (a->isPointer()) a = a->element();
+            if ((a->isArray() && a->arrayLength() > 0) || a->isStruct()) t = a;
+            concrete[p] = t;
+        }
+        key.push_back(t);
+        ++next;
+    }
+    auto [it, inserted] = specializations_.try_emplace({f, key}, nullptr);
+    if (inserted) {
+        it->second = declareFunction(f, concrete);
+        pendingBodies_.push_back({f, it->second, concrete});
+    }
+    return it->second;
+}
+
+ir::Function* Lowerer::declareFunction(FunctionDecl* f, const ParamTypes& concrete) {
     std::vector<std::pair<const ir::Type*, ir::ParamDirection>> params;
     std::vector<std::string> names;
     std::string name = f->name;
@@ -394,18 +482,19 @@ void Lowerer::declareFunction(FunctionDecl* f) {
                                  : p->quals.direction == ParamDirection::InOut
                                      ? ir::ParamDirection::InOut
                                      : ir::ParamDirection::In;
-        const ir::Type* t = dir == ir::ParamDirection::In
-                                ? p->type
-                                : types_.pointer(p->type, ir::AddressSpace::Function);
+        const ir::Type* pt = concrete.count(p) ? concrete.at(p) : p->type;
+        const ir::Type* t =
+            dir == ir::ParamDirection::In ? pt : types_.pointer(pt, ir::AddressSpace::Function);
         params.push_back({t, dir});
         names.push_back(p->name);
     }
-    functions_[f] = m_.createFunction(name, f->resolvedReturn, params, names);
+    return m_.createFunction(name, f->resolvedReturn, params, names);
 }
 
-void Lowerer::lowerBody(FunctionDecl* f) {
-    ir::Function* fn = functions_[f];
+void Lowerer::lowerBody(FunctionDecl* f, ir::Function* fn, const ParamTypes& concrete) {
     currentFunction_ = f;
+    currentIrFunction_ = fn;
+    concreteParams_ = concrete;
     b_.setInsertBlock(fn->body());
     b_.setLoc(f->loc);
     size_t next = f->ownerStruct ? 1 : 0;
@@ -420,7 +509,7 @@ void Lowerer::lowerBody(FunctionDecl* f) {
         if (isOutParam(p))
             storage_[p] = param;
         else if (sema_.assigned.count(p))
-            storage_[p] = b_.var(p->name, p->type, param);
+            storage_[p] = b_.var(p->name, paramType(p), param);
         else
             values_[p] = param;
     }
@@ -881,7 +970,13 @@ ir::Value* Lowerer::lowerCall(CallExpr* e) {
         // Defaulted trailing parameters.
         for (size_t i = e->args.size(); i < e->function->params.size(); ++i)
             args.push_back(initializer(e->function->params[i]->init, e->function->params[i]->type));
-        result = b_.call(functions_.at(e->function), args);
+        ir::Function* callee = calleeFor(e->function, args);
+        if (!callee) {
+            diags_.error("C1071", e->loc,
+                         "no implementation of \"" + e->callee + "\" for this object");
+            return zeroValue(e->type);
+        }
+        result = b_.call(callee, args);
     } else {
         auto fn = static_cast<ir::BuiltinFn>(e->builtin);
         const ir::BuiltinSignature& sig = ir::builtinInfo(fn).overloads.at(e->builtinOverload);
@@ -904,7 +999,7 @@ ir::Value* Lowerer::rvalue(Expr* e) {
         auto* n = static_cast<NameExpr*>(e);
         if (auto it = values_.find(n->decl); it != values_.end()) return it->second;
         if (n->decl->scope == VarDecl::Scope::StructMember && currentFunction_->ownerStruct) {
-            ir::Function* fn = functions_.at(currentFunction_);
+            ir::Function* fn = currentIrFunction_;
             const auto& fields = currentFunction_->ownerStruct->fields;
             int index =
                 static_cast<int>(std::find(fields.begin(), fields.end(), n->decl) - fields.begin());
@@ -914,8 +1009,13 @@ ir::Value* Lowerer::rvalue(Expr* e) {
     }
     case ExprKind::Member: {
         auto* m = static_cast<MemberExpr*>(e);
-        if (m->memberKind == MemberKind::ArrayLength)
-            return b_.constInt(m->base->type->arrayLength());
+        if (m->memberKind == MemberKind::ArrayLength) {
+            int length = m->base->type->arrayLength();
+            if (length == 0 && m->base->kind == ExprKind::Name) // an unsized parameter
+                if (const ir::Type* t = paramType(static_cast<NameExpr*>(m->base)->decl))
+                    length = t->arrayLength();
+            return b_.constInt(length);
+        }
         if (hasStorage(e)) return b_.load(lvalue(e).ptr);
         if (m->memberKind == MemberKind::StructField && hasStorage(m->base))
             return b_.load(lvalue(e).ptr);

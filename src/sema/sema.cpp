@@ -112,7 +112,55 @@ const ir::Type* Checker::resolveStruct(StructDecl* s) {
         declareFunctionSignature(m);
         if (m->body) functions_.push_back(m);
     }
+    if (s->isInterface && !s->fields.empty())
+        diags_.error("C1070", s->fields.front()->loc,
+                     "interface \"" + s->name + "\" may only declare member functions");
+    if (s->isInterface)
+        for (FunctionDecl* m : s->methods)
+            if (m->body)
+                diags_.error("C1070", m->loc,
+                             "interface member function \"" + m->name + "\" may not have a body");
+    if (s->interfaces.size() > 1)
+        diags_.error("C1070", s->loc, "struct \"" + s->name + "\" may inherit one interface only");
+    if (!s->interfaces.empty()) {
+        Symbol* sym = lookup(s->interfaces.front());
+        auto decl = sym && sym->type ? structDecls_.find(sym->type) : structDecls_.end();
+        if (decl == structDecls_.end() || !decl->second->isInterface)
+            diags_.error("C1070", s->loc, "\"" + s->interfaces.front() + "\" is not an interface");
+        else
+            s->implements = decl->second;
+        checkImplementation(s);
+    }
     return t;
+}
+
+bool Checker::isInterfaceType(const ir::Type* t) const {
+    auto it = t ? structDecls_.find(t) : structDecls_.end();
+    return it != structDecls_.end() && it->second->isInterface;
+}
+
+bool Checker::implementsInterface(const ir::Type* s, const ir::Type* i) const {
+    auto it = s ? structDecls_.find(s) : structDecls_.end();
+    return it != structDecls_.end() && it->second->implements && it->second->implements->type == i;
+}
+
+void Checker::checkImplementation(StructDecl* s) {
+    if (!s->implements) return;
+    for (FunctionDecl* im : s->implements->methods) {
+        bool found = false;
+        for (FunctionDecl* m : s->methods) {
+            if (m->name != im->name || m->params.size() != im->params.size() || !m->body) continue;
+            bool same = m->resolvedReturn == im->resolvedReturn;
+            for (size_t i = 0; same && i < m->params.size(); ++i)
+                same = m->params[i]->type == im->params[i]->type &&
+                       m->params[i]->quals.direction == im->params[i]->quals.direction;
+            found = found || same;
+        }
+        if (!found)
+            diags_.error("C1071", s->loc,
+                         "struct \"" + s->name + "\" does not define member function \"" +
+                             im->name + "\" of interface \"" + s->implements->name + "\"");
+    }
 }
 
 std::optional<long long> Checker::evalConstInt(Expr* e) {
@@ -252,7 +300,16 @@ void Checker::checkVarDecl(VarDecl* v) {
         diags_.error("C1015", v->loc, "variable \"" + v->name + "\" declared void");
         return;
     }
-    t = applyArrayDims(t, v->arrayDims, v->loc, false);
+    if (!v->arrayDims.empty() && !v->arrayDims.front() && v->init &&
+        v->init->kind == ExprKind::InitList) {
+        // `float c[] = {...}` takes its size from the initializer (spec, "Unsized Arrays").
+        std::vector<Expr*> inner(v->arrayDims.begin() + 1, v->arrayDims.end());
+        t = applyArrayDims(t, inner, v->loc, false);
+        size_t n = static_cast<InitListExpr*>(v->init)->elements.size();
+        t = types_.array(t, static_cast<int>(std::clamp<size_t>(n, 1, 65536)));
+    } else {
+        t = applyArrayDims(t, v->arrayDims, v->loc, false);
+    }
     v->type = t;
     if (v->init) checkInitializer(v->init, t, v->init->loc);
     if (v->quals.isConst && !v->init && v->scope == VarDecl::Scope::Local)

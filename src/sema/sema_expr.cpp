@@ -132,6 +132,7 @@ const ir::Type* Checker::binaryShape(const ir::Type* a, const ir::Type* b, Scala
 ConversionRank Checker::conversionRank(const ir::Type* from, const ir::Type* to, bool fromLiteral) {
     if (!from || !to) return ConversionRank::None;
     if (from == to) return ConversionRank::Exact;
+    if (implementsInterface(from, to)) return ConversionRank::Promotion;
     if (from->isArray() && to->isArray()) {
         bool lengthOk = to->arrayLength() == 0 || to->arrayLength() == from->arrayLength();
         return lengthOk && conversionRank(from->element(), to->element(), false) ==
@@ -746,6 +747,16 @@ const ir::Type* Checker::resolveUserCall(CallExpr* e, std::vector<FunctionDecl*>
     }
     FunctionDecl* f = set[0];
     FunctionDecl* target = f->body ? f : f->definition;
+    if (!target && f->ownerStruct && f->ownerStruct->isInterface) {
+        // A call through an interface: lowering picks the implementation of the struct
+        // passed; every implementation is reachable from here.
+        for (StructDecl* s : structs_)
+            if (s->implements == f->ownerStruct)
+                for (FunctionDecl* m : s->methods)
+                    if (m->name == f->name && m->body && currentFunction_)
+                        calls_[currentFunction_].insert(m);
+        target = f;
+    }
     if (!target) {
         diags_.error("C1043", e->loc,
                      "function \"" + e->callee + "\" is declared but never defined");
@@ -756,13 +767,13 @@ const ir::Type* Checker::resolveUserCall(CallExpr* e, std::vector<FunctionDecl*>
         if (p->quals.direction == ParamDirection::Out ||
             p->quals.direction == ParamDirection::InOut)
             requireLValue(e->args[i], e->args[i]->loc);
-        else if (p->type->isArray())
-            continue; // unsized array parameters take any length; types matched above
+        else if (p->type->isArray() || isInterfaceType(p->type))
+            continue; // unsized arrays take any length, interfaces any implementation
         else
             convertTo(e->args[i], p->type, "C1102", "parameter " + std::to_string(i + 1));
     }
     e->function = target;
-    if (currentFunction_) calls_[currentFunction_].insert(target);
+    if (currentFunction_ && target->body) calls_[currentFunction_].insert(target);
     return target->resolvedReturn;
 }
 

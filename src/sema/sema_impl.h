@@ -91,6 +91,11 @@ public:
     std::vector<std::unordered_map<std::string, Symbol>> scopes_;
     std::map<const ast::StructDecl*, ir::Type*> structTypes_;
     std::map<const ir::Type*, ast::StructDecl*> structDecls_;
+    // Whether t is an interface type, and whether struct type s implements interface type i.
+    bool isInterfaceType(const ir::Type* t) const;
+    bool implementsInterface(const ir::Type* s, const ir::Type* i) const;
+    // Checks that s defines every member function of its interface (C1071).
+    void checkImplementation(ast::StructDecl* s);
     std::vector<ast::StructDecl*> structs_;
     std::vector<ast::FunctionDecl*> functions_; // definitions, in source order
     std::vector<ast::VarDecl*> globals_;

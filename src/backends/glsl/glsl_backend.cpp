@@ -186,6 +186,8 @@ GlslOutput generate(Module& m, const Profile& profile) {
         structText += "struct " + ctx.structNameOf(s) + " {\n";
         for (size_t i = 0; i < s->members().size(); ++i)
             structText += "    " + ctx.declare(s->members()[i].type, ctx.memberName(s, i)) + ";\n";
+        if (s->members().empty()) // GLSL has no empty structs (Cg: a struct with only methods)
+            structText += "    bool cg_empty;\n";
         structText += "};\n\n";
     }
 

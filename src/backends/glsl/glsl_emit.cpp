@@ -381,6 +381,7 @@ std::string EmitContext::zeroValue(const Type* t) {
         return s + ")";
     }
     case Type::Kind::Struct: {
+        if (t->members().empty()) return typeName(t) + "(false)"; // the cg_empty member
         std::string s = typeName(t) + "(";
         for (size_t i = 0; i < t->members().size(); ++i) {
             std::string z = zeroValue(t->members()[i].type);

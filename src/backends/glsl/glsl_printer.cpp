@@ -164,6 +164,15 @@ Expr FunctionPrinter::materialize(const Value* v, const Expr& e, const Type* t) 
     return Expr(name, kPostfix, true);
 }
 
+bool FunctionPrinter::hasSideEffects(const Expr& e) {
+    return e.call || !e.writes.empty();
+}
+
+Expr FunctionPrinter::evaluated(const Expr& e, const Type* t) {
+    if (e.cheap && e.reads.empty() && !hasSideEffects(e)) return e;
+    return materialize(nullptr, e, t);
+}
+
 Expr FunctionPrinter::cheap(const Expr& e, const Type* t) {
     if (e.cheap) return e;
     return materialize(nullptr, e, t);
@@ -817,6 +826,7 @@ Expr FunctionPrinter::constructExpr(const Instruction* inst) {
     std::vector<Expr> args;
     for (const Value* op : inst->operands()) args.push_back(value(op));
     if (args.size() == 1 && inst->operand(0)->type() == t) return args[0];
+    if (t->isStruct() && t->members().empty()) return Expr(ctx_.zeroValue(t), kPostfix, true);
     // Components of one vector: vec3(v.y, v.z, v.w) -> v.yzw.
     if (t->isVector() && args.size() > 1 && !args[0].swizzleSource.empty()) {
         std::vector<int> lanes;
@@ -984,6 +994,12 @@ Expr FunctionPrinter::binaryExprOf(const Instruction* inst) {
     case BinaryOp::LogicalOr: {
         bool isAnd = op == BinaryOp::LogicalAnd;
         if (t->isVector()) return callExpr(requireBoolVectorHelper(ctx_, t, isAnd), {a, b});
+        // Cg evaluates both operands; GLSL's scalar && and || skip the right one, so a right
+        // operand with side effects is evaluated first into a temporary (after the left).
+        if (hasSideEffects(b)) {
+            a = evaluated(a, inst->operand(0)->type());
+            b = materialize(nullptr, b, inst->operand(1)->type());
+        }
         if (isAnd) return binaryExpr(a, "&&", b, kLogAnd);
         // || of && operands: parenthesise for the reader.
         Expr r;
@@ -1030,6 +1046,13 @@ Expr FunctionPrinter::selectExpr(const Instruction* inst) {
     const Type* ct = inst->operand(0)->type();
     const Type* t = inst->type();
     if (ct->isScalar()) {
+        // Cg evaluates both branches; GLSL's ?: only one, so branches with side effects are
+        // evaluated first, in order, into temporaries.
+        if (hasSideEffects(a) || hasSideEffects(b)) {
+            c = evaluated(c, ct);
+            a = evaluated(a, t);
+            b = evaluated(b, t);
+        }
         Expr r;
         r.text = operand(c, kPostfix) + " ? " + operand(a, kLogOr) + " : " + operand(b, kLogOr);
         r.prec = kTernary;

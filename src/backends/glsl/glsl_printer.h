@@ -55,6 +55,11 @@ public:
     Expr pointer(const ir::Value* p);
     // `e` as text that may be repeated: e itself if cheap, else a new temporary.
     Expr cheap(const Expr& e, const ir::Type* t);
+    // Whether evaluating e calls an impure function or writes memory.
+    static bool hasSideEffects(const Expr& e);
+    // e unchanged if it is a cheap, pure expression reading no memory, else a temporary
+    // holding its value now (so later side effects cannot change it).
+    Expr evaluated(const Expr& e, const ir::Type* t);
     // Emits an expression statement (`s = sin(a);`; the ';' is added).
     void statement(const std::string& text);
     // Emits a finished statement (e.g. `if (x < 0.0) discard;`).

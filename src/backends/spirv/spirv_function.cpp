@@ -128,6 +128,18 @@ void FunctionEmitter::collectVars(const Block* b) {
     }
 }
 
+// The last instruction of a loop's continuing block when it is `if (c) break;` (no else).
+const Instruction* FunctionEmitter::loopExit(const Block* continuing) {
+    const auto& insts = continuing->instructions();
+    if (insts.empty()) return nullptr;
+    const Instruction* last = insts.back();
+    if (last->op() != Op::If || last->blocks().size() != 2) return nullptr;
+    const auto& thenI = last->block(0)->instructions();
+    if (thenI.size() != 1 || thenI[0]->op() != Op::Break) return nullptr;
+    if (!last->block(1)->instructions().empty()) return nullptr;
+    return last;
+}
+
 void FunctionEmitter::emitBlock(const Block* b) {
     for (const Instruction* i : b->instructions()) {
         if (terminated) return;
@@ -497,8 +509,21 @@ void FunctionEmitter::emitInstruction(const Instruction& inst) {
         emitBlock(inst.block(2));
         if (!terminated) opVoid(spv::OpBranch, {contL});
         startBlock(contL);
-        emitBlock(inst.block(3));
-        if (!terminated) opVoid(spv::OpBranch, {header});
+        // A do-while's `if (!cond) break;` ends the continuing block: the back-edge block
+        // branches conditionally (a break nested in a selection inside the continue
+        // construct is not structured SPIR-V).
+        if (const Instruction* exit = loopExit(inst.block(3))) {
+            for (const Instruction* i : inst.block(3)->instructions()) {
+                if (terminated || i == exit) break;
+                emitInstruction(*i);
+            }
+            if (!terminated)
+                opVoid(spv::OpBranchConditional, {value(exit->operand(0)), merge, header});
+            terminated = true;
+        } else {
+            emitBlock(inst.block(3));
+            if (!terminated) opVoid(spv::OpBranch, {header});
+        }
         loops_.pop_back();
         startBlock(merge);
         return;

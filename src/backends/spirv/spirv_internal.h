@@ -144,6 +144,7 @@ private:
     std::vector<LoopTargets> loops_;
     std::map<const ir::Value*, uint32_t> ids_;
     void emitBlock(const ir::Block* b);
+    static const ir::Instruction* loopExit(const ir::Block* continuing);
     void emitInstruction(const ir::Instruction& inst);
     uint32_t emitAccess(const ir::Instruction& inst);
     uint32_t emitConvert(const ir::Instruction& inst);

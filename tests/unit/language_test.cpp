@@ -1,0 +1,137 @@
+// Cg language rules the semantic suite (tests/semantic) cannot show by rendering: what the
+// spec forbids, each with its code and line; plus the compile-only sides of the features the
+// suite renders (unsized arrays specialised per length, calls through interfaces).
+#include "cgc/compiler.h"
+
+#include <gtest/gtest.h>
+
+#include <string>
+
+namespace {
+
+cgc::CompileResult compile(const std::string& src, const std::string& profile = "glslf",
+                           const std::string& version = "version=330") {
+    cgc::CompileOptions o;
+    o.profile = profile;
+    o.entry = "main";
+    if (!version.empty()) o.profileOptions = {version};
+    return cgc::compileSource(src, "lang.cg", o);
+}
+
+// "CODE:LINE" of every error, space separated.
+std::string errors(const std::string& src) {
+    cgc::CompileResult r = compile(src);
+    std::string s;
+    for (const auto& d : r.diagnostics) {
+        if (d.severity != cgc::Severity::Error) continue;
+        if (!s.empty()) s += " ";
+        s += d.code + ":" + std::to_string(d.loc.line);
+    }
+    return s;
+}
+
+TEST(Language, ModuloNeedsIntegers) {
+    // Spec: "%" "may only be applied to two operands of cint or int types".
+    EXPECT_EQ(errors("float4 main() : COLOR {\n float a = 2.5;\n return a % 2; }"), "C1021:3");
+    EXPECT_EQ(errors("float4 main() : COLOR {\n float2 f = 1.5;\n return (f << 1).x; }"),
+              "C1021:3");
+}
+
+TEST(Language, SwitchIsReserved) {
+    EXPECT_EQ(errors("float4 main() : COLOR {\n switch (1) { }\n return 1; }"), "C0502:2");
+}
+
+TEST(Language, WriteMaskMayNotRepeat) {
+    EXPECT_EQ(
+        errors("float4 main() : COLOR {\n float4 v = 0;\n v.xx = float2(1, 2);\n return v; }"),
+        "C1011:3");
+}
+
+TEST(Language, SwizzleSetsDoNotMix) {
+    EXPECT_EQ(errors("float4 main() : COLOR {\n float4 v = 1;\n return v.xg.xxyy; }"), "C1061:3");
+    EXPECT_EQ(errors("float4 main() : COLOR {\n float4x4 m = 0;\n return m._m44; }"), "C1061:3");
+    EXPECT_EQ(errors("float4 main() : COLOR {\n float4x4 m = 0;\n return m._00; }"), "C1061:3");
+}
+
+TEST(Language, ConstantIndexOutOfRange) {
+    EXPECT_EQ(errors("float4 main() : COLOR {\n float a[2] = { 1, 2 };\n return a[2]; }"),
+              "C1063:3");
+}
+
+TEST(Language, BreakOutsideLoop) {
+    EXPECT_EQ(errors("float4 main() : COLOR {\n break;\n return 1; }"), "C1050:2");
+}
+
+TEST(Language, IncrementOfConst) {
+    EXPECT_EQ(errors("float4 main() : COLOR {\n const float4 v = 1;\n v++;\n return v; }"),
+              "C1026:3");
+}
+
+TEST(Language, ComponentwiseOperatorsNeedEqualSizes) {
+    EXPECT_EQ(errors("float4 main() : COLOR {\n bool2 a = true; bool3 b = false;\n"
+                     " return (a && b).x; }"),
+              "C1020:3");
+    EXPECT_EQ(errors("float4 main() : COLOR {\n float4 v = 1;\n return (v < float3(1, 2, 3)).x; }"),
+              "C1020:3");
+}
+
+TEST(Language, UnsizedArrays) {
+    // Without an initializer only a parameter may be unsized; with one it takes its size.
+    EXPECT_EQ(errors("float4 main() : COLOR {\n float c[];\n return 1; }"), "C1060:2");
+    EXPECT_EQ(errors("float4 main() : COLOR {\n float c[] = { 1, 2, 3 };\n return c.length; }"),
+              "");
+    EXPECT_EQ(errors("float4 main() : COLOR {\n float c[] = { 1, 2 };\n return c[2]; }"),
+              "C1063:3");
+}
+
+TEST(Language, UnsizedParameterIsSpecialisedPerLength) {
+    const char* src = "float n(float x[]) { return x.length; }\n"
+                      "float4 main() : COLOR { float a[2]; float b[3];\n"
+                      " a[0] = 0; a[1] = 0; b[0] = 0; b[1] = 0; b[2] = 0;\n"
+                      " return float4(n(a), n(b), n(a), 1); }";
+    for (const char* profile : {"glslf", "spirvf"}) {
+        cgc::CompileResult r = compile(src, profile, profile[0] == 'g' ? "version=330" : "");
+        ASSERT_TRUE(r.success) << profile << ": " << r.diagnosticText;
+    }
+    cgc::CompileResult r = compile(src);
+    EXPECT_NE(r.output.find("float x[2]"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("float x[3]"), std::string::npos) << r.output;
+}
+
+TEST(Language, InterfaceRules) {
+    // Interfaces hold member functions only, without bodies; a struct inherits one interface
+    // and defines all of its member functions.
+    EXPECT_EQ(errors("interface I { float k; float f(); };\nfloat4 main() : COLOR { return 1; }"),
+              "C1070:1");
+    EXPECT_EQ(errors("interface I {\n float f() { return 1; } };\n"
+                     "float4 main() : COLOR { return 1; }"),
+              "C1070:2");
+    EXPECT_EQ(errors("struct A { float x; };\nstruct S : A { float y; };\n"
+                     "float4 main() : COLOR { return 1; }"),
+              "C1070:2");
+    EXPECT_EQ(errors("interface I { float f(); };\nstruct S : I { float g() { return 1; } };\n"
+                     "float4 main() : COLOR { return 1; }"),
+              "C1071:2");
+    // A struct that does not implement the interface cannot be passed as it.
+    EXPECT_EQ(errors("interface I { float f(); };\nstruct S { float f() { return 1; } };\n"
+                     "float g(I i) { return i.f(); }\n"
+                     "float4 main() : COLOR { S s;\n return g(s); }"),
+              "C1102:5");
+}
+
+TEST(Language, CallThroughInterfaceOnEveryTarget) {
+    const char* src = "interface Op { float get(float x); };\n"
+                      "struct Half : Op { float get(float x) { return x / 2; } };\n"
+                      "struct Add : Op { float k; float get(float x) { return x + k; } };\n"
+                      "float apply(Op o, float x) { return o.get(x); }\n"
+                      "float4 main(float2 uv : TEXCOORD0) : COLOR { Half h; Add a; a.k = uv.x;\n"
+                      " return float4(apply(h, uv.x), apply(a, uv.y), 0, 1); }";
+    for (const char* v : {"version=110", "version=330", "version=300es"}) {
+        cgc::CompileResult r = compile(src, "glslf", v);
+        EXPECT_TRUE(r.success) << v << ": " << r.diagnosticText;
+    }
+    cgc::CompileResult r = compile(src, "spirvf", "");
+    EXPECT_TRUE(r.success) << r.diagnosticText;
+}
+
+} // namespace
