@@ -343,14 +343,11 @@ private:
                     std::set<std::string>& givenSettings) {
         const CompiledStage& vs = program(pass.vs, true);
         const CompiledStage& fs = program(pass.fs, false);
-        for (const SamplerBinding& s : vs.layout.samplers)
-            if (s.dim == SamplerDim::Rect || s.dim == SamplerDim::Other)
-                throw std::runtime_error("sampler " + s.name +
-                                         ": only 1D, 2D, 3D and cube samplers are supported");
-        for (const SamplerBinding& s : fs.layout.samplers)
-            if (s.dim == SamplerDim::Rect || s.dim == SamplerDim::Other)
-                throw std::runtime_error("sampler " + s.name +
-                                         ": only 1D, 2D, 3D and cube samplers are supported");
+        for (const CompiledStage* st : {&vs, &fs})
+            for (const SamplerBinding& s : st->layout.samplers)
+                if (s.dim == SamplerDim::Rect || s.dim == SamplerDim::Other)
+                    throw std::runtime_error("sampler " + s.name +
+                                             ": only 1D, 2D, 3D and cube samplers are supported");
 
         // Textures first: uploading submits work of its own.
         std::set<std::string> matched;
@@ -448,6 +445,15 @@ private:
                 std::vector<VkWriteDescriptorSet> writes;
                 std::deque<VkDescriptorBufferInfo> bufferInfos;
                 std::deque<VkDescriptorImageInfo> imageInfos;
+                auto write = [&](uint32_t binding, VkDescriptorType type) -> VkWriteDescriptorSet& {
+                    VkWriteDescriptorSet w{};
+                    w.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET;
+                    w.dstSet = sets[d][size_t(i)];
+                    w.dstBinding = binding;
+                    w.descriptorCount = 1;
+                    w.descriptorType = type;
+                    return writes.emplace_back(w);
+                };
                 for (const UniformBlock& b : stages[i]->layout.blocks) {
                     UniformFillReport report;
                     std::vector<uint8_t> bytes;
@@ -463,27 +469,15 @@ private:
                                                        VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT);
                     std::memcpy(ubo.mapped, bytes.data(), bytes.size());
                     bufferInfos.push_back({ubo.buffer, 0, VK_WHOLE_SIZE});
-                    VkWriteDescriptorSet w{};
-                    w.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET;
-                    w.dstSet = sets[d][size_t(i)];
-                    w.dstBinding = b.binding;
-                    w.descriptorCount = 1;
-                    w.descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
-                    w.pBufferInfo = &bufferInfos.back();
-                    writes.push_back(w);
+                    write(b.binding, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER).pBufferInfo =
+                        &bufferInfos.back();
                 }
                 for (const SamplerBinding& s : stages[i]->layout.samplers) {
                     const BoundTexture& tex = bound.at({s.set, s.binding});
                     imageInfos.push_back(
                         {tex.sampler, tex.view, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL});
-                    VkWriteDescriptorSet w{};
-                    w.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET;
-                    w.dstSet = sets[d][size_t(i)];
-                    w.dstBinding = s.binding;
-                    w.descriptorCount = 1;
-                    w.descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
-                    w.pImageInfo = &imageInfos.back();
-                    writes.push_back(w);
+                    write(s.binding, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER).pImageInfo =
+                        &imageInfos.back();
                 }
                 if (!writes.empty())
                     vkUpdateDescriptorSets(vk_.device(), uint32_t(writes.size()), writes.data(), 0,

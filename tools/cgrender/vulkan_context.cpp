@@ -149,6 +149,17 @@ uint32_t VulkanContext::memoryType(uint32_t bits, VkMemoryPropertyFlags want) co
     throw std::runtime_error("no suitable Vulkan memory type");
 }
 
+VkDeviceMemory VulkanContext::allocate(const VkMemoryRequirements& req,
+                                       VkMemoryPropertyFlags want) {
+    VkMemoryAllocateInfo ai{};
+    ai.sType = VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO;
+    ai.allocationSize = req.size;
+    ai.memoryTypeIndex = memoryType(req.memoryTypeBits, want);
+    VkDeviceMemory memory;
+    CGR_VK(vkAllocateMemory(device_, &ai, nullptr, &memory));
+    return memory;
+}
+
 HostBuffer& VulkanContext::createBuffer(VkDeviceSize size, VkBufferUsageFlags usage) {
     buffers_.emplace_back();
     HostBuffer& b = buffers_.back();
@@ -161,12 +172,8 @@ HostBuffer& VulkanContext::createBuffer(VkDeviceSize size, VkBufferUsageFlags us
     CGR_VK(vkCreateBuffer(device_, &ci, nullptr, &b.buffer));
     VkMemoryRequirements req;
     vkGetBufferMemoryRequirements(device_, b.buffer, &req);
-    VkMemoryAllocateInfo ai{};
-    ai.sType = VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO;
-    ai.allocationSize = req.size;
-    ai.memoryTypeIndex = memoryType(req.memoryTypeBits, VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT |
-                                                            VK_MEMORY_PROPERTY_HOST_COHERENT_BIT);
-    CGR_VK(vkAllocateMemory(device_, &ai, nullptr, &b.memory));
+    b.memory =
+        allocate(req, VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT);
     CGR_VK(vkBindBufferMemory(device_, b.buffer, b.memory, 0));
     CGR_VK(vkMapMemory(device_, b.memory, 0, VK_WHOLE_SIZE, 0, &b.mapped));
     std::memset(b.mapped, 0, size_t(b.size));
@@ -199,11 +206,7 @@ GpuImage& VulkanContext::createImage(VkImageType type, VkImageViewType viewType,
     CGR_VK(vkCreateImage(device_, &ci, nullptr, &img.image));
     VkMemoryRequirements req;
     vkGetImageMemoryRequirements(device_, img.image, &req);
-    VkMemoryAllocateInfo ai{};
-    ai.sType = VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO;
-    ai.allocationSize = req.size;
-    ai.memoryTypeIndex = memoryType(req.memoryTypeBits, 0);
-    CGR_VK(vkAllocateMemory(device_, &ai, nullptr, &img.memory));
+    img.memory = allocate(req, 0);
     CGR_VK(vkBindImageMemory(device_, img.image, img.memory, 0));
     VkImageViewCreateInfo vi{};
     vi.sType = VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO;

@@ -94,6 +94,7 @@ public:
 
 private:
     uint32_t memoryType(uint32_t bits, VkMemoryPropertyFlags want) const;
+    VkDeviceMemory allocate(const VkMemoryRequirements& req, VkMemoryPropertyFlags want);
 
     VkInstance instance_ = VK_NULL_HANDLE;
     VkPhysicalDevice phys_ = VK_NULL_HANDLE;
