@@ -37,8 +37,22 @@ struct CompileOptions {
     // afterwards; names of the uniform block members and samplers are kept). No effect on
     // GLSL profiles.
     bool optimize = false;
+    // CgFX effect syntax (techniques, passes, sampler_state, annotations; docs/cgfx.md): Auto
+    // turns it on for files named *.cgfx or *.fx (cgc's -fx / -nofx force it on or off).
+    enum class EffectSyntax { Auto, On, Off };
+    EffectSyntax effects = EffectSyntax::Auto;
     // Reads #include files; defaults to the file system.
     SourceManager::Loader loader;
+};
+
+// One leaf of a struct uniform (or of an array of structs), addressed by dotted path.
+struct ReflectedMember {
+    std::string cgName;   // full Cg path: "IN.video_size", "lights[1].color"
+    std::string glslName; // the same path in the emitted code: "IN.video_size", "common_.texture_"
+                          // (GLSL profiles: members renamed as glsl_names.h says; SPIR-V: the
+                          // block member's name, then the Cg member names)
+    std::string type;     // Cg type of the leaf, e.g. "float2" (arrays: the element type)
+    int arraySize = 0;    // an array member (float w[4] in a struct) stays one leaf
 };
 
 // One interface variable of the emitted program, as a host binds it.
@@ -59,10 +73,24 @@ struct ReflectedVariable {
     // is one entry, so its value holds every member / element; were a struct uniform reflected
     // as separate dotted members, each member entry would carry its own part.
     std::vector<double> defaultValue;
+    // Struct uniforms (and arrays of structs, element by element): every leaf, in Cg order,
+    // with its dotted Cg path and emitted path. Empty for other variables.
+    std::vector<ReflectedMember> members;
+};
+
+// A RetroArch/libretro-style `#pragma parameter NAME "Label" initial minimum maximum [step]`
+// line: a user-tunable value the host may expose (and set as the uniform NAME, when the
+// program declares one). cgc accepts every #pragma silently; well-formed parameter lines are
+// reported here, in source order, whatever the profile.
+struct ParameterPragma {
+    std::string name;
+    std::string label;
+    double initial = 0, minimum = 0, maximum = 0, step = 0; // step 0 when omitted
 };
 
 struct Reflection {
     ShaderStage stage = ShaderStage::Vertex;
+    std::vector<ParameterPragma> parameters;
     std::vector<ReflectedVariable> uniforms;
     std::vector<ReflectedVariable> samplers;
     std::vector<ReflectedVariable> inputs;

@@ -3,6 +3,7 @@
 #include "cgc/compiler.h"
 
 #include "backends/glsl/glsl_backend.h"
+#include "backends/glsl/glsl_names.h"
 #include "backends/spirv/spirv_backend.h"
 #include "frontend/parser.h"
 #include "frontend/preprocessor.h"
@@ -11,6 +12,7 @@
 #include "sema/lower.h"
 #include "sema/sema.h"
 
+#include <cstdlib>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -27,9 +29,81 @@ std::vector<std::string> supportedProfiles() {
 
 namespace {
 
+// `parameter NAME "Label" initial minimum maximum [step]` (the text after #pragma, tokens
+// joined by single spaces, so a negative number may read "- 0.5").
+std::optional<ParameterPragma> parseParameterPragma(const std::string& text) {
+    std::istringstream in(text);
+    std::string word;
+    if (!(in >> word) || word != "parameter") return std::nullopt;
+    ParameterPragma p;
+    if (!(in >> p.name)) return std::nullopt;
+    in >> std::ws;
+    if (in.peek() != '"') return std::nullopt;
+    in.get();
+    for (int c = in.get(); c != '"'; c = in.get()) {
+        if (c == EOF) return std::nullopt;
+        if (c == '\\' && in.peek() != EOF) c = in.get();
+        p.label += char(c);
+    }
+    std::vector<double> numbers;
+    std::string tok;
+    bool negate = false;
+    while (in >> tok) {
+        if (tok == "-" || tok == "+") {
+            negate = tok == "-" ? !negate : negate;
+            continue;
+        }
+        if (!tok.empty() && (tok.back() == 'f' || tok.back() == 'F' || tok.back() == 'h'))
+            tok.pop_back();
+        char* end = nullptr;
+        double v = std::strtod(tok.c_str(), &end);
+        if (tok.empty() || *end != '\0') return std::nullopt;
+        numbers.push_back(negate ? -v : v);
+        negate = false;
+    }
+    if (numbers.size() < 3 || numbers.size() > 4) return std::nullopt;
+    p.initial = numbers[0];
+    p.minimum = numbers[1];
+    p.maximum = numbers[2];
+    if (numbers.size() == 4) p.step = numbers[3];
+    return p;
+}
+
+// Every leaf under a struct (or array of struct) of type `t`, at paths `cg` / `out`.
+// `glslNames`: members are renamed as the GLSL printer does; otherwise (SPIR-V) they keep
+// their Cg names.
+void collectMembers(const ir::Type* t, const std::string& cg, const std::string& out,
+                    bool glslNames, std::vector<ReflectedMember>& members) {
+    if (t->isArray() && t->element()->isStruct() && t->arrayLength() > 0) {
+        for (int i = 0; i < t->arrayLength(); ++i) {
+            std::string idx = "[" + std::to_string(i) + "]";
+            collectMembers(t->element(), cg + idx, out + idx, glslNames, members);
+        }
+        return;
+    }
+    if (!t->isStruct()) {
+        ReflectedMember m;
+        m.cgName = cg;
+        m.glslName = out;
+        if (t->isArray()) {
+            m.arraySize = t->arrayLength();
+            t = t->element();
+        }
+        m.type = t->str();
+        members.push_back(std::move(m));
+        return;
+    }
+    std::vector<std::string> cgNames;
+    for (const ir::StructMember& sm : t->members()) cgNames.push_back(sm.name);
+    std::vector<std::string> emitted = glslNames ? glsl::structMemberNames(cgNames) : cgNames;
+    for (size_t i = 0; i < cgNames.size(); ++i)
+        collectMembers(t->members()[i].type, cg + "." + cgNames[i], out + "." + emitted[i],
+                       glslNames, members);
+}
+
 void fillReflection(const ir::Module& m,
                     const std::map<const ir::Instruction*, std::string>& emittedNames,
-                    Reflection& r) {
+                    bool glslNames, Reflection& r) {
     for (const ir::Instruction* g : m.globals()) {
         ReflectedVariable v;
         auto it = emittedNames.find(g);
@@ -45,6 +119,9 @@ void fillReflection(const ir::Module& m,
             v.cgName = g->uniform().cgName;
             v.semantic = g->uniform().semantic;
             v.defaultValue = g->uniform().defaultValue;
+            if (g->type()->element()->isStruct() ||
+                (g->type()->element()->isArray() && t->isStruct()))
+                collectMembers(g->type()->element(), v.cgName, v.glslName, glslNames, v.members);
             (t->isSampler() ? r.samplers : r.uniforms).push_back(v);
             break;
         case ir::AddressSpace::Input:
@@ -83,13 +160,25 @@ CompileResult compileImpl(SourceManager& sm, uint32_t file, const CompileOptions
     for (const MacroDefinition& d : options.macros)
         ppOptions.macros.push_back({d.name, d.value, d.undefine});
     PreprocessResult pp = preprocess(sm, file, ppOptions, diags);
+    for (const Pragma& p : pp.pragmas)
+        if (auto param = parseParameterPragma(p.text))
+            result.reflection.parameters.push_back(std::move(*param));
     if (options.preprocessOnly) {
         result.output = printPreprocessed(pp.tokens, sm);
         return finish();
     }
     if (!profile || diags.hasErrors()) return finish();
 
-    auto tu = parse(pp.tokens, diags);
+    ParserOptions parserOptions;
+    const std::string& name = sm.name(file);
+    auto endsWith = [&](std::string_view suffix) {
+        return name.size() >= suffix.size() &&
+               name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0;
+    };
+    parserOptions.effects = options.effects == CompileOptions::EffectSyntax::On ||
+                            (options.effects == CompileOptions::EffectSyntax::Auto &&
+                             (endsWith(".cgfx") || endsWith(".fx")));
+    auto tu = parse(pp.tokens, diags, parserOptions);
     if (diags.hasErrors()) return finish();
 
     ir::Module module(profile->stage == TargetStage::Vertex ? ir::Stage::Vertex
@@ -133,7 +222,7 @@ CompileResult compileImpl(SourceManager& sm, uint32_t file, const CompileOptions
         }
         std::map<const ir::Instruction*, std::string> names;
         for (const auto& [var, placement] : out.uniforms) names[var] = placement.name;
-        fillReflection(module, names, result.reflection);
+        fillReflection(module, names, false, result.reflection);
         if (!options.noCode) {
             if (profile->spirvText)
                 result.output = spirv::disassemble(out.words, profile->spirvVersion);
@@ -143,7 +232,7 @@ CompileResult compileImpl(SourceManager& sm, uint32_t file, const CompileOptions
     }
     if (!glsl::canGenerate(module, *profile, diags)) return finish();
     glsl::GlslOutput out = glsl::generate(module, *profile);
-    fillReflection(module, out.globalNames, result.reflection);
+    fillReflection(module, out.globalNames, true, result.reflection);
     if (!options.noCode) result.output = std::move(out.code);
     return finish();
 }

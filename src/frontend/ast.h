@@ -89,6 +89,16 @@ enum class AssignOp { None, Mul, Div, Mod, Add, Sub, Shl, Shr, BitAnd, BitXor, B
 
 const char* unaryOpSpelling(UnaryOp op);
 const char* binaryOpSpelling(BinaryOp op);
+
+// OpenGL state available to Cg programs as `glstate.*` (docs/cgfx.md).
+struct GlstateEntry {
+    const char* typeName; // "float4x4" or "float4"
+    std::string builtin;  // GLSL <= 1.30 compatibility expression in cgc's storage; "" if none
+};
+// The entry of a complete path such as "glstate.matrix.inverse.modelview[0]"; null if none.
+const GlstateEntry* findGlstate(const std::string& path);
+// True if `path` ("glstate", "glstate.matrix", "glstate.light[2]") begins some entry's path.
+bool isGlstatePrefix(const std::string& path);
 const char* assignOpSpelling(AssignOp op);
 
 struct Expr : Node {
@@ -238,6 +248,10 @@ struct VarDecl : Node {
     std::string registerBinding;    // `register(s0)` -> "s0"
     Expr* init = nullptr;           // initializer or parameter default
     const ir::Type* type = nullptr; // sema: full type including array dims
+    // A uniform the parser synthesized for an OpenGL state reference (`glstate.matrix.mvp`):
+    // the dotted Cg path and the GLSL compatibility built-in it reads, if any.
+    std::string glstatePath;
+    std::string glstateBuiltin;
 };
 
 struct StructDecl : Node {
@@ -373,9 +387,32 @@ private:
     std::vector<std::unique_ptr<Node>> nodes_;
 };
 
+// CgFX (ParserOptions::effects): `technique T { pass P { VertexProgram = compile vp40 f(); } }`.
+struct StateAssignment {
+    SourceLoc loc;
+    std::string state;          // VertexProgram, DepthTestEnable, MinFilter ...
+    std::string index;          // `Texture[0] = ...`; empty if none
+    std::string value;          // the value's tokens, space-separated (not for compile)
+    std::string compileProfile; // `compile PROFILE entry(args)`
+    std::string compileEntry;
+    SourceLoc compileEntryLoc;
+    std::vector<Expr*> compileArgs;
+};
+struct Pass {
+    SourceLoc loc;
+    std::string name;
+    std::vector<StateAssignment> states;
+};
+struct Technique {
+    SourceLoc loc;
+    std::string name;
+    std::vector<Pass> passes;
+};
+
 struct TranslationUnit {
     AstContext context;
     std::vector<TopLevel> decls;
+    std::vector<Technique> techniques; // CgFX only
 };
 
 } // namespace cgc::ast

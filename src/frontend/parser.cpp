@@ -332,6 +332,11 @@ private:
         }
         return false;
     }
+    bool isDeclaredName(const std::string& name) const {
+        for (const auto& scope : scopes_)
+            if (scope.count(name)) return true;
+        return false;
+    }
     bool isTypeName(const Token& t) const {
         return t.is(TokenKind::Identifier) && (isBuiltinTypeName(t.text) || isUserType(t.text));
     }
@@ -392,6 +397,16 @@ private:
     void parseRegister(VarDecl* v);
     void skipAnnotation();
     Expr* parseInitializer();
+    // CgFX (ParserOptions::effects)
+    void parseTechnique();
+    void parseStateBlock(std::vector<StateAssignment>& out);
+    StateAssignment parseStateAssignment();
+    void skipBalancedUntilSemicolon();
+    bool skipEffectDeclaration();
+    // Standard-library names usable without a declaration
+    bool isPredefinedUse(const std::string& name) const;
+    void usePredefinedStruct(const std::string& name, SourceLoc loc);
+    Expr* parseGlstate(const Token& first);
     Expr* parseBraceInitializer();
 
     Stmt* parseStatement();
@@ -419,7 +434,10 @@ private:
     DiagnosticEngine& diags_;
     ParserOptions opts_;
     std::unique_ptr<TranslationUnit> tu_;
-    std::vector<std::unordered_map<std::string, bool>> scopes_;
+    std::vector<std::unordered_map<std::string, bool>> scopes_; // [0]: predefined names
+    std::vector<TopLevel> predefined_; // synthesized declarations, placed before the file's
+    std::unordered_map<std::string, VarDecl*> glstateVars_;
+    std::unordered_set<std::string> predefinedStructs_;
     size_t pos_ = 0;
     int open_ = 0;         // brackets of any kind currently open
     int depth_ = 0;        // DepthGuard levels
@@ -460,16 +478,23 @@ void Parser::recover(size_t start, int startOpen) {
 // translation-unit := external-declaration* EOF
 std::unique_ptr<TranslationUnit> Parser::run() {
     tu_ = std::make_unique<TranslationUnit>();
-    scopes_.emplace_back();
+    scopes_.emplace_back(); // the standard library's predefined types
+    for (const char* name : {"fragout", "fragout_float"}) scopes_.back()[name] = true;
+    scopes_.emplace_back(); // file scope
     while (!at(TokenKind::EndOfFile) && !stopped()) {
         size_t start = pos_;
         int startOpen = open_;
         try {
-            parseExternalDeclaration();
+            if (opts_.effects && atWord("technique"))
+                parseTechnique();
+            else if (!(opts_.effects && skipEffectDeclaration()))
+                parseExternalDeclaration();
         } catch (const ParseError&) {
             recover(start, startOpen);
         }
     }
+    tu_->decls.insert(tu_->decls.begin(), std::make_move_iterator(predefined_.begin()),
+                      std::make_move_iterator(predefined_.end()));
     return std::move(tu_);
 }
 
@@ -607,6 +632,7 @@ TypeSpec Parser::parseTypeSpecifier() {
     if (!isTypeName(t)) typeExpected(t);
     ts.name = t.text;
     next();
+    if (isPredefinedUse(ts.name)) usePredefinedStruct(ts.name, ts.loc);
     return ts;
 }
 
@@ -749,7 +775,16 @@ VarDecl* Parser::parseParameter() {
     parseArraySuffixes(v->arrayDims);
     parseBinding(v);
     skipAnnotation();
-    if (accept(TokenKind::Equal)) v->init = parseInitializer();
+    // CgFX: `sampler2D s = sampler_state { MinFilter = Linear; };` (the states are not kept).
+    if (opts_.effects && at(TokenKind::Equal) && peek(1).isIdent("sampler_state") &&
+        peek(2).is(TokenKind::LBrace)) {
+        next();
+        next();
+        std::vector<StateAssignment> states;
+        parseStateBlock(states);
+    } else if (accept(TokenKind::Equal)) {
+        v->init = parseInitializer();
+    }
     declare(name, false);
     return v;
 }
@@ -774,7 +809,16 @@ VarDecl* Parser::parseInitDeclarator(const Qualifiers& q, const TypeSpec& ts,
     parseArraySuffixes(v->arrayDims);
     parseBinding(v);
     skipAnnotation();
-    if (accept(TokenKind::Equal)) v->init = parseInitializer();
+    // CgFX: `sampler2D s = sampler_state { MinFilter = Linear; };` (the states are not kept).
+    if (opts_.effects && at(TokenKind::Equal) && peek(1).isIdent("sampler_state") &&
+        peek(2).is(TokenKind::LBrace)) {
+        next();
+        next();
+        std::vector<StateAssignment> states;
+        parseStateBlock(states);
+    } else if (accept(TokenKind::Equal)) {
+        v->init = parseInitializer();
+    }
     declare(v->name, false);
     return v;
 }
@@ -824,7 +868,7 @@ void Parser::parseRegister(VarDecl* v) {
 // annotation := '<' ... '>'          -- CgFX: reported (C0502) and skipped
 void Parser::skipAnnotation() {
     if (!at(TokenKind::Less)) return;
-    report(peek(), "C0502", "CgFX annotations are not supported here");
+    if (!opts_.effects) report(peek(), "C0502", "CgFX annotations are not supported here");
     next();
     while (!at(TokenKind::EndOfFile) && !at(TokenKind::Greater) && !at(TokenKind::LBrace) &&
            !at(TokenKind::RBrace))
@@ -1211,9 +1255,211 @@ Expr* Parser::parsePrimary() {
         parseArguments(c->args);
         return c;
     }
+    if (t.text == "glstate" && at(TokenKind::Dot) && !isDeclaredName("glstate"))
+        return parseGlstate(t);
     NameExpr* n = make<NameExpr>(loc);
     n->name = t.text;
     return n;
+}
+
+// ---------------------------------------------------------------- predefined names
+
+// A type name that refers to the standard library's predefined struct (the innermost scope
+// that knows the name is the predefined one).
+bool Parser::isPredefinedUse(const std::string& name) const {
+    for (size_t i = scopes_.size(); i-- > 1;)
+        if (scopes_[i].count(name)) return false;
+    return scopes_.front().count(name) != 0;
+}
+
+// The predefined fragment output structures (User's Manual, "Predefined Fragment Program
+// Output Structures"), declared before the file's first declaration when first used.
+void Parser::usePredefinedStruct(const std::string& name, SourceLoc loc) {
+    if (!predefinedStructs_.insert(name).second) return;
+    StructDecl* s = make<StructDecl>(loc);
+    s->name = name;
+    auto field = [&](const char* type, const char* fieldName, const char* semantic) {
+        VarDecl* f = make<VarDecl>(loc);
+        f->scope = VarDecl::Scope::StructMember;
+        f->typeSpec.loc = loc;
+        f->typeSpec.name = type;
+        f->name = fieldName;
+        f->semantic = semantic;
+        f->semanticLoc = loc;
+        s->fields.push_back(f);
+    };
+    field(name == "fragout" ? "half4" : "float4", "col", "COLOR");
+    field("float", "depth", "DEPTH");
+    TopLevel t = topLevel(TopLevel::Kind::Struct);
+    t.structDecl = s;
+    predefined_.push_back(std::move(t));
+}
+
+// glstate-reference := 'glstate' ( '.' identifier | '[' integer-constant ']' )+
+//     -- a path of docs/cgfx.md; becomes a reference to a synthesized uniform
+Expr* Parser::parseGlstate(const Token& first) {
+    SourceLoc loc = first.userLoc();
+    std::string path = "glstate";
+    const GlstateEntry* entry = nullptr;
+    while (!(entry = findGlstate(path))) {
+        std::string candidate;
+        if (at(TokenKind::Dot) && peek(1).is(TokenKind::Identifier)) {
+            candidate = path + "." + peek(1).text;
+        } else if (at(TokenKind::LBracket) && peek(1).is(TokenKind::IntLiteral) &&
+                   peek(2).is(TokenKind::RBracket) && peek(1).text.size() <= 3 &&
+                   peek(1).text.find_first_not_of("0123456789") == std::string::npos) {
+            candidate = path + "[" + std::to_string(std::stoi(peek(1).text)) + "]";
+        } else {
+            fail(peek(), "C1008",
+                 "\"" + path +
+                     "\" is not OpenGL state (glstate.* needs a constant index and "
+                     "a complete path)");
+        }
+        if (!findGlstate(candidate) && !isGlstatePrefix(candidate))
+            fail(peek(1), "C1008", "undefined OpenGL state \"" + candidate + "\"");
+        bool indexed = at(TokenKind::LBracket);
+        next();
+        next();
+        if (indexed) next();
+        path = candidate;
+    }
+    VarDecl*& v = glstateVars_[path];
+    if (!v) {
+        std::string name;
+        for (char c : path) {
+            if (c == '.' || c == '[')
+                name += '_';
+            else if (c != ']')
+                name += c;
+        }
+        v = make<VarDecl>(loc);
+        v->scope = VarDecl::Scope::Global;
+        v->quals.isUniform = true;
+        v->typeSpec.loc = loc;
+        v->typeSpec.name = entry->typeName;
+        v->name = name;
+        v->glstatePath = path;
+        v->glstateBuiltin = entry->builtin;
+        TopLevel t = topLevel(TopLevel::Kind::Variables);
+        t.vars.push_back(v);
+        predefined_.push_back(std::move(t));
+    }
+    NameExpr* n = make<NameExpr>(loc);
+    n->name = v->name;
+    return n;
+}
+
+// ---------------------------------------------------------------- CgFX
+
+// technique := 'technique' [identifier] [annotation] '{' pass* '}'
+// pass := 'pass' [identifier] [annotation] '{' state-assignment* '}'
+void Parser::parseTechnique() {
+    DepthGuard guard(*this);
+    Technique tech;
+    tech.loc = next().userLoc(); // technique
+    if (isNameToken(peek())) tech.name = next().text;
+    skipAnnotation();
+    expect(TokenKind::LBrace);
+    while (!at(TokenKind::RBrace)) {
+        if (!atWord("pass")) unexpected(peek());
+        Pass pass;
+        pass.loc = next().userLoc();
+        if (isNameToken(peek())) pass.name = next().text;
+        skipAnnotation();
+        parseStateBlock(pass.states);
+        tech.passes.push_back(std::move(pass));
+    }
+    expect(TokenKind::RBrace);
+    accept(TokenKind::Semicolon);
+    tu_->techniques.push_back(std::move(tech));
+}
+
+// state-block := '{' state-assignment* '}'
+void Parser::parseStateBlock(std::vector<StateAssignment>& out) {
+    DepthGuard guard(*this);
+    expect(TokenKind::LBrace);
+    while (!at(TokenKind::RBrace) && !at(TokenKind::EndOfFile))
+        out.push_back(parseStateAssignment());
+    expect(TokenKind::RBrace);
+}
+
+// state-assignment := identifier ['[' integer-constant ']'] '=' state-value ';'
+// state-value := 'compile' identifier identifier call-arguments
+//     | anything balanced up to the ';' (`true`, `Linear`, `<tex>`, `float4(1, 0, 0, 1)`)
+StateAssignment Parser::parseStateAssignment() {
+    StateAssignment st;
+    const Token& name = peek();
+    if (!name.is(TokenKind::Identifier) || isKeyword(name.text)) unexpected(name);
+    st.loc = name.userLoc();
+    st.state = name.text;
+    next();
+    if (accept(TokenKind::LBracket)) {
+        const Token& ix = peek();
+        if (!ix.is(TokenKind::IntLiteral)) unexpected(ix);
+        st.index = ix.text;
+        next();
+        expect(TokenKind::RBracket);
+    }
+    expect(TokenKind::Equal);
+    if (atWord("compile")) {
+        next();
+        const Token& profile = peek();
+        if (!profile.is(TokenKind::Identifier)) unexpected(profile);
+        st.compileProfile = profile.text;
+        next();
+        const Token& entry = peek();
+        if (!isNameToken(entry)) unexpected(entry);
+        st.compileEntry = entry.text;
+        st.compileEntryLoc = entry.userLoc();
+        next();
+        parseArguments(st.compileArgs);
+        expect(TokenKind::Semicolon);
+        return st;
+    }
+    size_t begin = pos_;
+    skipBalancedUntilSemicolon();
+    for (size_t i = begin; i < pos_; ++i) st.value += (i > begin ? " " : "") + toks_[i].text;
+    expect(TokenKind::Semicolon);
+    return st;
+}
+
+// Skips a state value: tokens with balanced brackets, up to the `;` that ends it.
+void Parser::skipBalancedUntilSemicolon() {
+    int depth = 0;
+    size_t begin = pos_;
+    while (!at(TokenKind::EndOfFile)) {
+        if (depth == 0 && (at(TokenKind::Semicolon) || at(TokenKind::RBrace))) break;
+        if (at(TokenKind::LParen) || at(TokenKind::LBracket) || at(TokenKind::LBrace)) ++depth;
+        if (at(TokenKind::RParen) || at(TokenKind::RBracket) || at(TokenKind::RBrace)) --depth;
+        next();
+    }
+    if (pos_ == begin) unexpected(peek());
+}
+
+// Effect-level declarations with no meaning for one program: `texture t [: SEM] [<...>]
+// [= ...];` and `string s [: SEM] [<...>] = "...";`. Returns false for anything else.
+bool Parser::skipEffectDeclaration() {
+    bool texture = atWord("texture") && !isDeclaredName("texture");
+    bool string = atWord("string");
+    if (!texture && !string) return false;
+    if (!isNameToken(peek(1))) return false;
+    if (string) { // a string with a literal initializer; others are ordinary declarations
+        size_t k = 2;
+        if (peek(k).is(TokenKind::Colon)) k += 2;
+        if (peek(k).is(TokenKind::Less)) return false; // annotated: keep it simple, parse
+        if (!peek(k).is(TokenKind::Equal) || !peek(k + 1).is(TokenKind::StringLiteral))
+            return false;
+    }
+    next();
+    declare(next().text, false);
+    if (accept(TokenKind::Colon)) {
+        if (!peek().is(TokenKind::Identifier)) unexpected(peek());
+        next();
+    }
+    skipAnnotation();
+    if (accept(TokenKind::Equal)) skipBalancedUntilSemicolon();
+    expect(TokenKind::Semicolon);
+    return true;
 }
 
 // call-arguments := '(' [assignment-expression (',' assignment-expression)*] ')'

@@ -10,6 +10,10 @@ namespace cgc {
 
 struct ParserOptions {
     int maxNestingDepth = 256; // statements + expressions + brace lists, against stack overflow
+    // CgFX effect syntax (techniques, passes, sampler_state, annotations, `texture` and
+    // effect-level `string` declarations), as cgc's -fx mode and .cgfx files. Off: such syntax
+    // is C0502 (docs/cgfx.md).
+    bool effects = false;
 };
 
 // Parses preprocessed tokens into a translation unit. Syntax errors are reported

@@ -173,6 +173,11 @@ struct UniformInfo {
     // matrices row by row, arrays element by element, structs member by member; converted to
     // the uniform's scalar kind (bool 0/1, ints exact). Empty: no (constant) default.
     std::vector<double> defaultValue;
+    // OpenGL state (`glstate.matrix.mvp`): the Cg path, and the GLSL compatibility built-in
+    // holding it in cgc's matrix storage (gl_ModelViewProjectionMatrixTranspose), which GLSL
+    // before 1.40 reads instead of declaring a uniform; empty if none (docs/cgfx.md).
+    std::string glstate;
+    std::string glslBuiltin;
 };
 
 class Instruction : public Value {

@@ -415,7 +415,9 @@ void Lowerer::declareGlobals() {
                          isUniform ? ir::AddressSpace::Uniform : ir::AddressSpace::Private, init);
         if (isUniform) {
             ir::UniformInfo& u = m_.uniformOf(var);
-            u.cgName = g->name;
+            u.cgName = g->glstatePath.empty() ? g->name : g->glstatePath;
+            u.glstate = g->glstatePath;
+            u.glslBuiltin = g->glstateBuiltin;
             u.semantic = g->semantic;
             u.registerBinding = g->registerBinding;
             if (g->init) u.defaultValue = uniformDefault(g->init, g->type);

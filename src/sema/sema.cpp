@@ -566,6 +566,7 @@ SemaResult Checker::run() {
     pushScope(); // global scope
     for (TopLevel& top : tu_.decls) declareGlobal(top);
     for (FunctionDecl* f : functions_) checkFunctionBody(f);
+    checkTechniques();
     out.structs = structs_;
     out.assigned = assigned_;
     if (options_.checkOnly) return out;
@@ -588,6 +589,23 @@ SemaResult Checker::run() {
     checkEntrySemantics(out.entry);
     computeReachable(out);
     return out;
+}
+
+// CgFX: every `compile PROFILE entry(args)` names a function defined in the file.
+void Checker::checkTechniques() {
+    for (const Technique& t : tu_.techniques)
+        for (const Pass& p : t.passes)
+            for (const StateAssignment& st : p.states) {
+                if (st.compileEntry.empty()) continue;
+                Symbol* s = lookup(st.compileEntry);
+                bool defined = false;
+                if (s)
+                    for (FunctionDecl* f : s->functions) defined = defined || f->body;
+                if (!defined)
+                    diags_.error("C1012", st.compileEntryLoc,
+                                 "undefined function \"" + st.compileEntry + "\" in " + st.state +
+                                     " of technique \"" + t.name + "\"");
+            }
 }
 
 SemaResult analyze(TranslationUnit& tu, const Profile& profile, const SemaOptions& options,

@@ -29,6 +29,7 @@ public:
     // ---- sema.cpp
     void declareGlobal(ast::TopLevel& top);
     void checkFunctionBody(ast::FunctionDecl* f);
+    void checkTechniques();
     void checkStmt(ast::Stmt* s);
     void checkLocalDecl(ast::DeclStmt* d);
     void checkVarDecl(ast::VarDecl* v);

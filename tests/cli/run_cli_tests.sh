@@ -333,6 +333,23 @@ case_nocode_error() {
     cgc -profile glslv -nocode bad.cg
     expect_rc 1 && err_has 'error C1008'
 }
+write_effect() {
+    cat >"$1" <<'CG'
+float4 main_f(float4 c : COLOR, uniform float4 tint) : COLOR { return c * tint; }
+sampler2D decal = sampler_state { MinFilter = Linear; };
+technique Main <string ui = "main";> {
+    pass P0 { FragmentProgram = compile glslf main_f(); DepthTestEnable = true; }
+}
+CG
+}
+case_cgfx_by_extension() {
+    write_effect a.cgfx
+    cgc -profile glslf -entry main_f a.cgfx
+    expect_rc 0 && out_has 'cg_out_COLOR0' &&
+        { cp a.cgfx a.cg; cgc -profile glslf -entry main_f a.cg; expect_rc 1; } &&
+        err_has 'C0502' && { cgc -profile glslf -entry main_f -fx a.cg; expect_rc 0; } &&
+        { cgc -profile glslf -entry main_f -nofx a.cgfx; expect_rc 1; } && err_has 'C0502'
+}
 case_ir() {
     write_vp a.cg
     cgc -profile glslv -ir a.cg
@@ -346,7 +363,7 @@ for c in help long_help version version_short profiles unknown_option missing_ar
     listing_file_success preprocess_define preprocess_define_separate preprocess_undefine \
     include_dir profile_option_version profileopts_long_form spirv_binary spirv_text entry_select \
     not_implemented_options spirv_optimize spirv_optimize_names glsl_ignores_optimize \
-    nowarn_numbers nowarn quiet nocode nocode_error ir; do
+    nowarn_numbers nowarn quiet nocode nocode_error cgfx_by_extension ir; do
     t "$c"
 done
 

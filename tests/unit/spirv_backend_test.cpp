@@ -648,7 +648,9 @@ TEST(SpirvBackend, EveryBuiltinOverloadValidates) {
                                      " N=" + std::to_string(n) +
                                      (stage == Stage::Vertex ? " vertex" : " fragment"));
                         BuiltinCase c = buildBuiltinCase(fn, int(o), n, stage, v);
-                        bool rect = fn == BuiltinFn::TexRECT || fn == BuiltinFn::TexRECTProj;
+                        bool rect = fn == BuiltinFn::TexRECT || fn == BuiltinFn::TexRECTProj ||
+                                    fn == BuiltinFn::TexRECTLod || fn == BuiltinFn::TexRECTBias ||
+                                    fn == BuiltinFn::TexRECTFetch || fn == BuiltinFn::TexRECTSize;
                         bool oneByOne = fn == BuiltinFn::Determinant && o == 0;
                         if (rect || oneByOne) {
                             EXPECT_FALSE(c.ok);

@@ -112,6 +112,47 @@ bool isProfileLimit(const std::vector<cgc::Diagnostic>& ds) {
     return any;
 }
 
+// The same programs for spirvv / spirvf: cgc validates its SPIR-V before returning it, so a
+// success is a valid module; a refusal must be a SPIR-V profile diagnostic (C36xx).
+TEST(StdlibTable, EveryOverloadCompilesToSpirvOrIsRefusedByTheProfile) {
+    int compiled = 0, refused = 0;
+    for (const Generated& g : generatePrograms()) {
+        for (const char* profile : {"spirvf", "spirvv"}) {
+            std::string src = g.source;
+            bool vertex = std::string(profile) == "spirvv";
+            if (vertex) {
+                if (g.fragmentOnly) continue;
+                src = "void main(float4 p : POSITION, out float4 o : POSITION, out float4 c : "
+                      "COLOR" +
+                      g.source.substr(g.source.find(','),
+                                      g.source.find(") : COLOR") - g.source.find(',')) +
+                      ") {\n    o = p;\n" + g.source.substr(g.source.find("{\n") + 2);
+                auto ret = src.rfind("return ");
+                src.replace(ret, 7, "c = ");
+            }
+            SCOPED_TRACE(g.name + " " + profile + "\n" + src);
+            cgc::CompileOptions o;
+            o.profile = profile;
+            cgc::CompileResult r = cgc::compileSource(src, "stdlib.cg", o);
+            if (!r.success) {
+                bool limit = false;
+                for (const auto& d : r.diagnostics) {
+                    if (d.severity < cgc::Severity::Error) continue;
+                    limit = d.code.rfind("C36", 0) == 0;
+                    if (!limit) break;
+                }
+                EXPECT_TRUE(limit) << r.diagnosticText;
+                ++refused;
+                continue;
+            }
+            ++compiled;
+        }
+    }
+    std::printf("stdlib table (SPIR-V): %d modules compiled and validated, %d refused\n", compiled,
+                refused);
+    EXPECT_GT(compiled, refused);
+}
+
 TEST(StdlibTable, EveryOverloadCompilesOrIsRefusedByTheProfile) {
     const char* versions[] = {"version=110", "version=120", "version=330",
                               "version=450", "version=100", "version=300es"};

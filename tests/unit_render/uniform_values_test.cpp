@@ -138,6 +138,95 @@ TEST(UniformValues, AliasesTakeSceneValues) {
     EXPECT_FALSE(rep.errors.empty());
 }
 
+// An emulator-style `uniform input IN` entry parameter (the struct's name and some member
+// names are GLSL reserved words, so the GLSL profiles rename them) addressed by dotted Cg
+// paths on both compile paths.
+const char* kStructProgram = R"(
+struct input { float2 video_size; float2 texture_size; float2 output_size; float frame_count; };
+struct sample { float4 texture; float filter; };
+float4 main_fragment(float2 uv : TEXCOORD0, uniform input IN, uniform sample common,
+                     uniform sample lights[2]) : COLOR
+{
+    return float4(IN.video_size / IN.texture_size, IN.output_size.x, IN.frame_count)
+         + common.texture * common.filter + lights[1].texture * lights[0].filter + uv.xyxy;
+}
+)";
+
+const std::vector<std::string> kStructSettings = {
+    "IN.video_size=256,224",  "IN.texture_size=512,256", "IN.frame_count=42",
+    "common.texture=1,2,3,4", "common.filter=0.5",       "lights[1]=5,6,7,8,9",
+    "lights[0].filter=3"};
+
+TEST(UniformValues, StructMembersByDottedCgPathSpirvPath) {
+    Compiled c = compile(kStructProgram, "main_fragment");
+    ASSERT_EQ(c.layout.blocks.size(), 1u);
+    std::vector<UniformSetting> sets;
+    for (const std::string& t : kStructSettings) sets.push_back(setting(t));
+    SceneState scene;
+    std::vector<uint8_t> buf;
+    UniformFillReport rep;
+    fillUniformBlock(c.result.reflection, c.layout.blocks[0], sets, scene, buf, rep);
+    EXPECT_TRUE(rep.errors.empty()) << rep.errors.front();
+    EXPECT_EQ(floatAt(buf, leaf(c, "IN.video_size").offset), 256.0f);
+    EXPECT_EQ(floatAt(buf, leaf(c, "IN.video_size").offset + 4), 224.0f);
+    EXPECT_EQ(floatAt(buf, leaf(c, "IN.texture_size").offset + 4), 256.0f);
+    EXPECT_EQ(floatAt(buf, leaf(c, "IN.frame_count").offset), 42.0f);
+    EXPECT_EQ(floatAt(buf, leaf(c, "common.texture").offset + 12), 4.0f);
+    EXPECT_EQ(floatAt(buf, leaf(c, "common.filter").offset), 0.5f);
+    EXPECT_EQ(floatAt(buf, leaf(c, "lights[1].texture").offset), 5.0f);
+    EXPECT_EQ(floatAt(buf, leaf(c, "lights[1].filter").offset), 9.0f);
+    EXPECT_EQ(floatAt(buf, leaf(c, "lights[0].filter").offset), 3.0f);
+}
+
+// The GLSL path: glslang gathers cgc's GLSL uniforms into one block whose member paths are
+// the emitted names (`common_.texture_`). This test links no glslang, so it builds that block
+// from cgc's own reflection of the GLSL compile (the emitted paths glslang would report),
+// with made-up offsets, and checks the Cg paths reach the renamed leaves.
+TEST(UniformValues, StructMembersByDottedCgPathGlslPath) {
+    cgc::CompileOptions o;
+    o.profile = "glslf";
+    o.entry = "main_fragment";
+    o.profileOptions = {"version=330"};
+    cgc::CompileResult r = cgc::compileSource(kStructProgram, "test.cg", o);
+    ASSERT_TRUE(r.success) << r.diagnosticText;
+    UniformBlock block;
+    uint32_t offset = 0;
+    for (const cgc::ReflectedVariable& u : r.reflection.uniforms)
+        for (const cgc::ReflectedMember& m : u.members) {
+            UniformLeaf l;
+            l.path = m.glslName;
+            l.offset = offset;
+            l.columns = m.type == "float4" ? 4 : m.type == "float2" ? 2 : 1;
+            offset += 16;
+            block.leaves.push_back(l);
+        }
+    block.size = offset;
+    auto at = [&](const std::string& path) -> const UniformLeaf& {
+        for (const UniformLeaf& l : block.leaves)
+            if (l.path == path) return l;
+        throw std::runtime_error("no leaf " + path);
+    };
+    // The renamed struct members are what glslang would see.
+    at("common_.texture_");
+    at("lights[1].filter_");
+    std::vector<UniformSetting> sets;
+    for (const std::string& t : kStructSettings) sets.push_back(setting(t));
+    SceneState scene;
+    std::vector<uint8_t> buf;
+    UniformFillReport rep;
+    fillUniformBlock(r.reflection, block, sets, scene, buf, rep);
+    EXPECT_TRUE(rep.errors.empty()) << rep.errors.front();
+    EXPECT_EQ(floatAt(buf, at("IN.video_size").offset + 4), 224.0f);
+    EXPECT_EQ(floatAt(buf, at("IN.frame_count").offset), 42.0f);
+    EXPECT_EQ(floatAt(buf, at("common_.texture_").offset + 8), 3.0f);
+    EXPECT_EQ(floatAt(buf, at("common_.filter_").offset), 0.5f);
+    EXPECT_EQ(floatAt(buf, at("lights[1].texture_").offset + 12), 8.0f);
+    EXPECT_EQ(floatAt(buf, at("lights[1].filter_").offset), 9.0f);
+    EXPECT_EQ(floatAt(buf, at("lights[0].filter_").offset), 3.0f);
+    for (const std::string& t : kStructSettings)
+        EXPECT_TRUE(rep.usedSettings.count(t.substr(0, t.find('=')))) << t;
+}
+
 TEST(UniformValues, ParseSettingRejectsMalformedText) {
     UniformSetting s;
     std::string err;

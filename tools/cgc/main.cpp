@@ -63,7 +63,7 @@ struct Options {
 // clang-format off
 constexpr std::array kIgnoredFlags = {
     "-fastmath", "-nofastmath", "-fastprecision", "-nofastprecision", "-bestprecision",
-    "-d3d", "-oglsl", "-ogles", "-glslWerror", "-glslWarning", "-fx", "-nofx", "-nostdlib",
+    "-d3d", "-oglsl", "-ogles", "-glslWerror", "-glslWarning", "-nostdlib",
     "-no_uniform_blocks", "-longprogs", "-debug", "-debuglast", "-deprecated", "-posinv",
     "-bindless", "-P", "-C", "-MG", "-M", "-MM", "-MD", "-MMD", "-MP",
 };
@@ -178,6 +178,10 @@ std::optional<std::string> parseArgs(int argc, char** argv, Options& o) {
             o.compile.optimize = true; // SPIR-V only; GLSL profiles ignore it
         } else if (arg == "-O0") {
             o.compile.optimize = false;
+        } else if (arg == "-fx") {
+            o.compile.effects = cgc::CompileOptions::EffectSyntax::On;
+        } else if (arg == "-nofx") {
+            o.compile.effects = cgc::CompileOptions::EffectSyntax::Off;
         } else if (arg == "-ir") {
             o.emitIr = true;
         } else if (arg == "-v" || arg == "--version" || arg == "-version") {
@@ -242,6 +246,7 @@ void printUsage(std::ostream& os, bool longForm) {
           "----- Miscellaneous Options -----\n"
           "    -quiet | -q          no noise output\n"
           "    -nocode              compile and check, write no code\n"
+          "    -fx | -nofx          CgFX effect syntax on / off (default: on for .cgfx and .fx)\n"
           "    -ir                  print the intermediate representation instead of GLSL\n"
           "    -profiles            list supported profiles\n"
           "    -v | --version       print version and exit\n"

@@ -149,7 +149,10 @@ GlslOutput generate(Module& m, const Profile& profile) {
 
     for (const Instruction* g : m.globals()) {
         AddressSpace s = g->type()->addressSpace();
-        if (s == AddressSpace::Uniform || s == AddressSpace::Private)
+        if (s == AddressSpace::Uniform && !g->uniform().glslBuiltin.empty() && !t.es &&
+            t.version < 140)
+            ctx.globalName[g] = g->uniform().glslBuiltin; // OpenGL state: the built-in
+        else if (s == AddressSpace::Uniform || s == AddressSpace::Private)
             ctx.globalName[g] = ctx.names.claim(g->name(), "g");
     }
     // Function names in definition order (so the first of two overloads keeps the name).
@@ -171,7 +174,9 @@ GlslOutput generate(Module& m, const Profile& profile) {
         std::string initText;
         if (init && init->valueKind() == Value::Kind::Constant)
             initText = " = " + ctx.constant(static_cast<const Constant*>(init)).text;
-        if (s == AddressSpace::Uniform) {
+        if (s == AddressSpace::Uniform && name == g->uniform().glslBuiltin) {
+            continue; // a compatibility built-in: declared by GLSL
+        } else if (s == AddressSpace::Uniform) {
             std::string q = "uniform ";
             if (ty->isSampler() && g->uniform().samplerUnit >= 0 && t.samplerBindings())
                 q = "layout(binding = " + std::to_string(g->uniform().samplerUnit) + ") uniform ";

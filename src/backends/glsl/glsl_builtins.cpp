@@ -41,7 +41,16 @@
 //   tex2Dbias(s, t)              -> texture(s, t.xy, t.w) / texture2D(s, t.xy, t.w)
 //   tex2D(s, t, dx, dy)          -> textureGrad / texture2DGradARB (extension above) /
 //                                   texture2DGradEXT (ES 1.00 fragment)
-//   shadow-compare overloads (tex1D(s, float2), tex1Dproj(s, float3), tex2D(s, float3)):
+//   tex1D/3D/CUBElod, tex*bias   -> the same with texture1D/3D/Cube (Lod) names; texRECTlod /
+//                                   texRECTbias: a plain lookup (rectangle textures have one
+//                                   level); ES 1.00 fragment tex3Dlod and 3D gradients: C3004
+//   tex1D/3D/CUBE/RECT(s, t, dx, dy) -> textureGrad / texture*GradARB / textureCubeGradEXT;
+//                                   RECT gradients need GLSL 1.40
+//   tex*fetch(s, int4 t)         -> texelFetch(s, t.x[yz], t.w) (RECT: no level)
+//   tex*size(s, lod)             -> textureSize(s, lod) padded to ivec3 with zeros; fetch and
+//                                   size need 1.30 / ES 3.00 (C3004), RECT ones 1.40
+//   shadow-compare overloads (tex1D(s, float2), tex1Dproj(s, float3), tex2D(s, float3),
+//   texCUBE(s, float4), texRECT(s, float3), and their explicit-derivative forms):
 //     the plain lookup with the compare coordinate dropped (canGenerate warns); a
 //     tex2Dproj(s, float4) is GLSL's projective lookup, which ignores z the same way.
 #include "glsl_builtins.h"
@@ -330,6 +339,83 @@ R textureLookup(Call& c, const char* legacy, const char* modern = "texture") {
     return c.fn(textureName(c, legacy, modern), {c.arg(0), c.arg(1)});
 }
 
+// Texture dimensions as the legacy function names spell them, and the coordinate lanes.
+struct TexDim {
+    const char* legacy; // "1D", "2D", "3D", "Cube", "2DRect"
+    const char* coord;  // lanes of the coordinate a plain lookup uses
+};
+constexpr TexDim k1D{"1D", "x"}, k2D{"2D", "xy"}, k3D{"3D", "xyz"}, kCube{"Cube", "xyz"},
+    kRect{"2DRect", "xy"};
+
+std::string legacyTexture(const TexDim& d, const char* suffix = "") {
+    return std::string("texture") + d.legacy + suffix;
+}
+
+// tex*lod(s, t): level of detail in t.w.
+R lodLookup(Call& c, const TexDim& d) {
+    if (std::string(d.legacy) == "2DRect") // rectangle textures have one level
+        return c.fn(textureName(c, legacyTexture(d).c_str()), {c.arg(0), c.lanes(1, d.coord)});
+    std::string n = "textureLod";
+    if (c.t.legacy()) {
+        n = legacyTexture(d, "Lod");
+        if (c.t.fragment() && c.t.es) {
+            c.ctx.requireExtension("GL_EXT_shader_texture_lod");
+            n += "EXT";
+        } else if (c.t.fragment()) {
+            c.ctx.requireExtension("GL_ARB_shader_texture_lod");
+        } else if (!c.t.es) {
+            // Core in 1.10/1.20 vertex shaders; glslang still wants the extension.
+            c.ctx.enableExtension("GL_ARB_shader_texture_lod");
+        }
+    }
+    return c.fn(n, {c.arg(0), c.lanes(1, d.coord), c.lanes(1, "w")});
+}
+
+// tex*bias(s, t): bias in t.w (fragment programs only).
+R biasLookup(Call& c, const TexDim& d) {
+    if (std::string(d.legacy) == "2DRect") // no levels, so no bias
+        return c.fn(textureName(c, legacyTexture(d).c_str()), {c.arg(0), c.lanes(1, d.coord)});
+    return c.fn(textureName(c, legacyTexture(d).c_str()),
+                {c.arg(0), c.lanes(1, d.coord), c.lanes(1, "w")});
+}
+
+// tex*(s, t, dx, dy): explicit derivatives; `lanes` drops a shadow-compare component.
+R gradLookup(Call& c, const TexDim& d, const char* lanes) {
+    std::string n = "textureGrad";
+    if (!c.t.gradFns()) {
+        if (c.t.es) {
+            c.ctx.requireExtension("GL_EXT_shader_texture_lod");
+            n = legacyTexture(d, "GradEXT");
+        } else {
+            c.ctx.requireExtension("GL_ARB_shader_texture_lod");
+            n = legacyTexture(d, "GradARB");
+        }
+    }
+    Expr coord = lanes ? c.lanes(1, lanes) : c.arg(1);
+    return c.fn(n, {c.arg(0), coord, c.arg(2), c.arg(3)});
+}
+
+// tex*fetch(s, int4 t): texel t.xyz (as many lanes as the texture has dimensions) of level t.w.
+R fetchLookup(Call& c, const TexDim& d) {
+    Expr t = c.cheap(1);
+    std::vector<int> l;
+    for (const char* p = d.coord; *p; ++p) l.push_back(*p - 'x');
+    Expr coord = swizzled(t, l, 4);
+    if (std::string(d.legacy) == "2DRect") return c.fn("texelFetch", {c.arg(0), coord});
+    return c.fn("texelFetch", {c.arg(0), coord, swizzled(t, {3}, 4)});
+}
+
+// tex*size(s, lod): int3 (width, height, depth), unused dimensions 0.
+R sizeQuery(Call& c, const TexDim& d) {
+    std::string dim = d.legacy;
+    Expr size = dim == "2DRect" ? c.fn("textureSize", {c.arg(0)})
+                                : c.fn("textureSize", {c.arg(0), c.arg(1)});
+    if (dim == "3D") return size;
+    if (dim == "1D")
+        return c.fn("ivec3", {size, Expr("0", kPostfix, true), Expr("0", kPostfix, true)});
+    return c.fn("ivec3", {size, Expr("0", kPostfix, true)});
+}
+
 constexpr Lowering kLowerings[] = {
     {BuiltinFn::Abs, [](Call& c) -> R { return intAware(c, "abs"); }},
     {BuiltinFn::Acos, [](Call& c) -> R { return direct(c, "acos"); }},
@@ -475,6 +561,8 @@ constexpr Lowering kLowerings[] = {
      [](Call& c) -> R {
          if (c.overload() == 1)
              return c.fn(textureName(c, "texture1D"), {c.arg(0), c.lanes(1, "x")});
+         if (c.overload() == 2) return gradLookup(c, k1D, nullptr);
+         if (c.overload() == 3) return gradLookup(c, k1D, "x");
          return textureLookup(c, "texture1D");
      }},
     {BuiltinFn::Tex1DProj,
@@ -487,56 +575,61 @@ constexpr Lowering kLowerings[] = {
      [](Call& c) -> R {
          if (c.overload() == 1)
              return c.fn(textureName(c, "texture2D"), {c.arg(0), c.lanes(1, "xy")});
-         if (c.overload() == 2) {
-             std::string n = "textureGrad";
-             if (!c.t.gradFns()) {
-                 if (c.t.es) {
-                     c.ctx.requireExtension("GL_EXT_shader_texture_lod");
-                     n = "texture2DGradEXT";
-                 } else {
-                     c.ctx.requireExtension("GL_ARB_shader_texture_lod");
-                     n = "texture2DGradARB";
-                 }
-             }
-             return c.all(n);
-         }
+         if (c.overload() == 2) return gradLookup(c, k2D, nullptr);
+         if (c.overload() == 3) return gradLookup(c, k2D, "xy");
          return textureLookup(c, "texture2D");
      }},
     {BuiltinFn::Tex2DProj,
      [](Call& c) -> R { return textureLookup(c, "texture2DProj", "textureProj"); }},
-    {BuiltinFn::Tex2DLod,
+    {BuiltinFn::Tex2DLod, [](Call& c) -> R { return lodLookup(c, k2D); }},
+    {BuiltinFn::Tex2DBias, [](Call& c) -> R { return biasLookup(c, k2D); }},
+    {BuiltinFn::Tex3D,
      [](Call& c) -> R {
-         std::string n = "textureLod";
-         if (c.t.legacy()) {
-             n = "texture2DLod";
-             if (c.t.fragment() && c.t.es) {
-                 c.ctx.requireExtension("GL_EXT_shader_texture_lod");
-                 n = "texture2DLodEXT";
-             } else if (c.t.fragment()) {
-                 c.ctx.requireExtension("GL_ARB_shader_texture_lod");
-             } else if (!c.t.es) {
-                 // Core in 1.10/1.20 vertex shaders; glslang still wants the extension.
-                 c.ctx.enableExtension("GL_ARB_shader_texture_lod");
-             }
-         }
-         return c.fn(n, {c.arg(0), c.lanes(1, "xy"), c.lanes(1, "w")});
+         if (c.overload() == 1) return gradLookup(c, k3D, nullptr);
+         return textureLookup(c, "texture3D");
      }},
-    {BuiltinFn::Tex2DBias,
-     [](Call& c) -> R {
-         return c.fn(textureName(c, "texture2D"), {c.arg(0), c.lanes(1, "xy"), c.lanes(1, "w")});
-     }},
-    {BuiltinFn::Tex3D, [](Call& c) -> R { return textureLookup(c, "texture3D"); }},
     {BuiltinFn::Tex3DProj,
      [](Call& c) -> R { return textureLookup(c, "texture3DProj", "textureProj"); }},
-    {BuiltinFn::TexCUBE, [](Call& c) -> R { return textureLookup(c, "textureCube"); }},
+    {BuiltinFn::TexCUBE,
+     [](Call& c) -> R {
+         if (c.overload() == 1)
+             return c.fn(textureName(c, "textureCube"), {c.arg(0), c.lanes(1, "xyz")});
+         if (c.overload() == 2) return gradLookup(c, kCube, nullptr);
+         if (c.overload() == 3) return gradLookup(c, kCube, "xyz");
+         return textureLookup(c, "textureCube");
+     }},
     {BuiltinFn::TexCUBEProj,
      [](Call& c) -> R {
          Expr dir = binaryExpr(c.lanes(1, "xyz"), "/", c.lanes(1, "w"), kMultiplicative);
          return c.fn(textureName(c, "textureCube"), {c.arg(0), dir});
      }},
-    {BuiltinFn::TexRECT, [](Call& c) -> R { return textureLookup(c, "texture2DRect"); }},
+    {BuiltinFn::TexRECT,
+     [](Call& c) -> R {
+         if (c.overload() == 1)
+             return c.fn(textureName(c, "texture2DRect"), {c.arg(0), c.lanes(1, "xy")});
+         if (c.overload() == 2) return gradLookup(c, kRect, nullptr);
+         if (c.overload() == 3) return gradLookup(c, kRect, "xy");
+         return textureLookup(c, "texture2DRect");
+     }},
     {BuiltinFn::TexRECTProj,
      [](Call& c) -> R { return textureLookup(c, "texture2DRectProj", "textureProj"); }},
+    {BuiltinFn::Tex1DLod, [](Call& c) -> R { return lodLookup(c, k1D); }},
+    {BuiltinFn::Tex1DBias, [](Call& c) -> R { return biasLookup(c, k1D); }},
+    {BuiltinFn::Tex3DLod, [](Call& c) -> R { return lodLookup(c, k3D); }},
+    {BuiltinFn::Tex3DBias, [](Call& c) -> R { return biasLookup(c, k3D); }},
+    {BuiltinFn::TexCUBELod, [](Call& c) -> R { return lodLookup(c, kCube); }},
+    {BuiltinFn::TexCUBEBias, [](Call& c) -> R { return biasLookup(c, kCube); }},
+    {BuiltinFn::TexRECTLod, [](Call& c) -> R { return lodLookup(c, kRect); }},
+    {BuiltinFn::TexRECTBias, [](Call& c) -> R { return biasLookup(c, kRect); }},
+    {BuiltinFn::Tex1DFetch, [](Call& c) -> R { return fetchLookup(c, k1D); }},
+    {BuiltinFn::Tex2DFetch, [](Call& c) -> R { return fetchLookup(c, k2D); }},
+    {BuiltinFn::Tex3DFetch, [](Call& c) -> R { return fetchLookup(c, k3D); }},
+    {BuiltinFn::TexRECTFetch, [](Call& c) -> R { return fetchLookup(c, kRect); }},
+    {BuiltinFn::Tex1DSize, [](Call& c) -> R { return sizeQuery(c, k1D); }},
+    {BuiltinFn::Tex2DSize, [](Call& c) -> R { return sizeQuery(c, k2D); }},
+    {BuiltinFn::Tex3DSize, [](Call& c) -> R { return sizeQuery(c, k3D); }},
+    {BuiltinFn::TexCUBESize, [](Call& c) -> R { return sizeQuery(c, kCube); }},
+    {BuiltinFn::TexRECTSize, [](Call& c) -> R { return sizeQuery(c, kRect); }},
     {BuiltinFn::Ddx,
      [](Call& c) -> R {
          if (c.t.derivativesNeedExtension()) c.ctx.requireExtension("GL_OES_standard_derivatives");
@@ -638,8 +731,11 @@ std::optional<Expr> lowerBuiltin(FunctionPrinter& fp, const Instruction& inst) {
 bool builtinDropsShadowCompare(const Instruction& inst) {
     switch (inst.builtin()) {
     case BuiltinFn::Tex1D:
-    case BuiltinFn::Tex1DProj:
     case BuiltinFn::Tex2D:
+    case BuiltinFn::TexCUBE:
+    case BuiltinFn::TexRECT:
+        return inst.overload() == 1 || inst.overload() == 3;
+    case BuiltinFn::Tex1DProj:
         return inst.overload() == 1;
     default:
         return false;
@@ -652,18 +748,59 @@ std::string builtinUnsupported(const Target& t, const Instruction& inst) {
         return "it is only available in fragment programs";
     if (info.stages == BuiltinStages::Vertex && !t.vertex)
         return "it is only available in vertex programs";
+    bool fetchOrSize = false;
+    switch (inst.builtin()) {
+    case BuiltinFn::Tex1DFetch:
+    case BuiltinFn::Tex2DFetch:
+    case BuiltinFn::Tex3DFetch:
+    case BuiltinFn::TexRECTFetch:
+    case BuiltinFn::Tex1DSize:
+    case BuiltinFn::Tex2DSize:
+    case BuiltinFn::Tex3DSize:
+    case BuiltinFn::TexCUBESize:
+    case BuiltinFn::TexRECTSize:
+        fetchOrSize = true;
+        break;
+    default:
+        break;
+    }
+    if (fetchOrSize && t.legacy())
+        return "texel fetches and size queries need GLSL 1.30 or GLSL ES 3.00";
+    if ((inst.builtin() == BuiltinFn::TexRECTFetch || inst.builtin() == BuiltinFn::TexRECTSize) &&
+        !t.desktopAtLeast(140))
+        return "texelFetch and textureSize on rectangle textures need GLSL 1.40";
+    bool grad = inst.operands().size() == 4;
     switch (inst.builtin()) {
     case BuiltinFn::Tex1D:
     case BuiltinFn::Tex1DProj:
+    case BuiltinFn::Tex1DLod:
+    case BuiltinFn::Tex1DBias:
+    case BuiltinFn::Tex1DFetch:
+    case BuiltinFn::Tex1DSize:
         if (!t.sampler1D()) return "GLSL ES has no 1D textures";
         break;
     case BuiltinFn::TexRECT:
     case BuiltinFn::TexRECTProj:
+    case BuiltinFn::TexRECTLod:
+    case BuiltinFn::TexRECTBias:
+    case BuiltinFn::TexRECTFetch:
+    case BuiltinFn::TexRECTSize:
         if (!t.samplerRect()) return "GLSL ES has no rectangle textures";
+        if (grad && !t.desktopAtLeast(140))
+            return "explicit-gradient lookups of rectangle textures need GLSL 1.40";
         break;
     case BuiltinFn::Tex2D:
-        if (inst.overload() == 2 && t.es && !t.gradFns() && t.vertex)
+    case BuiltinFn::TexCUBE:
+        if (grad && t.es && !t.gradFns() && t.vertex)
             return "explicit-gradient lookups in vertex programs need GLSL ES 3.00";
+        break;
+    case BuiltinFn::Tex3D:
+        if (grad && t.es && !t.gradFns())
+            return "explicit-gradient lookups of 3D textures need GLSL ES 3.00";
+        break;
+    case BuiltinFn::Tex3DLod:
+        if (t.es && !t.gradFns() && !t.vertex)
+            return "explicit-level lookups of 3D textures in fragment programs need GLSL ES 3.00";
         break;
     default:
         break;

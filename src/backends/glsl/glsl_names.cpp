@@ -5,11 +5,15 @@
 // 3.8), the reserved words of GLSL 1.10/1.20 that later versions dropped, the built-in
 // function names of chapter 8 of GLSL 4.60 and ES 3.20 plus the legacy texture functions
 // (texture2D, shadow2DProj, ...), the names of the extensions this backend emits
-// (texture2DLodEXT, texture2DGradARB, ...) and `main`. A name listed here is renamed even
+// (texture2DLodEXT, texture2DGradARB, ...), the keywords glslang's scanner adds for
+// extensions (Scan.cpp's keyword map: int64_t, f16vec4, rayPayloadEXT, spirv_*, ...) and
+// `main`. A name listed here is renamed even
 // when the target version would accept it, so output names are stable across versions.
 #include "glsl_names.h"
 
 #include <cctype>
+#include <iterator>
+#include <vector>
 
 namespace cgc::glsl {
 
@@ -484,13 +488,112 @@ const char* const kReserved[] = {
     "anyInvocation",
     "allInvocations",
     "allInvocationsEqual",
+    // EXT_texture_array / EXT_gpu_shader4 / EXT_shadow_samplers lookups
+    "texture1DArrayLod",
+    "texture2DArrayLod",
+    "shadow1DArray",
+    "shadow2DArray",
+    "shadow1DArrayLod",
+    "shadowCube",
+    "shadow2DEXT",
+    "shadow2DProjEXT",
+    "texture1DLodEXT",
+    "texture3DLodEXT",
+    // --- keywords glslang knows from extensions (identifiers unless the extension is on,
+    // but drivers may enable them implicitly)
+    "devicecoherent",
+    "queuefamilycoherent",
+    "workgroupcoherent",
+    "subgroupcoherent",
+    "shadercallcoherent",
+    "nonprivate",
+    "nontemporal",
+    "nonuniformEXT",
+    "pervertexNV",
+    "pervertexEXT",
+    "perprimitiveNV",
+    "perprimitiveEXT",
+    "perviewNV",
+    "taskNV",
+    "taskPayloadSharedEXT",
+    "accelerationStructureNV",
+    "accelerationStructureEXT",
+    "rayQueryEXT",
+    "rayPayloadNV",
+    "rayPayloadEXT",
+    "rayPayloadInNV",
+    "rayPayloadInEXT",
+    "hitAttributeNV",
+    "hitAttributeEXT",
+    "callableDataNV",
+    "callableDataEXT",
+    "callableDataInNV",
+    "callableDataInEXT",
+    "shaderRecordNV",
+    "shaderRecordEXT",
+    "hitObjectNV",
+    "hitObjectAttributeNV",
+    "fcoopmatNV",
+    "icoopmatNV",
+    "ucoopmatNV",
+    "coopmat",
+    "tileImageEXT",
+    "attachmentEXT",
+    "iattachmentEXT",
+    "uattachmentEXT",
+    "terminateRayEXT",
+    "ignoreIntersectionEXT",
+    "spirv_instruction",
+    "spirv_execution_mode",
+    "spirv_execution_mode_id",
+    "spirv_decorate",
+    "spirv_decorate_id",
+    "spirv_decorate_string",
+    "spirv_type",
+    "spirv_storage_class",
+    "spirv_by_reference",
+    "spirv_literal",
+    "float16_t",
+    "float32_t",
+    "float64_t",
+    "int8_t",
+    "uint8_t",
+    "int16_t",
+    "uint16_t",
+    "int32_t",
+    "uint32_t",
+    "int64_t",
+    "uint64_t",
     // --- the entry point
     "main",
 };
 
-const std::unordered_set<std::string_view>& reservedSet() {
-    static const std::unordered_set<std::string_view> set(std::begin(kReserved),
-                                                          std::end(kReserved));
+// Families generated in reservedSet(): the explicitly sized vector and matrix types of
+// GL_EXT_shader_explicit_arithmetic_types (i8vec2 ... f64mat4x4) and the f16 variants of
+// every sampler, image, texture and subpass type (f16sampler2D, f16image2D, ...).
+const char* const kSizedVectorPrefixes[] = {"i8vec",  "u8vec",  "i16vec", "u16vec",
+                                            "i32vec", "u32vec", "i64vec", "u64vec",
+                                            "f16vec", "f32vec", "f64vec"};
+const char* const kSizedMatrixPrefixes[] = {"f16mat", "f32mat", "f64mat"};
+
+const std::unordered_set<std::string>& reservedSet() {
+    static const std::unordered_set<std::string> set = [] {
+        std::unordered_set<std::string> s(std::begin(kReserved), std::end(kReserved));
+        for (const char* p : kSizedVectorPrefixes)
+            for (char n = '2'; n <= '4'; ++n) s.insert(std::string(p) + n);
+        for (const char* p : kSizedMatrixPrefixes)
+            for (char c = '2'; c <= '4'; ++c) {
+                s.insert(std::string(p) + c);
+                for (char r = '2'; r <= '4'; ++r) s.insert(std::string(p) + c + 'x' + r);
+            }
+        std::vector<std::string> opaque;
+        for (const std::string& n : s)
+            if (n.rfind("sampler", 0) == 0 || n.rfind("image", 0) == 0 ||
+                n.rfind("texture", 0) == 0 || n.rfind("subpassInput", 0) == 0)
+                opaque.push_back("f16" + n);
+        s.insert(opaque.begin(), opaque.end());
+        return s;
+    }();
     return set;
 }
 
@@ -501,7 +604,7 @@ bool startsWith(std::string_view s, std::string_view p) {
 } // namespace
 
 bool isGlslReserved(std::string_view name) {
-    return reservedSet().count(name) != 0;
+    return reservedSet().count(std::string(name)) != 0;
 }
 
 std::string legalIdentifier(std::string_view name, std::string_view fallback) {
@@ -528,6 +631,14 @@ std::string NameSet::claim(std::string_view wanted, std::string_view fallback) {
         n = base + (base.back() == '_' ? "" : "_") + std::to_string(i);
     used_.insert(n);
     return n;
+}
+
+std::vector<std::string> structMemberNames(const std::vector<std::string>& cgNames) {
+    NameSet local;
+    std::vector<std::string> out;
+    out.reserve(cgNames.size());
+    for (const std::string& n : cgNames) out.push_back(local.claim(n, "m"));
+    return out;
 }
 
 } // namespace cgc::glsl

@@ -22,6 +22,7 @@
 #include <string>
 #include <string_view>
 #include <unordered_set>
+#include <vector>
 
 namespace cgc::glsl {
 
@@ -30,6 +31,11 @@ bool isGlslReserved(std::string_view name);
 
 // Rules 1-4 above (no uniqueness).
 std::string legalIdentifier(std::string_view name, std::string_view fallback);
+
+// The names a struct's members get in emitted GLSL, in member order: a fresh NameSet per
+// struct (members share no scope with anything else), each member claimed with fallback "m".
+// Shared by the printer's struct declarations and the API's reflection of member paths.
+std::vector<std::string> structMemberNames(const std::vector<std::string>& cgNames);
 
 class NameSet {
 public:

@@ -16,9 +16,12 @@
 //   textures: tex* -> OpImageSample{,Proj}ImplicitLod (ExplicitLod Lod 0 in vertex
 //   programs); shadow-compare overloads drop the compare component (as GLSL);
 //   tex2Dproj(s, float4) moves q into the third component; texCUBEproj divides by w;
-//   tex2Dlod -> ExplicitLod Lod t.w; tex2Dbias -> Bias t.w; tex2D(s, t, dx, dy) -> Grad
+//   tex*lod -> ExplicitLod Lod t.w; tex*bias -> Bias t.w; tex*(s, t, dx, dy) -> Grad
+//   (texCUBE(s, float4) and the other shadow forms drop the compare component);
+//   tex*fetch -> OpImage + OpImageFetch (Lod t.w); tex*size -> OpImageQuerySizeLod padded
+//   to int3 with zeros (capability ImageQuery)
 //   ddx/ddy/fwidth -> OpDPdx/OpDPdy/OpFwidth; clip(x) -> if (any(x < 0)) OpKill;
-//   debug -> nothing. RECT samplers are rejected by canGenerate (C3601).
+//   debug -> nothing. RECT samplers and tex*RECT* are rejected by canGenerate (C3601).
 #include "spirv_internal.h"
 
 namespace cgc::spirv {
@@ -62,6 +65,63 @@ struct B {
                   w.type(w.module.types().boolLike(t)), {a(i), c(t, 0)});
     }
     bool vertex() const { return w.model == spv::ExecutionModelVertex; }
+    // Lanes of an integer vector (one lane: an int scalar).
+    uint32_t intLanes(uint32_t v, std::vector<uint32_t> l) {
+        if (l.size() == 1) return op(spv::OpCompositeExtract, w.intType(), {v, l[0]});
+        std::vector<uint32_t> ops{v, v};
+        ops.insert(ops.end(), l.begin(), l.end());
+        return op(spv::OpVectorShuffle, w.vectorType(w.intType(), int(l.size())), ops);
+    }
+    // The OpTypeImage of sampler argument 0, read back from its OpTypeSampledImage declaration.
+    uint32_t imageType() {
+        uint32_t sampled = w.type(ty(0));
+        const Words& g = w.globals;
+        for (size_t i = 0; i < g.size();) {
+            uint32_t count = g[i] >> 16;
+            if ((g[i] & 0xffffu) == spv::OpTypeSampledImage && count == 3 && g[i + 1] == sampled)
+                return g[i + 2];
+            i += count ? count : 1;
+        }
+        return 0;
+    }
+    // The image of sampler argument 0 (OpImage).
+    uint32_t image() { return op(spv::OpImage, imageType(), {a(0)}); }
+    // tex*fetch(s, int4 t): texel t (dims lanes), level t.w.
+    uint32_t fetch(std::vector<uint32_t> l) {
+        uint32_t img = image();
+        uint32_t t = a(1);
+        return op(spv::OpImageFetch, rt(),
+                  {img, intLanes(t, std::move(l)), spv::ImageOperandsLodMask, intLanes(t, {3})});
+    }
+    // tex*size(s, lod): int3 with the unused dimensions 0.
+    uint32_t size(int dims) {
+        w.capabilities.insert(spv::CapabilityImageQuery);
+        uint32_t img = image();
+        uint32_t it = dims == 1 ? w.intType() : w.vectorType(w.intType(), dims);
+        uint32_t q = op(spv::OpImageQuerySizeLod, it, {img, a(1)});
+        if (dims == 3) return q;
+        uint32_t zero = w.constInt(0);
+        if (dims == 1) return op(spv::OpCompositeConstruct, rt(), {q, zero, zero});
+        return op(spv::OpCompositeConstruct, rt(), {q, zero});
+    }
+    // The coordinate argument, or some of its lanes (a shadow-compare component dropped).
+    uint32_t coord(std::vector<uint32_t> l) { return l.empty() ? a(1) : lanes(a(1), l); }
+    // tex*(s, t, dx, dy): explicit derivatives.
+    uint32_t grad(std::vector<uint32_t> l) {
+        return op(spv::OpImageSampleExplicitLod, rt(),
+                  {a(0), coord(std::move(l)), spv::ImageOperandsGradMask, a(2), a(3)});
+    }
+    // tex*lod(s, t) / tex*bias(s, t): level or bias in t.w.
+    uint32_t lod(std::vector<uint32_t> l) {
+        uint32_t t = a(1);
+        return op(spv::OpImageSampleExplicitLod, rt(),
+                  {a(0), lanes(t, std::move(l)), spv::ImageOperandsLodMask, lanes(t, {3})});
+    }
+    uint32_t bias(std::vector<uint32_t> l) {
+        uint32_t t = a(1);
+        return op(spv::OpImageSampleImplicitLod, rt(),
+                  {a(0), lanes(t, std::move(l)), spv::ImageOperandsBiasMask, lanes(t, {3})});
+    }
     uint32_t sample(uint32_t coord, bool proj) {
         uint32_t s = a(0);
         uint32_t f4 = w.vectorType(w.floatType(), 4);
@@ -250,28 +310,51 @@ uint32_t lower(B& b) {
     case BuiltinFn::Refract:
         return b.all(GLSLstd450Refract);
     case BuiltinFn::Tex1D:
+        if (in.overload() == 2) return b.grad({});
+        if (in.overload() == 3) return b.grad({0});
         return b.sample(in.overload() == 1 ? b.lanes(b.a(1), {0}) : b.a(1), false);
     case BuiltinFn::Tex1DProj:
         return b.sample(in.overload() == 1 ? b.lanes(b.a(1), {0, 2}) : b.a(1), true);
     case BuiltinFn::Tex2D:
-        if (in.overload() == 2)
-            return b.op(spv::OpImageSampleExplicitLod, b.rt(),
-                        {b.a(0), b.a(1), spv::ImageOperandsGradMask, b.a(2), b.a(3)});
+        if (in.overload() == 2) return b.grad({});
+        if (in.overload() == 3) return b.grad({0, 1});
         return b.sample(in.overload() == 1 ? b.lanes(b.a(1), {0, 1}) : b.a(1), false);
     case BuiltinFn::Tex2DProj:
         return b.sample(in.overload() == 1 ? b.lanes(b.a(1), {0, 1, 3}) : b.a(1), true);
-    case BuiltinFn::Tex2DLod: {
-        uint32_t t = b.a(1);
-        return b.op(spv::OpImageSampleExplicitLod, b.rt(),
-                    {b.a(0), b.lanes(t, {0, 1}), spv::ImageOperandsLodMask, b.lanes(t, {3})});
-    }
-    case BuiltinFn::Tex2DBias: {
-        uint32_t t = b.a(1);
-        return b.op(spv::OpImageSampleImplicitLod, b.rt(),
-                    {b.a(0), b.lanes(t, {0, 1}), spv::ImageOperandsBiasMask, b.lanes(t, {3})});
-    }
+    case BuiltinFn::Tex2DLod:
+        return b.lod({0, 1});
+    case BuiltinFn::Tex2DBias:
+        return b.bias({0, 1});
+    case BuiltinFn::Tex1DLod:
+        return b.lod({0});
+    case BuiltinFn::Tex1DBias:
+        return b.bias({0});
+    case BuiltinFn::Tex3DLod:
+    case BuiltinFn::TexCUBELod:
+        return b.lod({0, 1, 2});
+    case BuiltinFn::Tex3DBias:
+    case BuiltinFn::TexCUBEBias:
+        return b.bias({0, 1, 2});
+    case BuiltinFn::Tex1DFetch:
+        return b.fetch({0});
+    case BuiltinFn::Tex2DFetch:
+        return b.fetch({0, 1});
+    case BuiltinFn::Tex3DFetch:
+        return b.fetch({0, 1, 2});
+    case BuiltinFn::Tex1DSize:
+        return b.size(1);
+    case BuiltinFn::Tex2DSize:
+    case BuiltinFn::TexCUBESize:
+        return b.size(2);
+    case BuiltinFn::Tex3DSize:
+        return b.size(3);
     case BuiltinFn::Tex3D:
+        if (in.overload() == 1) return b.grad({});
+        return b.sample(b.a(1), false);
     case BuiltinFn::TexCUBE:
+        if (in.overload() == 1) return b.sample(b.lanes(b.a(1), {0, 1, 2}), false);
+        if (in.overload() == 2) return b.grad({});
+        if (in.overload() == 3) return b.grad({0, 1, 2});
         return b.sample(b.a(1), false);
     case BuiltinFn::Tex3DProj:
         return b.sample(b.a(1), true);
@@ -319,9 +402,18 @@ uint32_t emitBuiltin(FunctionEmitter& fe, const Instruction& inst) {
 
 bool builtinSupported(const Instruction& inst, Stage stage, std::string& why) {
     const BuiltinInfo& info = builtinInfo(inst.builtin());
-    if (inst.builtin() == BuiltinFn::TexRECT || inst.builtin() == BuiltinFn::TexRECTProj) {
-        why = std::string(info.name) + ": RECT textures are not supported for SPIR-V yet";
+    switch (inst.builtin()) {
+    case BuiltinFn::TexRECT:
+    case BuiltinFn::TexRECTProj:
+    case BuiltinFn::TexRECTLod:
+    case BuiltinFn::TexRECTBias:
+    case BuiltinFn::TexRECTFetch:
+    case BuiltinFn::TexRECTSize:
+        why = std::string(info.name) + ": RECT textures are not supported for SPIR-V (Vulkan has "
+                                       "no rectangle textures)";
         return false;
+    default:
+        break;
     }
     if (info.stages == BuiltinStages::Fragment && stage != Stage::Fragment) {
         why = std::string(info.name) + " is only available in fragment programs";

@@ -23,6 +23,34 @@ std::vector<const UniformLeaf*> leavesUnder(const UniformBlock& block, const std
     return out;
 }
 
+// Positions of the path separators ('.' and '[') in `p`.
+std::vector<size_t> separators(const std::string& p) {
+    std::vector<size_t> out;
+    for (size_t i = 0; i < p.size(); ++i)
+        if (p[i] == '.' || p[i] == '[') out.push_back(i);
+    return out;
+}
+
+// The emitted path of a Cg path `cgPath` under uniform `u`, through the reflected member
+// paths (struct members may be renamed in emitted GLSL: `common.texture` ->
+// `common_.texture_`). The Cg and emitted paths of a member have the same separators, so a
+// setting that names a member, an ancestor of members (`lights[1]`) or an element of an array
+// member (`IN.weights[2]`) maps component by component. Empty when no member matches.
+std::string emittedPath(const cgc::ReflectedVariable& u, const std::string& cgPath) {
+    for (const cgc::ReflectedMember& m : u.members) {
+        if (isPathUnder(cgPath, m.cgName)) // the member itself or an element of it
+            return m.glslName + cgPath.substr(m.cgName.size());
+        if (isPathUnder(m.cgName, cgPath)) { // an ancestor of this member
+            std::vector<size_t> cgSeps = separators(m.cgName);
+            std::vector<size_t> outSeps = separators(m.glslName);
+            size_t k = separators(cgPath).size(); // the separator ending cgPath in m.cgName
+            if (cgSeps.size() != outSeps.size() || k >= outSeps.size()) continue;
+            return m.glslName.substr(0, outSeps[k]);
+        }
+    }
+    return {};
+}
+
 size_t elementCount(const std::vector<const UniformLeaf*>& leaves) {
     size_t n = 0;
     for (const UniformLeaf* l : leaves) n += size_t(l->rows) * size_t(l->columns);
@@ -90,6 +118,10 @@ void fillUniformBlock(const cgc::Reflection& reflection, const UniformBlock& blo
                 continue;
             std::vector<const UniformLeaf*> target =
                 sub.empty() ? all : leavesUnder(block, emitted + sub);
+            if (target.empty() && !sub.empty()) {
+                std::string path = emittedPath(u, u.cgName + sub);
+                if (!path.empty()) target = leavesUnder(block, path);
+            }
             report.usedSettings.insert(s.name);
             if (target.empty()) {
                 report.errors.push_back("--set " + s.name + ": '" + u.cgName + "' has no member '" +

@@ -1,0 +1,115 @@
+// CgFX effect files (ParserOptions::effects; docs/cgfx.md): techniques, passes, state
+// assignments, sampler_state, annotations and `texture` declarations parse, `compile`
+// entries are checked, and an entry function of the effect compiles to valid GLSL.
+#include "backends/glsl/glsl_backend.h"
+#include "frontend/parser.h"
+#include "frontend/preprocessor.h"
+#include "glslang_check.h"
+#include "ir/verifier.h"
+#include "profiles/profile.h"
+#include "sema/lower.h"
+#include "sema/sema.h"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <sstream>
+
+namespace cgc {
+namespace {
+
+struct Effect {
+    SourceManager sm;
+    DiagnosticEngine diags;
+    std::unique_ptr<ast::TranslationUnit> tu;
+    std::string glsl;
+    std::string errors() const {
+        std::string s;
+        for (const Diagnostic& d : diags.all()) s += d.code + " " + d.message + "\n";
+        return s;
+    }
+};
+
+std::string readCorpus(const std::string& name) {
+    std::ifstream in(std::string(CGC_SOURCE_DIR) + "/tests/cg_corpus/cgfx/" + name);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
+}
+
+// Preprocess, parse (effects on), check; with an entry, lower and print GLSL.
+std::unique_ptr<Effect> compileEffect(const std::string& src, const std::string& profileName,
+                                      const std::string& entry, bool effects = true) {
+    auto e = std::make_unique<Effect>();
+    uint32_t file = e->sm.addFile("t.cgfx", src);
+    auto profile = parseProfile(profileName, {}, e->diags);
+    if (!profile) return e;
+    PreprocessResult pp = preprocess(e->sm, file, {}, e->diags);
+    ParserOptions po;
+    po.effects = effects;
+    e->tu = parse(pp.tokens, e->diags, po);
+    if (e->diags.hasErrors()) return e;
+    ir::Module module(profile->stage == TargetStage::Vertex ? ir::Stage::Vertex
+                                                            : ir::Stage::Fragment);
+    SemaOptions so;
+    so.entry = entry;
+    so.checkOnly = entry.empty();
+    SemaResult sema = analyze(*e->tu, *profile, so, module.types(), e->diags);
+    if (e->diags.hasErrors() || entry.empty()) return e;
+    lowerToIr(*e->tu, sema, *profile, module, e->diags);
+    if (e->diags.hasErrors()) return e;
+    EXPECT_TRUE(ir::verifyModule(module).empty());
+    e->glsl = glsl::generate(module, *profile).code;
+    return e;
+}
+
+TEST(CgFX, ParsesTechniquesPassesAndStates) {
+    auto e = compileEffect(readCorpus("phong.cgfx"), "glslv", "");
+    ASSERT_FALSE(e->diags.hasErrors()) << e->errors();
+    ASSERT_EQ(e->tu->techniques.size(), 2u);
+    const ast::Technique& t = e->tu->techniques[0];
+    EXPECT_EQ(t.name, "Main");
+    ASSERT_EQ(t.passes.size(), 1u);
+    EXPECT_EQ(t.passes[0].name, "p0");
+    ASSERT_EQ(t.passes[0].states.size(), 6u);
+    EXPECT_EQ(t.passes[0].states[0].state, "DepthTestEnable");
+    EXPECT_EQ(t.passes[0].states[0].value, "true");
+    EXPECT_EQ(t.passes[0].states[3].value, "int2 ( SrcAlpha , OneMinusSrcAlpha )");
+    EXPECT_EQ(t.passes[0].states[4].compileProfile, "arbvp1");
+    EXPECT_EQ(t.passes[0].states[4].compileEntry, "mainVS");
+    EXPECT_EQ(t.passes[0].states[4].compileArgs.size(), 1u);
+    EXPECT_EQ(e->tu->techniques[1].passes[0].states[2].index, "0");
+}
+
+TEST(CgFX, EntryOfAnEffectCompiles) {
+    std::string src = readCorpus("phong.cgfx");
+    auto vs = compileEffect(src, "glslv", "mainVS");
+    ASSERT_FALSE(vs->diags.hasErrors()) << vs->errors();
+    EXPECT_TRUE(test::compileGlsl(test::GlslStage::Vertex, vs->glsl).ok) << vs->glsl;
+    auto fs = compileEffect(src, "glslf", "mainPS");
+    ASSERT_FALSE(fs->diags.hasErrors()) << fs->errors();
+    EXPECT_NE(fs->glsl.find("uniform sampler2D DiffuseSampler"), std::string::npos) << fs->glsl;
+    EXPECT_TRUE(test::compileGlsl(test::GlslStage::Fragment, fs->glsl).ok) << fs->glsl;
+    auto simple = compileEffect(readCorpus("simple.cgfx"), "glslf", "mainPS");
+    EXPECT_FALSE(simple->diags.hasErrors()) << simple->errors();
+}
+
+TEST(CgFX, Diagnostics) {
+    auto bad = compileEffect(readCorpus("bad_entry.cgfx"), "glslf", "mainPS");
+    EXPECT_NE(bad->errors().find("C1012 undefined function \"missingPS\""), std::string::npos)
+        << bad->errors();
+    // Without effects, CgFX syntax stays C0502.
+    auto off = compileEffect(readCorpus("simple.cgfx"), "glslf", "mainPS", false);
+    EXPECT_NE(off->errors().find("C0502"), std::string::npos) << off->errors();
+    // Genuinely wrong effect syntax is a syntax error, and nothing crashes.
+    for (const char* src : {"technique { pass p { X = ; } }", "technique t { foo }",
+                            "technique t { pass p { VertexProgram = compile; } }",
+                            "sampler2D s = sampler_state { MinFilter };", "technique",
+                            "float4 x < string a = \"b\"; ", "texture t = ", "pass p {}"}) {
+        auto e = compileEffect(src, "glslf", "");
+        EXPECT_TRUE(e->diags.hasErrors()) << src;
+    }
+}
+
+} // namespace
+} // namespace cgc
