@@ -392,6 +392,7 @@ private:
     void parseInitDeclarators(const Qualifiers& q, const TypeSpec& ts, VarDecl::Scope scope,
                               std::vector<VarDecl*>& out);
     VarDecl* parseInitDeclarator(const Qualifiers& q, const TypeSpec& ts, VarDecl::Scope scope);
+    void parseDeclaratorTail(VarDecl* v);
     void parseArraySuffixes(std::vector<Expr*>& dims);
     void parseBinding(VarDecl* v);
     void parseRegister(VarDecl* v);
@@ -752,6 +753,24 @@ void Parser::parseParameterList(std::vector<VarDecl*>& params) {
     expect(TokenKind::RParen);
 }
 
+// declarator-tail := array-suffix* [binding] [annotation] ['=' initializer]
+// (shared by parameters and init-declarators)
+void Parser::parseDeclaratorTail(VarDecl* v) {
+    parseArraySuffixes(v->arrayDims);
+    parseBinding(v);
+    skipAnnotation();
+    // CgFX: `sampler2D s = sampler_state { MinFilter = Linear; };` (the states are not kept).
+    if (opts_.effects && at(TokenKind::Equal) && peek(1).isIdent("sampler_state") &&
+        peek(2).is(TokenKind::LBrace)) {
+        next();
+        next();
+        std::vector<StateAssignment> states;
+        parseStateBlock(states);
+    } else if (accept(TokenKind::Equal)) {
+        v->init = parseInitializer();
+    }
+}
+
 // parameter := decl-specifiers type-specifier [identifier array-suffix*] [binding]
 //              [annotation] ['=' initializer]
 VarDecl* Parser::parseParameter() {
@@ -772,19 +791,7 @@ VarDecl* Parser::parseParameter() {
     v->quals = q;
     v->typeSpec = ts;
     v->name = name;
-    parseArraySuffixes(v->arrayDims);
-    parseBinding(v);
-    skipAnnotation();
-    // CgFX: `sampler2D s = sampler_state { MinFilter = Linear; };` (the states are not kept).
-    if (opts_.effects && at(TokenKind::Equal) && peek(1).isIdent("sampler_state") &&
-        peek(2).is(TokenKind::LBrace)) {
-        next();
-        next();
-        std::vector<StateAssignment> states;
-        parseStateBlock(states);
-    } else if (accept(TokenKind::Equal)) {
-        v->init = parseInitializer();
-    }
+    parseDeclaratorTail(v);
     declare(name, false);
     return v;
 }
@@ -806,19 +813,7 @@ VarDecl* Parser::parseInitDeclarator(const Qualifiers& q, const TypeSpec& ts,
     v->quals = q;
     v->typeSpec = ts;
     v->name = name.text;
-    parseArraySuffixes(v->arrayDims);
-    parseBinding(v);
-    skipAnnotation();
-    // CgFX: `sampler2D s = sampler_state { MinFilter = Linear; };` (the states are not kept).
-    if (opts_.effects && at(TokenKind::Equal) && peek(1).isIdent("sampler_state") &&
-        peek(2).is(TokenKind::LBrace)) {
-        next();
-        next();
-        std::vector<StateAssignment> states;
-        parseStateBlock(states);
-    } else if (accept(TokenKind::Equal)) {
-        v->init = parseInitializer();
-    }
+    parseDeclaratorTail(v);
     declare(v->name, false);
     return v;
 }

@@ -186,6 +186,17 @@ struct Fn {
     std::vector<In> cases;
 };
 
+// Cases (a.x, a.y) = consecutive values of a sweep: two lanes per pixel for the two-output
+// functions (sincos, frexp, modf).
+void addPairs(Fn& fn, const std::vector<float>& sweep) {
+    for (size_t i = 0; i < sweep.size(); i += 2) {
+        In in{};
+        in[0] = sweep[i];
+        in[1] = sweep[std::min(i + 1, sweep.size() - 1)];
+        fn.cases.push_back(in);
+    }
+}
+
 // ---- input sweeps
 
 std::vector<float> specials() {
@@ -634,12 +645,7 @@ std::vector<Fn> functions() {
             }
         };
         std::vector<float> s = cat(defaultSweep(), uniform(64, -kPi, kPi));
-        for (size_t i = 0; i < s.size(); i += 2) {
-            In in{};
-            in[0] = s[i];
-            in[1] = s[std::min(i + 1, s.size() - 1)];
-            fn.cases.push_back(in);
-        }
+        addPairs(fn, s);
         fns.push_back(fn);
     }
     {
@@ -667,12 +673,7 @@ std::vector<Fn> functions() {
             }
         };
         std::vector<float> s = cat(defaultSweep(), logUniform(64, -37, 38));
-        for (size_t i = 0; i < s.size(); i += 2) {
-            In in{};
-            in[0] = s[i];
-            in[1] = s[std::min(i + 1, s.size() - 1)];
-            fn.cases.push_back(in);
-        }
+        addPairs(fn, s);
         fns.push_back(fn);
     }
     {
@@ -697,12 +698,7 @@ std::vector<Fn> functions() {
             }
         };
         std::vector<float> s = defaultSweep();
-        for (size_t i = 0; i < s.size(); i += 2) {
-            In in{};
-            in[0] = s[i];
-            in[1] = s[std::min(i + 1, s.size() - 1)];
-            fn.cases.push_back(in);
-        }
+        addPairs(fn, s);
         fns.push_back(fn);
     }
 

@@ -317,11 +317,14 @@ TextureData makePhantom(int n) {
 } // namespace
 
 std::optional<TextureData> makeTexture(const std::string& spec, std::string& error) {
-    // data:PATH: an image file's values exactly, for texel-exact input data (see textures.h).
-    if (spec.rfind("data:", 0) == 0) {
-        const std::string path = spec.substr(5);
+    // image:PATH (a picture, filtered) and data:PATH (exact values, nearest): a path may
+    // itself contain colons, so these come first.
+    for (bool exact : {true, false}) {
+        const std::string prefix = exact ? "data:" : "image:";
+        if (spec.rfind(prefix, 0) != 0) continue;
+        const std::string path = spec.substr(prefix.size());
         if (path.empty()) {
-            error = "texture 'data:PATH': missing path";
+            error = "texture '" + prefix + "PATH': missing path";
             return std::nullopt;
         }
         std::string readError;
@@ -334,29 +337,12 @@ std::optional<TextureData> makeTexture(const std::string& spec, std::string& err
         t.kind = TextureKind::Tex2D;
         t.width = image->width;
         t.height = image->height;
-        t.texels = std::move(image->pixels); // memory row j = file row j counted from the bottom
-        t.linearFilter = false;
-        t.clampToEdge = true;
-        return t;
-    }
-    // image:PATH first: a path may itself contain colons.
-    if (spec.rfind("image:", 0) == 0) {
-        std::string path = spec.substr(6);
-        if (path.empty()) {
-            error = "texture 'image:PATH': missing path";
-            return std::nullopt;
+        t.texels =
+            std::move(image->pixels); // RGBA float, memory row j = file row j from the bottom
+        if (exact) {
+            t.linearFilter = false;
+            t.clampToEdge = true;
         }
-        std::string readError;
-        std::optional<Image> image = readImage(path, readError);
-        if (!image) {
-            error = "texture '" + spec + "': " + readError;
-            return std::nullopt;
-        }
-        TextureData t;
-        t.kind = TextureKind::Tex2D;
-        t.width = image->width;
-        t.height = image->height;
-        t.texels = std::move(image->pixels); // already RGBA float, rows bottom first
         return t;
     }
 
