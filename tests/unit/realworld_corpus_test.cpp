@@ -266,8 +266,10 @@ TEST(RealWorldCorpus, CgrenderSetsStructMembersOnBothPaths) {
     std::ofstream(cg) << kDottedSetProgram;
     for (const char* path : {"spirv", "glsl"}) {
         SCOPED_TRACE(path);
-        std::string cmd = cgrender.string() + " --vs " + cg.string() + ":main_vertex --fs " +
-                          cg.string() + ":main_fragment --mesh quad --size 16x16 --path " + path +
+        // Mesa's driver keeps allocations until exit; LeakSanitizer would call that a leak.
+        std::string cmd = "ASAN_OPTIONS=detect_leaks=0 " + cgrender.string() + " --vs " +
+                          cg.string() + ":main_vertex --fs " + cg.string() +
+                          ":main_fragment --mesh quad --size 16x16 --path " + path +
                           " --set IN.video_size=256,224 --set IN.texture_size=1,1" +
                           " --set IN.frame_count=42 --set common.texture=0,2,0,0" +
                           " --set common.filter=0.25 --probe 8,8 -o " +
