@@ -60,6 +60,10 @@ std::optional<Profile> parseProfile(const std::string& name,
         auto eq = opt.find('=');
         std::string key = opt.substr(0, eq);
         std::string value = eq == std::string::npos ? "" : opt.substr(eq + 1);
+        if (key == "precision" && value == "cg") {
+            p.cgPrecision = true;
+            continue;
+        }
         if (p.language == TargetLanguage::Spirv) {
             if (key == "version" && parseSpirvVersion(value)) {
                 p.spirvVersion = *parseSpirvVersion(value);
@@ -68,7 +72,7 @@ std::optional<Profile> parseProfile(const std::string& name,
             } else {
                 diags.error("C0002", {},
                             "unknown profile option \"" + opt + "\" for profile " + name +
-                                " (supported: version=1.0 ... 1.6, text)");
+                                " (supported: version=1.0 ... 1.6, text, precision=cg)");
                 ok = false;
             }
             continue;

@@ -23,6 +23,9 @@ struct Profile {
     // SPIR-V profiles (spirvv, spirvf): version as 0x00MMmm00 (1.0 = 0x00010000).
     uint32_t spirvVersion = 0x00010000;
     bool spirvText = false; // -po text: output the disassembly instead of the binary
+    // -po precision=cg: half -> mediump, fixed -> lowp on GLSL ES; RelaxedPrecision on
+    // half/fixed values in SPIR-V. Desktop GLSL is unchanged (docs/precision.md).
+    bool cgPrecision = false;
 
     // GLSL before 130 uses attribute/varying and the fixed-function built-ins.
     bool legacyGlsl() const { return !es ? glslVersion < 130 : glslVersion < 300; }
@@ -35,6 +38,7 @@ struct Profile {
 // profiles or options. glslv/glslf versions: 110 120 130 140 150 330 400 410 420 430 450
 // 460, and ES 100 and 300 (`version=100`, `version=300es` or `version=300`).
 // spirvv/spirvf (Vulkan): `version=1.0` ... `1.6` (default 1.0), `text`.
+// Every profile: `precision=cg` (Profile::cgPrecision).
 std::optional<Profile> parseProfile(const std::string& name,
                                     const std::vector<std::string>& options,
                                     DiagnosticEngine& diags);

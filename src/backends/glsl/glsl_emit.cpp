@@ -1,8 +1,9 @@
 // EmitContext, Expr helpers and literals (see glsl_emit.h).
 //
 // Types: float, half and fixed all print as float (GLSL has no half/fixed; ES precision
-// comes from the default precision statements). uint prints as int before GLSL 1.30 /
-// ES 3.00. A Cg RxC matrix prints as GLSL matRxC -- which GLSL reads as R columns of C
+// comes from the default precision statements, or with -po precision=cg from `mediump` on
+// half and `lowp` on fixed declarations, see docs/precision.md). uint prints as int before
+// GLSL 1.30 / ES 3.00. A Cg RxC matrix prints as GLSL matRxC -- which GLSL reads as R columns of C
 // rows, i.e. the transpose, with GLSL column i holding Cg row i (docs/matrices.md).
 //
 // Float literals: the shortest text that reads back as the same float (or double when the
@@ -276,7 +277,21 @@ std::string EmitContext::declare(const Type* t, const std::string& name) {
         dims += "[" + std::to_string(t->arrayLength()) + "]";
         t = t->element();
     }
-    return typeName(t) + " " + name + dims;
+    return precisionQualifier(t) + typeName(t) + " " + name + dims;
+}
+
+std::string EmitContext::precisionQualifier(const Type* t) const {
+    if (!target.cgPrecisionQualifiers()) return "";
+    while (t->isPointer() || t->isArray()) t = t->element();
+    if (!t->isScalar() && !t->isVector() && !t->isMatrix()) return "";
+    switch (t->scalarKind()) {
+    case ScalarKind::Half:
+        return "mediump ";
+    case ScalarKind::Fixed:
+        return "lowp ";
+    default:
+        return "";
+    }
 }
 
 std::string EmitContext::structNameOf(const Type* s) {

@@ -146,8 +146,11 @@ public:
     // GLSL spelling of a type as used in constructors and declarations (`vec3`,
     // `mat4x3`, `S`, `float[3]` for arrays).
     std::string typeName(const ir::Type* t);
-    // `T name` / `T name[3]` (arrays in the C form every version accepts).
+    // `T name` / `T name[3]` (arrays in the C form every version accepts); with
+    // -po precision=cg on GLSL ES, `mediump T name` for half and `lowp T name` for fixed.
     std::string declare(const ir::Type* t, const std::string& name);
+    // "mediump " / "lowp " for a half / fixed (element) type under precision=cg on ES, else "".
+    std::string precisionQualifier(const ir::Type* t) const;
     std::string structNameOf(const ir::Type* s);
     const std::string& memberName(const ir::Type* s, size_t i);
 

@@ -86,7 +86,7 @@ std::string FunctionPrinter::print() {
         sig = "void main()";
     } else {
         const Type* rt = f_.returnType();
-        sig = ctx_.typeName(rt) + " " + ctx_.functionName[&f_] + "(";
+        sig = ctx_.precisionQualifier(rt) + ctx_.typeName(rt) + " " + ctx_.functionName[&f_] + "(";
         for (size_t i = 0; i < f_.params().size(); ++i) {
             const Param* p = f_.params()[i];
             std::string name = names_.claim(p->name(), "p" + std::to_string(i));

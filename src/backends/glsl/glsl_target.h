@@ -15,10 +15,14 @@ struct Target {
     bool es = false;
     bool vertex = true;
     bool userTexCoord = false;
+    bool cgPrecision = false; // -po precision=cg
 
     static Target of(const Profile& p) {
-        return Target{p.glslVersion, p.es, p.stage == TargetStage::Vertex, p.userTexCoord};
+        return Target{p.glslVersion, p.es, p.stage == TargetStage::Vertex, p.userTexCoord,
+                      p.cgPrecision};
     }
+    // half -> mediump, fixed -> lowp in declarations (GLSL ES with precision=cg only).
+    bool cgPrecisionQualifiers() const { return es && cgPrecision; }
 
     bool fragment() const { return !vertex; }
     bool desktopAtLeast(int v) const { return !es && version >= v; }

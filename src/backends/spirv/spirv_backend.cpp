@@ -243,6 +243,7 @@ SpirvOutput generate(Module& m, const Profile& profile) {
     SpirvOutput out;
     ModuleWriter w(m);
     w.version = profile.spirvVersion;
+    w.relaxedPrecision = profile.cgPrecision;
     w.model = m.stage() == Stage::Vertex ? spv::ExecutionModelVertex : spv::ExecutionModelFragment;
     w.capabilities.insert(spv::CapabilityShader);
     w.glslExt = w.id();
@@ -277,6 +278,8 @@ SpirvOutput generate(Module& m, const Profile& profile) {
             off = (off + l.align - 1) / l.align * l.align;
             w.decorateMember(st, uint32_t(i), t, off);
             w.memberName(st, uint32_t(i), g->name());
+            if (w.relaxedPrecision && ModuleWriter::isRelaxedType(t))
+                w.memberDecorate(st, uint32_t(i), spv::DecorationRelaxedPrecision);
             w.uniformMember[g] = uint32_t(i);
             const std::string& cg = g->uniform().cgName;
             out.uniforms[g] = {cg.empty() ? g->name() : cg, int(descriptorSet), 0, int(off)};
@@ -330,6 +333,7 @@ SpirvOutput generate(Module& m, const Profile& profile) {
             ops.push_back(w.constant(static_cast<const Constant*>(g->operand(0))));
         emitOp(w.globals, spv::OpVariable, ops);
         w.name(var, g->name());
+        if (w.frontFacing != g) w.relax(var, g->type());
         w.globalIds[g] = var;
         allGlobals.push_back(var);
         if (s == AddressSpace::Private) continue;

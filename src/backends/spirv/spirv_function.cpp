@@ -122,6 +122,7 @@ void FunctionEmitter::collectVars(const Block* b) {
             uint32_t r = w.id();
             emitOp(vars, spv::OpVariable, {w.type(i->type()), r, spv::StorageClassFunction});
             w.name(r, i->name());
+            w.relax(r, i->type());
             ids_[i] = r;
         }
         for (const Block* sub : i->blocks()) collectVars(sub);
@@ -317,6 +318,7 @@ uint32_t FunctionEmitter::emitCall(const Instruction& inst) {
 void FunctionEmitter::emitInstruction(const Instruction& inst) {
     const Type* t = inst.type();
     uint32_t r = 0;
+    const uint32_t firstNew = w.nextId; // ids made for this instruction are >= firstNew
     switch (inst.op()) {
     case Op::Var:
         if (!inst.operands().empty())
@@ -550,6 +552,8 @@ void FunctionEmitter::emitInstruction(const Instruction& inst) {
     if (r) {
         ids_[&inst] = r;
         if (!inst.name().empty() && inst.op() != Op::Builtin) w.name(r, inst.name());
+        // Only a fresh value result: not a constant, a reused operand id or a pointer.
+        if (r >= firstNew && !t->isPointer()) w.relax(r, t);
     }
 }
 
@@ -566,6 +570,7 @@ void FunctionEmitter::emit() {
         uint32_t pid = w.id();
         emitOp(head, spv::OpFunctionParameter, {w.type(p->type()), pid});
         w.name(pid, p->name());
+        w.relax(pid, p->type());
         ids_[p] = pid;
     }
     emitOp(head, spv::OpLabel, {w.id()});

@@ -52,6 +52,11 @@ public:
     void decorate(uint32_t target, spv::Decoration d, std::vector<uint32_t> extra = {});
     void memberDecorate(uint32_t type, uint32_t member, spv::Decoration d,
                         std::vector<uint32_t> extra = {});
+    // -po precision=cg: RelaxedPrecision on ids whose IR type (pointee, array element) is
+    // half or fixed; each id at most once. A no-op when the option is off.
+    bool relaxedPrecision = false;
+    static bool isRelaxedType(const ir::Type* t);
+    void relax(uint32_t target, const ir::Type* t);
 
     // Types. IR float/half/fixed all map to 32-bit float.
     uint32_t type(const ir::Type* t);
@@ -97,6 +102,7 @@ private:
     std::map<const ir::Type*, uint32_t> undefs_;
     std::map<const ir::Type*, Layout> layouts_;
     std::set<uint32_t> strided_;
+    std::set<uint32_t> relaxed_;
     uint32_t cachedType(spv::Op op, std::vector<uint32_t> operands);
     uint32_t cachedConst(spv::Op op, uint32_t type, std::vector<uint32_t> operands);
 };

@@ -54,6 +54,17 @@ void ModuleWriter::memberDecorate(uint32_t t, uint32_t member, spv::Decoration d
     emitOp(decorations, spv::OpMemberDecorate, ops);
 }
 
+bool ModuleWriter::isRelaxedType(const Type* t) {
+    while (t->isPointer() || t->isArray()) t = t->element();
+    if (!t->isScalar() && !t->isVector() && !t->isMatrix()) return false;
+    return t->scalarKind() == ScalarKind::Half || t->scalarKind() == ScalarKind::Fixed;
+}
+
+void ModuleWriter::relax(uint32_t target, const Type* t) {
+    if (!relaxedPrecision || !isRelaxedType(t) || !relaxed_.insert(target).second) return;
+    decorate(target, spv::DecorationRelaxedPrecision);
+}
+
 uint32_t ModuleWriter::cachedType(spv::Op op, std::vector<uint32_t> operands) {
     std::vector<uint32_t> key{uint32_t(op)};
     key.insert(key.end(), operands.begin(), operands.end());
