@@ -305,10 +305,10 @@ std::string EmitContext::structNameOf(const Type* s) {
 const std::string& EmitContext::memberName(const Type* s, size_t i) {
     auto it = memberNames.find(s);
     if (it == memberNames.end()) {
-        NameSet local;
-        std::vector<std::string> v;
-        for (const StructMember& m : s->members()) v.push_back(local.claim(m.name, "m"));
-        it = memberNames.emplace(s, std::move(v)).first;
+        // The same rule reflection uses (glsl_names.h), so reflected member paths match.
+        std::vector<std::string> cgNames;
+        for (const StructMember& m : s->members()) cgNames.push_back(m.name);
+        it = memberNames.emplace(s, structMemberNames(cgNames)).first;
     }
     static const std::string missing = "m_";
     return i < it->second.size() ? it->second[i] : missing;
