@@ -28,6 +28,10 @@ if(TARGET cgrender)
   # cgrender's Vulkan-free core (meshes, scene math, textures, images, layouts, scene files).
   # One binary per test file, so each part can be built and run on its own.
   file(GLOB render_unit_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit_render/*_test.cpp)
+  if(NOT CGC_IMAGE_IO STREQUAL "oiio")
+    # These check files against OpenImageIO itself, or need PNG.
+    list(FILTER render_unit_srcs EXCLUDE REGEX "/(image_io|textures|exr_lite)_test\\.cpp$")
+  endif()
   foreach(src ${render_unit_srcs})
     get_filename_component(stem ${src} NAME_WE)
     add_executable(cgrender_${stem} ${src})
@@ -36,14 +40,16 @@ if(TARGET cgrender)
     gtest_discover_tests(cgrender_${stem} DISCOVERY_TIMEOUT 60 TEST_PREFIX "render."
       PROPERTIES ENVIRONMENT "CGC_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
   endforeach()
-  add_test(NAME render_smoke COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/render/render_smoke.sh
-           $<TARGET_FILE:cgrender> ${CMAKE_CURRENT_BINARY_DIR}/render_scratch)
-  set_tests_properties(render_smoke PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0" TIMEOUT 300)
-  # Every book scene through both compile paths, against tests/golden/render (UPDATE_GOLDEN=1
-  # rewrites them).
-  add_test(NAME render_golden COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/render/golden_images.sh
-           $<TARGET_FILE:cgrender> $<TARGET_FILE:cgimgdiff> ${CMAKE_CURRENT_BINARY_DIR}/render_golden)
-  set_tests_properties(render_golden PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0" TIMEOUT 900)
+  if(CGC_IMAGE_IO STREQUAL "oiio") # both write and compare PNG files
+    add_test(NAME render_smoke COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/render/render_smoke.sh
+             $<TARGET_FILE:cgrender> ${CMAKE_CURRENT_BINARY_DIR}/render_scratch)
+    set_tests_properties(render_smoke PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0" TIMEOUT 300)
+    # Every book scene through both compile paths, against tests/golden/render (UPDATE_GOLDEN=1
+    # rewrites them).
+    add_test(NAME render_golden COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/render/golden_images.sh
+             $<TARGET_FILE:cgrender> $<TARGET_FILE:cgimgdiff> ${CMAKE_CURRENT_BINARY_DIR}/render_golden)
+    set_tests_properties(render_golden PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0" TIMEOUT 900)
+  endif()
   # Every standard-library math function on lavapipe through both compile paths, against a
   # double-precision reference (docs/stdlib-accuracy.md).
   add_executable(stdlib_conformance_test ${CMAKE_CURRENT_SOURCE_DIR}/conformance/stdlib_conformance_test.cpp)

@@ -1,0 +1,108 @@
+#!/usr/bin/env bash
+# Runs cgc's checks on a real GPU driver and compares the results with lavapipe's (docs/gpu.md).
+#
+#   scripts/gpu_verify.sh build           here: build-device/ (CGC_IMAGE_IO=builtin, static C++
+#                                         runtime), so the binaries need only libc and libvulkan
+#   scripts/gpu_verify.sh device OUTDIR   on the GPU machine, in the repository root, with
+#                                         the four binaries carried ($GPU_BIN, default
+#                                         build-device/, same layout): renders every book scene through
+#                                         both paths, runs the stdlib conformance suite and the
+#                                         semantic suite, times frames; writes OUTDIR/gpu.tar.gz
+#   scripts/gpu_verify.sh compare TARBALL here: unpacks it and compares each GPU render with the
+#                                         golden (lavapipe) image, prints the suites' results
+#
+# The GPU machine has no OpenImageIO, so the device run writes EXR (exr_lite) and the PNG goldens
+# are compared here. CI never runs this: it has no GPU.
+set -uo pipefail
+ROOT=$(cd "$(dirname "$0")/.." && pwd)
+mode=${1:-}
+
+case "$mode" in
+build)
+    cmake -S "$ROOT" -B "$ROOT/build-device" -G Ninja -DCMAKE_BUILD_TYPE=Release \
+        -DCGC_IMAGE_IO=builtin -DCGC_STATIC_RUNTIME=ON >/dev/null || exit 1
+    cmake --build "$ROOT/build-device" -j "$(nproc)" \
+        --target cgrender cgc_cli cgimgdiff stdlib_conformance_test || exit 1
+    ;;
+
+device)
+    OUTDIR=${2:?usage: gpu_verify.sh device OUTDIR}
+    B=${GPU_BIN:-$ROOT/build-device}
+    R=$(mktemp -d)
+    mkdir -p "$R/scenes" "$R/semantic" "$R/conformance"
+    {
+        echo "date: $(date -u +%FT%TZ)"
+        nvidia-smi --query-gpu=name,driver_version --format=csv,noheader 2>&1 | sed 's/^/gpu: /'
+        "$B/cgrender" --list-devices 2>&1 | sed 's/^/vulkan: /'
+    } >"$R/machine.txt"
+    cat "$R/machine.txt"
+    # The conformance binary names cgrender by the absolute path it was built with.
+    built=$(grep -a -o -m1 '/[[:alnum:]_./-]*/build-device/cgrender' \
+        "$B/tests/stdlib_conformance_test" | head -1)
+    if [ -n "$built" ] && [ "$built" != "$B/cgrender" ]; then
+        mkdir -p "$(dirname "$built")" && ln -sf "$B/cgrender" "$built"
+    fi
+
+    for scene in "$ROOT"/tests/scenes/*.scene; do
+        name=$(basename "$scene" .scene)
+        for path in spirv glsl; do
+            if ! timeout 120 "$B/cgrender" "$scene" --path $path -o "$R/scenes/$name.$path.exr" \
+                >"$R/scenes/$name.$path.log" 2>&1; then
+                echo "not ok - $name ($path): render failed"
+                sed 's/^/#   /' "$R/scenes/$name.$path.log"
+            fi
+        done
+        # Frame times: the median of 20 frames of the scene's last pass.
+        timeout 120 "$B/cgrender" "$scene" --frames 20 -o "$R/scenes/$name.timed.exr" \
+            2>&1 | grep -i 'frame' | sed "s/^/$name: /" >>"$R/frames.txt"
+    done
+    echo "== conformance"
+    CGC_CONFORMANCE_DIR="$R/conformance" timeout 300 "$B/tests/stdlib_conformance_test" \
+        >"$R/conformance/log.txt" 2>&1
+    echo "rc=$?" >>"$R/conformance/log.txt"
+    tail -5 "$R/conformance/log.txt"
+    echo "== semantic"
+    timeout 300 bash "$ROOT/tests/semantic/run_semantic.sh" "$B/cgc" "$B/cgrender" \
+        "$R/semantic_scratch" >"$R/semantic/log.txt" 2>&1
+    echo "rc=$?" >>"$R/semantic/log.txt"
+    grep -E '^not ok|passed' "$R/semantic/log.txt" | tail -20
+    mkdir -p "$OUTDIR"
+    tar -C "$R" -czf "$OUTDIR/gpu.tar.gz" machine.txt frames.txt scenes conformance semantic
+    ;;
+
+compare)
+    TARBALL=${2:?usage: gpu_verify.sh compare TARBALL}
+    DIFF=${CGIMGDIFF:-$ROOT/build-test-release/cgimgdiff}
+    [ -x "$DIFF" ] || { echo "error: $DIFF not built (set CGIMGDIFF)" >&2; exit 2; }
+    W=${GPU_RESULTS:-$ROOT/out/gpu}
+    rm -rf "$W" && mkdir -p "$W" && tar -C "$W" -xzf "$TARBALL" || exit 1
+    cat "$W/machine.txt"
+    # The same bounds as tests/render/golden_images.sh: 2/255 per channel, 320 pixels over.
+    pass=0; fail=0
+    for golden in "$ROOT"/tests/golden/render/*.png; do
+        name=$(basename "$golden" .png)
+        for path in spirv glsl; do
+            img="$W/scenes/$name.$path.exr"
+            if [ ! -f "$img" ]; then
+                echo "not ok - $name ($path): no GPU render"; fail=$((fail + 1)); continue
+            fi
+            if cmp=$("$DIFF" "$golden" "$img" --tolerance 0.008 --max-over 320 \
+                     --diff "$W/scenes/$name.$path.diff.png" 2>&1); then
+                echo "ok - $name ($path): GPU matches lavapipe's golden ($cmp)"; pass=$((pass + 1))
+            else
+                echo "not ok - $name ($path): GPU differs from the golden: $cmp"; fail=$((fail + 1))
+            fi
+        done
+    done
+    echo "scenes: $pass passed, $fail failed"
+    echo "== conformance (on the GPU)"; tail -3 "$W/conformance/log.txt"
+    echo "== semantic (on the GPU)"; grep -E '^not ok|passed' "$W/semantic/log.txt" | tail -20
+    echo "== frame times (on the GPU)"; cat "$W/frames.txt"
+    [ $fail -eq 0 ]
+    ;;
+
+*)
+    sed -n '2,14p' "$0" | sed 's/^# \{0,1\}//'
+    exit 2
+    ;;
+esac
