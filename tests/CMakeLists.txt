@@ -40,6 +40,15 @@ if(TARGET cgrender)
     gtest_discover_tests(cgrender_${stem} DISCOVERY_TIMEOUT 60 TEST_PREFIX "render."
       PROPERTIES ENVIRONMENT "CGC_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
   endforeach()
+  # The builtin image library (CGC_IMAGE_IO=builtin, for the GPU machine) compiled on its own,
+  # so the normal build keeps it working.
+  set(cgrender_dir ${PROJECT_SOURCE_DIR}/tools/cgrender)
+  add_executable(cgrender_builtin_image_library_test
+    unit_render_builtin/builtin_image_library_test.cpp ${cgrender_dir}/core/image_io.cpp
+    ${cgrender_dir}/core/exr_lite.cpp ${cgrender_dir}/core/image_library/builtin.cpp)
+  target_include_directories(cgrender_builtin_image_library_test PRIVATE ${cgrender_dir})
+  target_link_libraries(cgrender_builtin_image_library_test PRIVATE GTest::gtest_main)
+  gtest_discover_tests(cgrender_builtin_image_library_test DISCOVERY_TIMEOUT 60 TEST_PREFIX "render.")
   if(CGC_IMAGE_IO STREQUAL "oiio") # both write and compare PNG files
     add_test(NAME render_smoke COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/render/render_smoke.sh
              $<TARGET_FILE:cgrender> ${CMAKE_CURRENT_BINARY_DIR}/render_scratch)
