@@ -27,7 +27,7 @@ build)
 
 device)
     OUTDIR=${2:?usage: gpu_verify.sh device OUTDIR}
-    B=${GPU_BIN:-$ROOT/build-device}
+    B=$(cd "${GPU_BIN:-$ROOT/build-device}" && pwd)
     R=$(mktemp -d)
     mkdir -p "$R/scenes" "$R/semantic" "$R/conformance"
     {

@@ -88,9 +88,35 @@ struct ParameterPragma {
     double initial = 0, minimum = 0, maximum = 0, step = 0; // step 0 when omitted
 };
 
+// CgFX (effect syntax, docs/cgfx.md): the techniques of the file, their passes and each pass's
+// state assignments, in source order, as written; cgc checks the `compile` entries but leaves
+// applying the states to the host, as the Cg runtime did.
+struct ReflectedState {
+    std::string state; // DepthTestEnable, BlendFunc, VertexProgram ...
+    std::string index; // "0" for `TextureEnable[0] = ...`; empty if none
+    std::string value; // the value's tokens, space-separated; empty for a compile
+    // `VertexProgram = compile PROFILE ENTRY(args)`: the uniform arguments as written (names,
+    // members, literals; any other expression as "...").
+    std::string compileProfile;
+    std::string compileEntry;
+    std::vector<std::string> compileArgs;
+    uint32_t line = 0;
+};
+struct ReflectedPass {
+    std::string name; // empty for an unnamed pass
+    uint32_t line = 0;
+    std::vector<ReflectedState> states;
+};
+struct ReflectedTechnique {
+    std::string name;
+    uint32_t line = 0;
+    std::vector<ReflectedPass> passes;
+};
+
 struct Reflection {
     ShaderStage stage = ShaderStage::Vertex;
     std::vector<ParameterPragma> parameters;
+    std::vector<ReflectedTechnique> techniques; // effect files only
     std::vector<ReflectedVariable> uniforms;
     std::vector<ReflectedVariable> samplers;
     std::vector<ReflectedVariable> inputs;

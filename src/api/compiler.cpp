@@ -2,6 +2,7 @@
 // that reported errors (later phases assume a well-formed input).
 #include "cgc/compiler.h"
 
+#include "api/effect_reflection.h"
 #include "backends/glsl/glsl_backend.h"
 #include "backends/glsl/glsl_names.h"
 #include "backends/spirv/spirv_backend.h"
@@ -180,6 +181,7 @@ CompileResult compileImpl(SourceManager& sm, uint32_t file, const CompileOptions
                              (endsWith(".cgfx") || endsWith(".fx")));
     auto tu = parse(pp.tokens, diags, parserOptions);
     if (diags.hasErrors()) return finish();
+    result.reflection.techniques = reflectTechniques(*tu);
 
     ir::Module module(profile->stage == TargetStage::Vertex ? ir::Stage::Vertex
                                                             : ir::Stage::Fragment);

@@ -2,6 +2,7 @@
 // assignments, sampler_state, annotations and `texture` declarations parse, `compile`
 // entries are checked, and an entry function of the effect compiles to valid GLSL.
 #include "backends/glsl/glsl_backend.h"
+#include "cgc/compiler.h"
 #include "frontend/parser.h"
 #include "frontend/preprocessor.h"
 #include "glslang_check.h"
@@ -109,6 +110,62 @@ TEST(CgFX, Diagnostics) {
         auto e = compileEffect(src, "glslf", "");
         EXPECT_TRUE(e->diags.hasErrors()) << src;
     }
+}
+
+// Through the public API: techniques, passes and states come back in reflection, in source
+// order, with lines, whichever entry is compiled (or none).
+TEST(CgFX, ReflectionReportsTechniquesPassesAndStates) {
+    CompileOptions options;
+    options.profile = "glslf";
+    options.entry = "mainPS";
+    const std::string path = std::string(CGC_SOURCE_DIR) + "/tests/cg_corpus/cgfx/phong.cgfx";
+    CompileResult r = compileFile(path, options);
+    ASSERT_TRUE(r.success) << r.diagnosticText;
+    const auto& ts = r.reflection.techniques;
+    ASSERT_EQ(ts.size(), 2u);
+    EXPECT_EQ(ts[0].name, "Main");
+    ASSERT_EQ(ts[0].passes.size(), 1u);
+    const ReflectedPass& p0 = ts[0].passes[0];
+    EXPECT_EQ(p0.name, "p0");
+    ASSERT_EQ(p0.states.size(), 6u);
+    EXPECT_EQ(p0.states[0].state, "DepthTestEnable");
+    EXPECT_EQ(p0.states[0].value, "true");
+    EXPECT_EQ(p0.states[3].state, "BlendFunc");
+    EXPECT_EQ(p0.states[3].value, "int2 ( SrcAlpha , OneMinusSrcAlpha )");
+    EXPECT_EQ(p0.states[5].state, "FragmentProgram");
+    EXPECT_EQ(p0.states[5].value, "");
+    EXPECT_EQ(p0.states[5].compileProfile, "arbfp1");
+    EXPECT_EQ(p0.states[5].compileEntry, "mainPS");
+    EXPECT_EQ(p0.states[5].compileArgs, (std::vector<std::string>{"LightPos", "Shininess"}));
+    EXPECT_LT(ts[0].line, p0.line);
+    EXPECT_EQ(p0.states[1].line, p0.states[0].line + 1);
+    EXPECT_EQ(ts[1].name, "Fallback");
+    ASSERT_EQ(ts[1].passes.size(), 1u);
+    EXPECT_EQ(ts[1].passes[0].name, "");
+    EXPECT_EQ(ts[1].passes[0].states[2].state, "TextureEnable");
+    EXPECT_EQ(ts[1].passes[0].states[2].index, "0");
+    EXPECT_EQ(ts[1].passes[0].states[0].compileProfile, "vp20");
+
+    // Argument spelling: members, elements and literals as written, anything else as "...".
+    options.entry = "f";
+    r = compileSource("uniform float4 c[2]; struct S { float k; }; uniform S s;\n"
+                      "float4 f(uniform float4 a, uniform float b, uniform float d) : COLOR\n"
+                      "{ return a * b * d; }\n"
+                      "technique t { pass { FragmentProgram = compile glslf f(c[1], s.k, 2.5);"
+                      " } pass { FragmentProgram = compile glslf f(c[0], s.k + 1, 3); } }\n",
+                      "args.cgfx", options);
+    ASSERT_TRUE(r.success) << r.diagnosticText;
+    ASSERT_EQ(r.reflection.techniques.size(), 1u);
+    ASSERT_EQ(r.reflection.techniques[0].passes.size(), 2u);
+    EXPECT_EQ(r.reflection.techniques[0].passes[0].states[0].compileArgs,
+              (std::vector<std::string>{"c[1]", "s.k", "2.5"}));
+    EXPECT_EQ(r.reflection.techniques[0].passes[1].states[0].compileArgs,
+              (std::vector<std::string>{"c[0]", "...", "3"}));
+
+    // A plain .cg file has none.
+    r = compileSource("float4 f() : COLOR { return 1; }", "plain.cg", options);
+    ASSERT_TRUE(r.success) << r.diagnosticText;
+    EXPECT_TRUE(r.reflection.techniques.empty());
 }
 
 } // namespace

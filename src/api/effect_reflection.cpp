@@ -1,0 +1,61 @@
+// Effect state for reflection: the parser keeps techniques as written; this copies them out
+// of the AST into the public types, spelling `compile` arguments back as source text.
+#include "api/effect_reflection.h"
+
+namespace cgc {
+namespace {
+
+// The arguments a `compile` passes are uniforms in practice: names, their members and
+// elements, literals. Anything else is reported as "...", not re-printed approximately.
+std::string spell(const ast::Expr* e) {
+    switch (e->kind) {
+    case ast::ExprKind::Name:
+        return static_cast<const ast::NameExpr*>(e)->name;
+    case ast::ExprKind::IntLiteral:
+        return static_cast<const ast::IntLiteralExpr*>(e)->spelling;
+    case ast::ExprKind::FloatLiteral:
+        return static_cast<const ast::FloatLiteralExpr*>(e)->spelling;
+    case ast::ExprKind::BoolLiteral:
+        return static_cast<const ast::BoolLiteralExpr*>(e)->value ? "true" : "false";
+    case ast::ExprKind::Member: {
+        const auto* m = static_cast<const ast::MemberExpr*>(e);
+        std::string base = spell(m->base);
+        return base == "..." ? base : base + "." + m->member;
+    }
+    case ast::ExprKind::Index: {
+        const auto* ix = static_cast<const ast::IndexExpr*>(e);
+        std::string base = spell(ix->base), index = spell(ix->index);
+        return base == "..." || index == "..." ? "..." : base + "[" + index + "]";
+    }
+    default:
+        return "...";
+    }
+}
+
+} // namespace
+
+std::vector<ReflectedTechnique> reflectTechniques(const ast::TranslationUnit& tu) {
+    std::vector<ReflectedTechnique> techniques;
+    for (const ast::Technique& t : tu.techniques) {
+        ReflectedTechnique rt{t.name, t.loc.line, {}};
+        for (const ast::Pass& p : t.passes) {
+            ReflectedPass rp{p.name, p.loc.line, {}};
+            for (const ast::StateAssignment& s : p.states) {
+                ReflectedState rs;
+                rs.state = s.state;
+                rs.index = s.index;
+                rs.value = s.value;
+                rs.compileProfile = s.compileProfile;
+                rs.compileEntry = s.compileEntry;
+                for (const ast::Expr* arg : s.compileArgs) rs.compileArgs.push_back(spell(arg));
+                rs.line = s.loc.line;
+                rp.states.push_back(std::move(rs));
+            }
+            rt.passes.push_back(std::move(rp));
+        }
+        techniques.push_back(std::move(rt));
+    }
+    return techniques;
+}
+
+} // namespace cgc
