@@ -45,6 +45,18 @@ struct CompileOptions {
     SourceManager::Loader loader;
 };
 
+// One CgFX state assignment (`MinFilter = Linear;`, `VertexProgram = compile vp40 f();`).
+struct ReflectedState {
+    std::string state; // DepthTestEnable, BlendFunc, VertexProgram ...
+    std::string index; // "0" for `TextureEnable[0] = ...`; empty if none
+    std::string value; // the value's tokens, space-separated; empty for a compile
+    // `VertexProgram = compile PROFILE ENTRY(args)`: the uniform arguments as written (names,
+    // members, literals; any other expression as "...").
+    std::string compileProfile;
+    std::string compileEntry;
+    std::vector<std::string> compileArgs;
+    uint32_t line = 0;
+};
 // One leaf of a struct uniform (or of an array of structs), addressed by dotted path.
 struct ReflectedMember {
     std::string cgName;   // full Cg path: "IN.video_size", "lights[1].color"
@@ -76,6 +88,8 @@ struct ReflectedVariable {
     // Struct uniforms (and arrays of structs, element by element): every leaf, in Cg order,
     // with its dotted Cg path and emitted path. Empty for other variables.
     std::vector<ReflectedMember> members;
+    // Samplers of an effect file: their `sampler_state { ... }` block, as written.
+    std::vector<ReflectedState> samplerState;
 };
 
 // A RetroArch/libretro-style `#pragma parameter NAME "Label" initial minimum maximum [step]`
@@ -91,17 +105,6 @@ struct ParameterPragma {
 // CgFX (effect syntax, docs/cgfx.md): the techniques of the file, their passes and each pass's
 // state assignments, in source order, as written; cgc checks the `compile` entries but leaves
 // applying the states to the host, as the Cg runtime did.
-struct ReflectedState {
-    std::string state; // DepthTestEnable, BlendFunc, VertexProgram ...
-    std::string index; // "0" for `TextureEnable[0] = ...`; empty if none
-    std::string value; // the value's tokens, space-separated; empty for a compile
-    // `VertexProgram = compile PROFILE ENTRY(args)`: the uniform arguments as written (names,
-    // members, literals; any other expression as "...").
-    std::string compileProfile;
-    std::string compileEntry;
-    std::vector<std::string> compileArgs;
-    uint32_t line = 0;
-};
 struct ReflectedPass {
     std::string name; // empty for an unnamed pass
     uint32_t line = 0;

@@ -225,6 +225,7 @@ CompileResult compileImpl(SourceManager& sm, uint32_t file, const CompileOptions
         std::map<const ir::Instruction*, std::string> names;
         for (const auto& [var, placement] : out.uniforms) names[var] = placement.name;
         fillReflection(module, names, false, result.reflection);
+        attachSamplerStates(*tu, result.reflection);
         if (!options.noCode) {
             if (profile->spirvText)
                 result.output = spirv::disassemble(out.words, profile->spirvVersion);
@@ -235,6 +236,7 @@ CompileResult compileImpl(SourceManager& sm, uint32_t file, const CompileOptions
     if (!glsl::canGenerate(module, *profile, diags)) return finish();
     glsl::GlslOutput out = glsl::generate(module, *profile);
     fillReflection(module, out.globalNames, true, result.reflection);
+    attachSamplerStates(*tu, result.reflection);
     if (!options.noCode) result.output = std::move(out.code);
     return finish();
 }

@@ -32,6 +32,18 @@ std::string spell(const ast::Expr* e) {
     }
 }
 
+ReflectedState reflectState(const ast::StateAssignment& s) {
+    ReflectedState rs;
+    rs.state = s.state;
+    rs.index = s.index;
+    rs.value = s.value;
+    rs.compileProfile = s.compileProfile;
+    rs.compileEntry = s.compileEntry;
+    for (const ast::Expr* arg : s.compileArgs) rs.compileArgs.push_back(spell(arg));
+    rs.line = s.loc.line;
+    return rs;
+}
+
 } // namespace
 
 std::vector<ReflectedTechnique> reflectTechniques(const ast::TranslationUnit& tu) {
@@ -40,22 +52,22 @@ std::vector<ReflectedTechnique> reflectTechniques(const ast::TranslationUnit& tu
         ReflectedTechnique rt{t.name, t.loc.line, {}};
         for (const ast::Pass& p : t.passes) {
             ReflectedPass rp{p.name, p.loc.line, {}};
-            for (const ast::StateAssignment& s : p.states) {
-                ReflectedState rs;
-                rs.state = s.state;
-                rs.index = s.index;
-                rs.value = s.value;
-                rs.compileProfile = s.compileProfile;
-                rs.compileEntry = s.compileEntry;
-                for (const ast::Expr* arg : s.compileArgs) rs.compileArgs.push_back(spell(arg));
-                rs.line = s.loc.line;
-                rp.states.push_back(std::move(rs));
-            }
+            for (const ast::StateAssignment& s : p.states) rp.states.push_back(reflectState(s));
             rt.passes.push_back(std::move(rp));
         }
         techniques.push_back(std::move(rt));
     }
     return techniques;
+}
+
+void attachSamplerStates(const ast::TranslationUnit& tu, Reflection& reflection) {
+    for (const ast::SamplerStateBlock& block : tu.samplerStates)
+        for (ReflectedVariable& sampler : reflection.samplers)
+            if (sampler.cgName == block.sampler) {
+                sampler.samplerState.clear();
+                for (const ast::StateAssignment& s : block.states)
+                    sampler.samplerState.push_back(reflectState(s));
+            }
 }
 
 } // namespace cgc

@@ -1,4 +1,4 @@
-// CgFX techniques, passes and states of a parsed file -> Reflection::techniques.
+// CgFX techniques, passes and states, and sampler_state blocks, of a parsed file -> Reflection.
 #pragma once
 
 #include "cgc/compiler.h"
@@ -7,5 +7,7 @@
 namespace cgc {
 
 std::vector<ReflectedTechnique> reflectTechniques(const ast::TranslationUnit& tu);
+// Copies each reflected sampler's `sampler_state` block (matched by Cg name) into it.
+void attachSamplerStates(const ast::TranslationUnit& tu, Reflection& reflection);
 
 } // namespace cgc

@@ -409,10 +409,18 @@ struct Technique {
     std::vector<Pass> passes;
 };
 
+// `sampler2D s = sampler_state { ... };`: the states of one sampler (CgFX only).
+struct SamplerStateBlock {
+    std::string sampler;
+    SourceLoc loc;
+    std::vector<StateAssignment> states;
+};
+
 struct TranslationUnit {
     AstContext context;
     std::vector<TopLevel> decls;
-    std::vector<Technique> techniques; // CgFX only
+    std::vector<Technique> techniques;            // CgFX only
+    std::vector<SamplerStateBlock> samplerStates; // CgFX only
 };
 
 } // namespace cgc::ast

@@ -759,13 +759,13 @@ void Parser::parseDeclaratorTail(VarDecl* v) {
     parseArraySuffixes(v->arrayDims);
     parseBinding(v);
     skipAnnotation();
-    // CgFX: `sampler2D s = sampler_state { MinFilter = Linear; };` (the states are not kept).
+    // CgFX: `sampler2D s = sampler_state { MinFilter = Linear; };` (kept for reflection).
     if (opts_.effects && at(TokenKind::Equal) && peek(1).isIdent("sampler_state") &&
         peek(2).is(TokenKind::LBrace)) {
         next();
-        next();
-        std::vector<StateAssignment> states;
-        parseStateBlock(states);
+        SamplerStateBlock block{v->name, next().userLoc(), {}};
+        parseStateBlock(block.states);
+        tu_->samplerStates.push_back(std::move(block));
     } else if (accept(TokenKind::Equal)) {
         v->init = parseInitializer();
     }

@@ -146,6 +146,26 @@ TEST(CgFX, ReflectionReportsTechniquesPassesAndStates) {
     EXPECT_EQ(ts[1].passes[0].states[2].index, "0");
     EXPECT_EQ(ts[1].passes[0].states[0].compileProfile, "vp20");
 
+    // The fragment program's sampler carries its sampler_state block.
+    ASSERT_EQ(r.reflection.samplers.size(), 1u);
+    const ReflectedVariable& sampler = r.reflection.samplers[0];
+    EXPECT_EQ(sampler.cgName, "DiffuseSampler");
+    ASSERT_EQ(sampler.samplerState.size(), 5u);
+    EXPECT_EQ(sampler.samplerState[0].state, "Texture");
+    EXPECT_EQ(sampler.samplerState[0].value, "< DiffuseTex >");
+    EXPECT_EQ(sampler.samplerState[1].state, "MinFilter");
+    EXPECT_EQ(sampler.samplerState[1].value, "LinearMipMapLinear");
+    EXPECT_EQ(sampler.samplerState[4].state, "WrapT");
+    EXPECT_EQ(sampler.samplerState[4].value, "Repeat");
+    // The same through SPIR-V.
+    options.profile = "spirvf";
+    CompileResult spv = compileFile(path, options);
+    ASSERT_TRUE(spv.success) << spv.diagnosticText;
+    ASSERT_EQ(spv.reflection.samplers.size(), 1u);
+    EXPECT_EQ(spv.reflection.samplers[0].samplerState.size(), 5u);
+    EXPECT_EQ(spv.reflection.techniques.size(), 2u);
+    options.profile = "glslf";
+
     // Argument spelling: members, elements and literals as written, anything else as "...".
     options.entry = "f";
     r = compileSource("uniform float4 c[2]; struct S { float k; }; uniform S s;\n"
