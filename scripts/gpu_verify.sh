@@ -52,9 +52,14 @@ device)
                 sed 's/^/#   /' "$R/scenes/$name.$path.log"
             fi
         done
-        # Frame times: the median of 20 frames of the scene's last pass.
-        timeout 120 "$B/cgrender" "$scene" --frames 20 -o "$R/scenes/$name.timed.exr" \
-            2>&1 | grep -i 'frame' | sed "s/^/$name: /" >>"$R/frames.txt"
+        # Frame times (median of 50 frames, all passes) through the three compile paths, side
+        # by side in one run.
+        for variant in "spirv" "spirv -O" "glsl"; do
+            set -- $variant
+            timeout 120 "$B/cgrender" "$scene" --path "$1" ${2:-} --frames 50 \
+                -o "$R/scenes/$name.timed.exr" 2>&1 | grep -i 'frame' |
+                sed "s/^/$name [$variant]: /" >>"$R/frames.txt"
+        done
     done
     echo "== conformance"
     CGC_CONFORMANCE_DIR="$R/conformance" timeout 300 "$B/tests/stdlib_conformance_test" \
