@@ -204,9 +204,10 @@ Block* Module::newBlock(Function* f, Instruction* parent) {
 }
 
 Instruction* Module::addGlobal(std::string name, const Type* type, AddressSpace space,
-                               Value* initializer) {
+                               Value* initializer, SourceLoc loc) {
     Instruction* v = newInstruction(Op::Var, types_.pointer(type, space));
     v->setName(std::move(name));
+    v->loc_ = loc;
     if (initializer) {
         v->operands_.push_back(initializer);
         ++initializer->uses_;

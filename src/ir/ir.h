@@ -291,9 +291,9 @@ public:
     Constant* splatConstant(const Type* t, double v);
     Undef* undef(const Type* t);
 
-    // New global Var (pointer to `type` in `space`).
+    // New global Var (pointer to `type` in `space`); `loc` is its declaration, for diagnostics.
     Instruction* addGlobal(std::string name, const Type* type, AddressSpace space,
-                           Value* initializer = nullptr);
+                           Value* initializer = nullptr, SourceLoc loc = {});
     InterfaceInfo& interfaceOf(Instruction* var) { return var->interface_; }
     UniformInfo& uniformOf(Instruction* var) { return var->uniform_; }
 
@@ -327,6 +327,7 @@ public:
     void setInsertBlock(Block* b) { block_ = b; }
     Block* insertBlock() const { return block_; }
     void setLoc(SourceLoc loc) { loc_ = loc; }
+    SourceLoc loc() const { return loc_; }
     // True if the current block already ended (code after return/break is dropped).
     bool blockTerminated() const;
 

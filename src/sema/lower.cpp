@@ -146,7 +146,8 @@ void Lowerer::run() {
     declareGlobals();
     for (VarDecl* p : sema_.entry->params) {
         if (!isUniformParam(p)) continue;
-        ir::Instruction* u = m_.addGlobal(p->name, p->type, ir::AddressSpace::Uniform);
+        ir::Instruction* u =
+            m_.addGlobal(p->name, p->type, ir::AddressSpace::Uniform, nullptr, p->loc);
         ir::UniformInfo& info = m_.uniformOf(u);
         info.cgName = p->name;
         info.semantic = p->semantic;
@@ -410,9 +411,9 @@ void Lowerer::declareGlobals() {
         bool isUniform =
             g->quals.isUniform || (!g->quals.isStatic && !(g->quals.isConst && g->init));
         ir::Constant* init = g->init ? foldConstant(g->init) : nullptr;
-        ir::Instruction* var =
-            m_.addGlobal(g->name, g->type,
-                         isUniform ? ir::AddressSpace::Uniform : ir::AddressSpace::Private, init);
+        ir::Instruction* var = m_.addGlobal(
+            g->name, g->type, isUniform ? ir::AddressSpace::Uniform : ir::AddressSpace::Private,
+            init, g->loc);
         if (isUniform) {
             ir::UniformInfo& u = m_.uniformOf(var);
             u.cgName = g->glstatePath.empty() ? g->name : g->glstatePath;
@@ -559,8 +560,10 @@ ir::Instruction* Lowerer::interfaceVar(bool output, const ir::Type* t, const std
         if (g->space() == (output ? ir::AddressSpace::Output : ir::AddressSpace::Input) &&
             g->interface().semantic == c)
             return g;
+    // Stage variables are made while the entry wrapper is built: they point at the entry.
     ir::Instruction* var =
-        m_.addGlobal(name, varType, output ? ir::AddressSpace::Output : ir::AddressSpace::Input);
+        m_.addGlobal(name, varType, output ? ir::AddressSpace::Output : ir::AddressSpace::Input,
+                     nullptr, b_.loc());
     m_.interfaceOf(var) = info;
     return var;
 }

@@ -248,7 +248,9 @@ void Checker::declareGlobal(TopLevel& top) {
                 v->quals.direction == ParamDirection::InOut)
                 diags_.error("C5057", v->loc,
                              "'out' not allowed on global variable \"" + v->name + "\"");
+            currentGlobal_ = v;
             checkVarDecl(v);
+            currentGlobal_ = nullptr;
             declareVar(v);
             globals_.push_back(v);
         }
@@ -557,6 +559,15 @@ void Checker::computeReachable(SemaResult& out) {
         out.reachable.push_back(f);
     };
     visit(out.entry);
+    // Globals read by used globals' initializers, and the functions those call, to a fixpoint.
+    for (size_t before = 0; before != globals.size();) {
+        before = globals.size();
+        for (VarDecl* g : std::vector<VarDecl*>(globals.begin(), globals.end())) {
+            for (FunctionDecl* callee : initCalls_[g])
+                if (state[callee] == 0) visit(callee);
+            globals.insert(initGlobalUses_[g].begin(), initGlobalUses_[g].end());
+        }
+    }
     for (VarDecl* g : globals_)
         if (globals.count(g)) out.usedGlobals.push_back(g);
 }

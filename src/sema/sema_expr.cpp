@@ -316,6 +316,8 @@ const ir::Type* Checker::checkName(NameExpr* e) {
     e->isLValue = true;
     if (s->var->scope == VarDecl::Scope::Global && currentFunction_)
         globalUses_[currentFunction_].insert(s->var);
+    else if (s->var->scope == VarDecl::Scope::Global && currentGlobal_)
+        initGlobalUses_[currentGlobal_].insert(s->var);
     return s->var->type;
 }
 
@@ -774,6 +776,8 @@ const ir::Type* Checker::resolveUserCall(CallExpr* e, std::vector<FunctionDecl*>
     }
     e->function = target;
     if (currentFunction_ && target->body) calls_[currentFunction_].insert(target);
+    if (!currentFunction_ && currentGlobal_ && target->body)
+        initCalls_[currentGlobal_].insert(target);
     return target->resolvedReturn;
 }
 

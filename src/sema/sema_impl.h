@@ -109,6 +109,11 @@ public:
     std::map<ast::FunctionDecl*, std::set<ast::VarDecl*>> globalUses_;
     std::map<ast::FunctionDecl*, std::vector<std::pair<ir::BuiltinFn, SourceLoc>>> builtinUses_;
     std::map<ast::FunctionDecl*, std::vector<SourceLoc>> discardUses_;
+    // A global's initializer runs before the entry (lowering stores it at the top of main), so
+    // what it reads and calls is used whenever the global is.
+    ast::VarDecl* currentGlobal_ = nullptr;
+    std::map<ast::VarDecl*, std::set<ast::VarDecl*>> initGlobalUses_;
+    std::map<ast::VarDecl*, std::set<ast::FunctionDecl*>> initCalls_;
     std::set<const ast::VarDecl*> assigned_;
     // Expression depth: the parser bounds nesting, but left-associative chains such as
     // `1 + 1 + ... + 1` are built without recursion and can still be arbitrarily deep.

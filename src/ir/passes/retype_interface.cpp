@@ -108,7 +108,7 @@ bool RetypeInterfaceVars(Module& m, const RetypeInterfaceConfig& config) {
             plans.erase(it);
             continue;
         }
-        p.newVar = m.addGlobal(g->name(), p.newType, g->type()->addressSpace());
+        p.newVar = m.addGlobal(g->name(), p.newType, g->type()->addressSpace(), nullptr, g->loc());
         m.interfaceOf(p.newVar) = g->interface();
         if (needsShadow[g]) p.shadow = m.addGlobal(g->name(), p.oldType, AddressSpace::Private);
         ordered.push_back(&p);

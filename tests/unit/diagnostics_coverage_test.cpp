@@ -1,0 +1,298 @@
+// Every diagnostic code in docs/diagnostics.md and docs/spirv.md is produced by at least one
+// small program here, at the line and column it should point to. The expected column is not
+// written as a number: each case names the text the caret belongs under (`at`), and the test
+// finds it in the case's own source, so the expectation comes from the program, not from cgc.
+// A code added to the docs without a case here fails `EveryDocumentedCodeHasACase`.
+#include "cgc/compiler.h"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <map>
+#include <regex>
+#include <set>
+#include <sstream>
+
+namespace cgc {
+namespace {
+
+struct Case {
+    const char* code;
+    const char* profile;
+    const char* entry;
+    const char* options; // space-separated -po options; "" for none
+    std::string source;
+    int line;       // 0: the diagnostic has no location (command line, whole program)
+    const char* at; // text on `line` the column must point at; nullptr: the line alone
+};
+
+// A0 = x, Ak = A(k-1) A(k-1): An expands to 2^n tokens.
+std::string doublingMacros(int n) {
+    std::string s = "#define A0 x\n";
+    for (int i = 1; i < n; ++i)
+        s += "#define A" + std::to_string(i) + " A" + std::to_string(i - 1) + " A" +
+             std::to_string(i - 1) + "\n";
+    return s;
+}
+
+#define F "float4 main_f() : COLOR { return 1; }\n"
+#define V "float4 main_v(float4 p : POSITION) : POSITION { return p; }\n"
+
+const Case kCases[] = {
+    // command line and profiles
+    {"C0001", "glslq", "main_f", "", F, 0, nullptr},
+    {"C0002", "glslf", "main_f", "version=999", F, 0, nullptr},
+    {"C0003", "glslf", "main_f", "ATI_draw_buffers", F, 0, nullptr},
+    // preprocessor
+    {"C0100", "glslf", "main_f", "", F "/* open\n", 2, "/*"},
+    {"C0101", "glslf", "main_f", "", "#define S \"abc\n" F, 1, "\"abc"},
+    {"C0102", "glslf", "main_f", "", "#frobnicate\n" F, 1, "frobnicate"},
+    {"C0103", "glslf", "main_f", "", "#error stop here\n" F, 1, "#"},
+    {"C0104", "glslf", "main_f", "", "#define A 1\n#define A 2\n" F, 2, "A 2"},
+    {"C0105", "glslf", "main_f", "", "#if 1 +\n#endif\n" F, 1, nullptr},
+    {"C0106", "glslf", "main_f", "", "#if 1\n" F, 1, "#"},
+    {"C0107", "glslf", "main_f", "", "#endif\n" F, 1, "#"},
+    {"C0108", "glslf", "main_f", "", "#include \"t.cg\"\n" F, 1, nullptr},
+    {"C0110", "glslf", "main_f", "", "#define M(a,b) a\nfloat x = M(1);\n" F, 2, "M(1)"},
+    {"C0111", "glslf", "main_f", "", "#define P(a,b) a##b\nfloat x = P(+,-);\n" F, 2, nullptr},
+    {"C0112", "glslf", "main_f", "", "#define\n" F, 1, nullptr},
+    {"C0113", "glslf", "main_f", "", "#line abc\n" F, 1, nullptr},
+    {"C0114", "glslf", "main_f", "", "#define M(a) a\nfloat x = M(1\n" F, 2, "M(1"},
+    {"C0115", "glslf", "main_f", "", "#ifdef A B\n#endif\n" F, 1, "B"},
+    {"C0109", "glslf", "main_f", "", doublingMacros(30) + "float y = A29;\n" F, 31, "A29"},
+    // parser
+    {"C0503", "glslf", "main_f", "",
+     "float4 main_f() : COLOR {\n  return " + std::string(300, '(') + "1" + std::string(300, ')') +
+         "; }\n",
+     2, nullptr},
+    {"C0000", "glslf", "main_f", "", "float4 main_f() : COLOR { return 1 +; }\n", 1, ";"},
+    {"C0501", "glslf", "main_f", "", "float4 main_f(: COLOR) : COLOR { return 1; }\n", 1, ":"},
+    {"C0502", "glslf", "main_f", "",
+     "float4 main_f(float x : TEXCOORD0) : COLOR {\n  switch (x) { }\n  return 1; }\n", 2,
+     "switch"},
+    // types and expressions
+    {"C1008", "glslf", "main_f", "", "float4 main_f() : COLOR {\n  return nothere; }\n", 2,
+     "nothere"},
+    {"C1010", "glslf", "main_f", "", "float4 main_f() : COLOR { float a[2];\n  return a.x; }\n", 2,
+     "x;"},
+    {"C1011", "glslf", "main_f", "",
+     "float4 main_f() : COLOR { float4 v = 0;\n  v.xx = 1; return v; }\n", 2, "= 1"},
+    {"C1012", "glslf", "main_f", "", "float4 main_f() : COLOR {\n  return nofn(1); }\n", 2, "nofn"},
+    {"C1013", "glslf", "main_f", "",
+     "float f(float a) { return a; }\nfloat f(half a) { return a; }\n"
+     "float4 main_f() : COLOR {\n  return f(1); }\n",
+     4, "f(1)"},
+    {"C1014", "glslf", "main_f", "",
+     "float4 main_f() : COLOR { float a = 1;\n  float a = 2; return a; }\n", 2, "a = 2"},
+    {"C1015", "glslf", "main_f", "", "float4 main_f() : COLOR {\n  void v; return 1; }\n", 2, "v;"},
+    {"C1016", "glslf", "main_f", "",
+     "float f(float a) { return a; }\nfloat4 main_f() : COLOR {\n  return f(1, 2); }\n", 3, "f(1"},
+    {"C1018", "glslf", "main_f", "",
+     "struct S { float a; };\nfloat4 main_f() : COLOR { S s; s.a = 1;\n  return s.b; }\n", 3, "b;"},
+    {"C1020", "glslf", "main_f", "",
+     "struct S { float a; };\nfloat4 main_f() : COLOR { S s; s.a = 1;\n  return s + 1; }\n", 3,
+     "+ 1"},
+    {"C1021", "glslf", "main_f", "",
+     "float4 main_f() : COLOR { float a = 3;\n  return a % 2.5; }\n", 2, "% 2.5"},
+    {"C1026", "glslf", "main_f", "",
+     "float4 main_f() : COLOR { const float a = 1;\n  a = 2; return a; }\n", 2, "= 2"},
+    {"C1027", "glslf", "main_f", "", "float4 main_f() : COLOR {\n  const float a; return a; }\n", 2,
+     "a;"},
+    {"C1028", "glslf", "main_f", "",
+     "uniform float u;\nfloat4 main_f() : COLOR {\n  u = 2; return u; }\n", 3, "= 2"},
+    {"C1040", "glslf", "main_f", "",
+     "float f(float a) {\n  return f(a); }\nfloat4 main_f() : COLOR { return f(1); }\n", 1, "f("},
+    {"C1041", "glslf", "nomain", "", F, 0, nullptr},
+    {"C1042", "glslf", "main_f", "",
+     "float4 main_f() : COLOR { return 1; }\n"
+     "float4 main_f(float x : TEXCOORD0) : COLOR { return x; }\n",
+     2, "main_f"},
+    {"C1043", "glslf", "main_f", "",
+     "float g(float a);\nfloat4 main_f() : COLOR {\n  return g(1); }\n", 3, "g(1)"},
+    {"C1050", "glslf", "main_f", "", "float4 main_f() : COLOR {\n  break; return 1; }\n", 2,
+     "break"},
+    {"C1051", "glslf", "main_f", "",
+     "void f() {\n  return 1; }\nfloat4 main_f() : COLOR { f(); return 1; }\n", 2, "return"},
+    {"C1056", "glslf", "main_f", "",
+     "struct S { float a; };\nfloat4 main_f() : COLOR { S s; s.a = 1;\n  return (float4)s; }\n", 3,
+     "(float4)"},
+    {"C1060", "glslf", "main_f", "", "float4 main_f() : COLOR {\n  float a[0]; return 1; }\n", 2,
+     nullptr},
+    {"C1061", "glslf", "main_f", "", "float4 main_f() : COLOR { float4 v = 1;\n  return v.xq; }\n",
+     2, "xq"},
+    {"C1062", "glslf", "main_f", "", "float4 main_f() : COLOR { float a = 1;\n  return a[0]; }\n",
+     2, "a[0]"},
+    {"C1063", "glslf", "main_f", "",
+     "float4 main_f() : COLOR { float a[2]; a[0] = 1; a[1] = 2;\n  return a[2]; }\n", 2, "2]"},
+    {"C1070", "glslf", "main_f", "", "interface I {\n  float x; };\n" F, 2, "x;"},
+    {"C1071", "glslf", "main_f", "",
+     "interface I { float f(); };\nstruct S : I {\n  float g() { return 1; } };\n" F, 2, "S"},
+    {"C1102", "glslf", "main_f", "",
+     "struct S { float a; };\nfloat f(float x) { return x; }\n"
+     "float4 main_f() : COLOR { S s; s.a = 1;\n  return f(s); }\n",
+     4, "s)"},
+    {"C1110", "glslf", "main_f", "",
+     "float f(float x) {\n  x = 1; }\nfloat4 main_f() : COLOR { return f(1); }\n", 1, "f("},
+    {"C1115", "glslf", "main_f", "", "float4 main_f() : COLOR {\n  return float4(1, 2); }\n", 2,
+     "float4(1"},
+    {"C1200", "glslf", "main_f", "",
+     "float4 main_f(float2 uv : TEXCOORD) : COLOR { return uv.x; }\n", 1, "uv :"},
+    {"C7011", "glslf", "main_f", "",
+     "float4 main_f() : COLOR { float4 v = 1;\n  float3 w = v; return w.x; }\n", 2, "v;"},
+    // entry functions and semantics
+    {"C3004", "glslv", "main_v", "",
+     "float4 main_v(float4 p : POSITION) : POSITION {\n  return ddx(p); }\n", 2, "ddx"},
+    {"C3006", "glslf", "main_f", "", "struct S { float a; void set() {\n  a = 1; } };\n" F, 2,
+     "= 1"},
+    {"C5056", "glslf", "main_f", "", "float4 main_f() : COLOR {\n  uniform float u; return 1; }\n",
+     2, "u;"},
+    {"C5057", "glslf", "main_f", "", "float4 main_f() : COLOR {\n  out float o; return 1; }\n", 2,
+     "o;"},
+    {"C6014", "glslv", "main_v", "", "float4 main_v(float4 p : POSITION) : COLOR0 { return p; }\n",
+     1, "main_v"},
+    {"C6015", "glslf", "main_f", "", "float4 main_f(float4 c : BOGUS3) : COLOR { return c; }\n", 1,
+     "c :"},
+    {"C6016", "glslf", "main_f", "",
+     "float4 main_f(float4 a : TEXCOORD0,\n  float4 b : TEXCOORD0) : COLOR { return a + b; }\n", 2,
+     "b :"},
+    {"C6017", "glslf", "main_f", "", "float4 main_f(\n  float4 a) : COLOR { return a; }\n", 2,
+     "a)"},
+    {"C9999", "glslf", "main_f", "", "#include \"missing.cgh\"\n" F, 1, nullptr},
+    // GLSL target limits
+    {"C3501", "glslf", "main_f", "",
+     "float4 main_f() : COLOR {\n  int2x2 m = 0; return m[0].x; }\n", 2, nullptr},
+    {"C3504", "glslf", "main_f", "version=110",
+     "float4 main_f() : COLOR { int a = 3;\n  return a << 1; }\n", 2, nullptr},
+    {"C3505", "glslf", "main_f", "version=110",
+     "typedef float F2[2];\nF2 f() { F2 a; a[0] = 1; a[1] = 2; return a; }\n"
+     "float4 main_f() : COLOR { return f()[0]; }\n",
+     2, nullptr},
+    {"C3506", "glslf", "main_f", "version=100",
+     "void main_f(out float4 a : COLOR0, out float4 b : COLOR1) { a = 1; b = 2; }\n", 0, nullptr},
+    {"C3508", "glslf", "main_f", "",
+     "sampler2D s;\nfloat4 main_f(float3 t : TEXCOORD0) : COLOR {\n  return tex2D(s, t); }\n", 3,
+     nullptr},
+    // SPIR-V target limits (docs/spirv.md)
+    {"C3601", "spirvf", "main_f", "",
+     "samplerRECT s;\nfloat4 main_f(float2 t : TEXCOORD0) : COLOR { return texRECT(s, t); }\n", 1,
+     nullptr},
+    {"C3602", "spirvf", "main_f", "",
+     "uniform float1x4 m;\nfloat4 main_f() : COLOR { return m[0]; }\n", 1, nullptr},
+    {"C3603", "spirvf", "main_f", "",
+     "uniform bool b;\nfloat4 main_f() : COLOR { return b ? 1 : 0; }\n", 1, nullptr},
+    {"C3604", "spirvf", "main_f", "",
+     "sampler2D s[2];\nfloat4 main_f(float2 t : TEXCOORD0) : COLOR { return tex2D(s[1], t); }\n", 1,
+     nullptr},
+    {"C3605", "spirvf", "main_f", "", "float4 main_f(bool b : TEXCOORD0) : COLOR { return b; }\n",
+     1, nullptr},
+    {"C3609", "spirvf", "main_f", "version=1.0",
+     "struct S { float a; };\nfloat4 main_f(float x : TEXCOORD0) : COLOR { S p, q; p.a = 1;\n"
+     "  q.a = 2; S r = x > 0 ? p : q; return r.a; }\n",
+     3, nullptr},
+};
+
+#undef F
+#undef V
+
+// Checks a backend makes again although an earlier phase reports the same problem first, so
+// no Cg source reaches them; they guard modules built through the IR API. Each says which.
+const std::map<std::string, std::string> kBackstops = {
+    {"C3600", "no entry point or an unsupported SPIR-V version; the profile options refuse "
+              "versions first (C0002) and sema the entry (C1041, C6015)"},
+    {"C3500", "the GLSL backend's stage check; sema reports the stage's semantics first (C6015)"},
+    {"C3503", "GLSL discard in a vertex program; sema reports C3004 first"},
+    {"C3507", "struct stage variables; lowering flattens struct inputs and outputs by member"},
+    {"C3606", "unsized arrays in SPIR-V; sema refuses them outside parameters (C1060) and "
+              "specialises unsized parameters per length"},
+    {"C3607", "SPIR-V discard in a vertex program; sema reports C3004 first"},
+    {"C3608", "non-constant global initializers; lowering stores them at the top of main"},
+    {"C3610", "SPIR-V strings; the parser refuses string expressions (C0502)"},
+    {"C3611", "stage-only builtins; sema reports C3004 first"},
+    {"C3612", "a call of the entry; sema reports recursion or the call first"},
+    {"C9998", "internal compiler error (the IR verifier or SPIRV-Tools rejected our output)"},
+};
+
+int columnOf(const std::string& source, int line, const char* at) {
+    std::istringstream in(source);
+    std::string text;
+    for (int i = 0; i < line && std::getline(in, text); ++i) {
+    }
+    size_t pos = text.find(at);
+    return pos == std::string::npos ? -1 : int(pos) + 1;
+}
+
+CompileResult compileCase(const Case& c) {
+    CompileOptions options;
+    options.profile = c.profile;
+    options.entry = c.entry;
+    std::istringstream opts(c.options);
+    for (std::string o; opts >> o;) options.profileOptions.push_back(o);
+    const std::string& source = c.source;
+    // #include "t.cg" includes the case itself (the include-depth case).
+    options.loader = [source](const std::string& path) -> std::optional<std::string> {
+        if (path == "t.cg" || path.ends_with("/t.cg")) return source;
+        return std::nullopt;
+    };
+    return compileSource(c.source, "t.cg", options);
+}
+
+TEST(DiagnosticsCoverage, EachCaseReportsItsCodeWhereItShould) {
+    for (const Case& c : kCases) {
+        SCOPED_TRACE(std::string(c.code) + ": " + c.source);
+        CompileResult r = compileCase(c);
+        const Diagnostic* hit = nullptr;
+        for (const Diagnostic& d : r.diagnostics)
+            if (d.code == c.code) {
+                hit = &d;
+                break;
+            }
+        ASSERT_NE(hit, nullptr) << "not reported; got:\n" << r.diagnosticText;
+        if (hit->severity != Severity::Warning) {
+            EXPECT_FALSE(r.success);
+        }
+        if (c.line == 0) continue;
+        // Inside a macro expansion the diagnostic points at the macro's use.
+        const SourceLoc loc = hit->expansionLoc.valid() ? hit->expansionLoc : hit->loc;
+        EXPECT_TRUE(loc.valid()) << r.diagnosticText;
+        EXPECT_EQ(loc.line, uint32_t(c.line)) << r.diagnosticText;
+        if (c.at) {
+            int column = columnOf(c.source, c.line, c.at);
+            ASSERT_GT(column, 0) << "bad case: '" << c.at << "' is not on line " << c.line;
+            EXPECT_EQ(loc.column, uint32_t(column)) << r.diagnosticText;
+        }
+        // The printed form names the file and line, as cgc did: "t.cg(LINE) : error CNNNN".
+        EXPECT_NE(r.diagnosticText.find("t.cg(" + std::to_string(c.line) + ") : "),
+                  std::string::npos)
+            << r.diagnosticText;
+    }
+}
+
+std::set<std::string> documentedCodes(const std::string& doc) {
+    std::ifstream in(std::string(CGC_SOURCE_DIR) + "/docs/" + doc);
+    std::set<std::string> codes;
+    static const std::regex row(R"(^\| (C\d{4}) \|)");
+    std::smatch m;
+    for (std::string line; std::getline(in, line);)
+        if (std::regex_search(line, m, row)) codes.insert(m[1]);
+    return codes;
+}
+
+TEST(DiagnosticsCoverage, EveryDocumentedCodeHasACase) {
+    std::set<std::string> documented = documentedCodes("diagnostics.md");
+    ASSERT_GT(documented.size(), 50u) << "docs/diagnostics.md not found or not parsed";
+    std::set<std::string> spirv = documentedCodes("spirv.md");
+    ASSERT_GT(spirv.size(), 10u);
+    documented.insert(spirv.begin(), spirv.end());
+    std::set<std::string> covered;
+    for (const Case& c : kCases) covered.insert(c.code);
+    for (const std::string& code : documented)
+        EXPECT_TRUE(covered.count(code) || kBackstops.count(code))
+            << code << " is documented but no case here produces it";
+    for (const std::string& code : covered)
+        EXPECT_TRUE(documented.count(code)) << code << " is produced but not documented";
+    for (const auto& [code, why] : kBackstops)
+        EXPECT_TRUE(documented.count(code)) << code << " (backstop) is not documented";
+}
+
+} // namespace
+} // namespace cgc
