@@ -220,5 +220,25 @@ else
     notok "PNG written (missing $png)"
 fi
 
+# A sampler the program declares but never reads: glslang leaves it without a binding, which
+# must not be taken for binding 0 (the uniform block's) on the GLSL path.
+cat > "$SCRATCH/unused_sampler.cg" <<'CG'
+float4 main_f(float2 uv : TEXCOORD0, uniform float4 tint, uniform sampler2D used,
+              uniform sampler2D unused) : COLOR
+{
+    return tex2D(used, uv) * tint;
+}
+CG
+for path in spirv glsl; do
+    out=$(timeout 60 "$CGRENDER" --fs "$SCRATCH/unused_sampler.cg:main_f" --path $path \
+          --texture used=solid:1,1,1,1 --set tint=1,0.5,0.25,1 --size 8x8 --format rgba32f \
+          --probe 4,4 -o "$SCRATCH/unused_sampler.$path.pfm" 2>&1)
+    if probe_near "$out" 4,4 "1 0.5 0.25 1" 0.001; then
+        ok "unused sampler leaves the uniform block alone ($path)"
+    else
+        notok "unused sampler leaves the uniform block alone ($path)" "$out"
+    fi
+done
+
 echo "$pass passed, $fail failed"
 [ $fail -eq 0 ]

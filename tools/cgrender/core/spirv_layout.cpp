@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <functional>
 #include <map>
+#include <set>
 #include <stdexcept>
 
 namespace cgrender {
@@ -79,6 +80,9 @@ public:
                 while (type(t).op == spv::OpTypeArray) t = type(t).operands.at(0);
                 const TypeInfo& ti = type(t);
                 if (ti.op != spv::OpTypeSampledImage) continue;
+                // glslang leaves a sampler the program never reads at binding 0, the uniform
+                // block's: nothing reads it, so there is nothing to bind.
+                if (!loaded_.count(var)) continue;
                 const TypeInfo& image = type(ti.operands.at(0));
                 SamplerBinding s;
                 s.name = name(var);
@@ -147,6 +151,13 @@ private:
             break;
         case spv::OpConstant:
             if (n >= 3) constants_[w[1]] = w[2];
+            break;
+        case spv::OpLoad:
+            if (n >= 3) loaded_.insert(w[2]);
+            break;
+        case spv::OpAccessChain:
+        case spv::OpInBoundsAccessChain:
+            if (n >= 3) loaded_.insert(w[2]);
             break;
         case spv::OpVariable:
             if (n >= 3) {
@@ -249,6 +260,8 @@ private:
     }
 
     std::map<uint32_t, std::string> names_;
+
+    std::set<uint32_t> loaded_; // variables read through OpLoad or an access chain
     std::map<uint32_t, std::map<uint32_t, MemberInfo>> members_;
     std::map<uint32_t, std::map<spv::Decoration, uint32_t>> decorations_;
     std::map<uint32_t, TypeInfo> types_;
