@@ -58,7 +58,13 @@ std::optional<SemanticInfo> varyingSemantic(std::string_view c) {
     if (s == "COLOR1") return SemanticInfo{s, 1};
     if (base == "TEXCOORD" && index >= 0 && index <= 7) return SemanticInfo{s, 2 + index};
     if (s == "FOG") return SemanticInfo{s, 10};
+    if (s == "BCOL0") return SemanticInfo{s, 11};
+    if (s == "BCOL1") return SemanticInfo{s, 12};
     return std::nullopt;
+}
+
+bool isBackColor(std::string_view c) {
+    return c == "BCOL0" || c == "BCOL1";
 }
 
 std::optional<SemanticInfo> fragmentOutputSemantic(std::string_view c) {

@@ -31,8 +31,12 @@ std::string canonicalSemantic(std::string_view written);
 std::optional<SemanticInfo> vertexInputSemantic(std::string_view canonical);
 
 // Semantics of values passed from vertex to fragment program: COLOR0=0, COLOR1=1,
-// TEXCOORD0-7=2..9, FOG=10, PSIZE and POSITION are special (built-ins).
+// TEXCOORD0-7=2..9, FOG=10, BCOL0=11, BCOL1=12 (back colours, vertex outputs only:
+// isBackColor), PSIZE and POSITION are special (built-ins).
 std::optional<SemanticInfo> varyingSemantic(std::string_view canonical);
+// BCOL0/BCOL1: written by vertex programs (gl_BackColor / gl_BackSecondaryColor up to GLSL
+// 1.20); no fragment semantic reads them (glslf.txt).
+bool isBackColor(std::string_view canonical);
 
 // Fragment outputs: COLOR0-7 = draw buffers 0-7 (glslf.txt); DEPTH is special.
 std::optional<SemanticInfo> fragmentOutputSemantic(std::string_view canonical);

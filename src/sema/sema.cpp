@@ -500,8 +500,8 @@ void Checker::checkEntrySemantics(FunctionDecl* entry) {
                 known = c == "POSITION" || c == "PSIZE" || varyingSemantic(c).has_value() ||
                         c == "CLPV";
             else if (!output)
-                known =
-                    c == "WPOS" || c == "POSITION" || c == "FACE" || varyingSemantic(c).has_value();
+                known = c == "WPOS" || c == "POSITION" || c == "FACE" ||
+                        (varyingSemantic(c).has_value() && !isBackColor(c));
             else
                 known = c == "DEPTH" || fragmentOutputSemantic(c).has_value();
             if (!known)
