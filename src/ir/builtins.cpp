@@ -39,8 +39,16 @@ TypePattern parsePattern(std::string_view s) {
     case 'f':
         p.base = TypePattern::Base::Float;
         break;
+    case 'F':
+    case 'h':
+        p.base = TypePattern::Base::Float;
+        p.floatKind = base;
+        break;
     case 'i':
         p.base = TypePattern::Base::Int;
+        break;
+    case 'u':
+        p.base = TypePattern::Base::UInt;
         break;
     case 'b':
         p.base = TypePattern::Base::Bool;
@@ -116,6 +124,25 @@ const BuiltinInfo* findBuiltin(std::string_view name) {
     const Tables& t = tables();
     auto it = t.byName.find(name);
     return it == t.byName.end() ? nullptr : &t.infos[it->second];
+}
+
+BuiltinAlias findBuiltinAlias(std::string_view name) {
+    BuiltinAlias a;
+    if (name.size() < 3 || (name[0] != 'f' && name[0] != 'h' && name[0] != 'x') || name[1] < '1' ||
+        name[1] > '4')
+        return a;
+    const BuiltinInfo* base = findBuiltin(name.substr(2));
+    if (!base || base->overloads.empty()) return a;
+    // Texture lookups only: a sampler argument and a float4 result in every overload.
+    for (const BuiltinSignature& sig : base->overloads) {
+        const TypePattern& r = sig.result;
+        if (r.base != TypePattern::Base::Float || r.dims != 1 || r.dim[0] != '4') return a;
+        if (sig.params.empty() || sig.params[0].base != TypePattern::Base::Sampler) return a;
+    }
+    a.base = base;
+    a.kind = name[0];
+    a.lanes = name[1] - '0';
+    return a;
 }
 
 const char* builtinName(BuiltinFn fn) {

@@ -18,13 +18,16 @@ enum class BuiltinStages : uint8_t { Any, Vertex, Fragment };
 
 // One parameter or return type pattern of a signature, parsed from the .def text.
 struct TypePattern {
-    enum class Base : uint8_t { Float, Int, Bool, Void, Sampler } base = Base::Float;
+    enum class Base : uint8_t { Float, Int, Bool, Void, Sampler, UInt } base = Base::Float;
     // Shape: 0 dims = scalar; 1 = vector; 2 = matrix. Each dim is a fixed size (1-4) or
     // a generic letter ('N', 'R', 'C', 'K') shared across the signature.
     int dims = 0;
     char dim[2] = {0, 0};
     std::string sampler; // "1D", "2D", "3D", "CUBE", "RECT"
     bool isOut = false;
+    // Float only: 0 = any float kind (instantiated at the arguments' promoted kind),
+    // 'F' = float, 'h' = half.
+    char floatKind = 0;
 };
 
 struct BuiltinSignature {
@@ -43,5 +46,18 @@ const BuiltinInfo& builtinInfo(BuiltinFn fn);
 // All functions named `name` (one BuiltinInfo per Cg name); null if none.
 const BuiltinInfo* findBuiltin(std::string_view name);
 const char* builtinName(BuiltinFn fn);
+
+// The prefixed texture functions of the fp30/fp40-era profiles (Cg Users Manual: "versions of
+// the texture functions prefixed with h4, such as h4tex2D(), that return half4 values and
+// prefixed with x4 ... that return fixed4 values"; and the f1..f4 / h1..h3 / x1..x3 forms of
+// those libraries, e.g. f2texRECT): <kind><lanes><texture function>, meaning the texture
+// function's float4 result, its first `lanes` components, as float (f), half (h) or fixed (x).
+// `base` is null when `name` is no such alias.
+struct BuiltinAlias {
+    const BuiltinInfo* base = nullptr;
+    char kind = 'f'; // 'f', 'h', 'x'
+    int lanes = 4;   // 1-4
+};
+BuiltinAlias findBuiltinAlias(std::string_view name);
 
 } // namespace cgc::ir

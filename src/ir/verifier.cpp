@@ -164,10 +164,13 @@ std::string patternStr(const TypePattern& p) {
     std::string s = p.isOut ? "o" : "";
     switch (p.base) {
     case TypePattern::Base::Float:
-        s += "f";
+        s += p.floatKind ? p.floatKind : 'f';
         break;
     case TypePattern::Base::Int:
         s += "i";
+        break;
+    case TypePattern::Base::UInt:
+        s += "u";
         break;
     case TypePattern::Base::Bool:
         s += "b";
@@ -213,6 +216,9 @@ bool matchPattern(const TypePattern& p, const Type* t, DimBindings& b) {
         if (!t->isNumeric() ||
             (t->scalarKind() != ScalarKind::Int && t->scalarKind() != ScalarKind::UInt))
             return false;
+        break;
+    case TypePattern::Base::UInt:
+        if (!t->isNumeric() || t->scalarKind() != ScalarKind::UInt) return false;
         break;
     case TypePattern::Base::Bool:
         if (!t->isNumeric() || t->scalarKind() != ScalarKind::Bool) return false;

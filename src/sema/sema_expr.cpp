@@ -276,7 +276,7 @@ const ir::Type* Checker::checkExprInner(Expr*& e) {
     case ExprKind::Index:
         return checkIndex(static_cast<IndexExpr*>(e));
     case ExprKind::Call:
-        return checkCall(static_cast<CallExpr*>(e));
+        return checkCallOrAlias(e);
     case ExprKind::Construct:
         return checkConstruct(static_cast<ConstructExpr*>(e));
     case ExprKind::Cast:
@@ -696,6 +696,45 @@ const ir::Type* Checker::checkCall(CallExpr* e) {
     return resolveUserCall(e, candidates, argTypes);
 }
 
+// h4tex2D(s, t) & co (ir::findBuiltinAlias): the call becomes the texture function's, and the
+// expression its result's first components converted to the alias's kind.
+const ir::Type* Checker::checkCallOrAlias(Expr*& e) {
+    auto* call = static_cast<CallExpr*>(e);
+    if (call->object || lookup(call->callee) || ir::findBuiltin(call->callee))
+        return checkCall(call);
+    ir::BuiltinAlias alias = ir::findBuiltinAlias(call->callee);
+    if (!alias.base) return checkCall(call);
+    // As checkCall for a library function, under the alias's name (diagnostics say h4tex2D).
+    bool argsOk = true;
+    for (Expr*& a : call->args) argsOk = checkExpr(a) && argsOk;
+    if (!argsOk) return nullptr;
+    const ir::Type* t = checkBuiltinCall(call, *alias.base);
+    if (!t) return nullptr;
+    call->type = t;
+    Expr* result = call;
+    if (alias.lanes < 4) {
+        auto* m = tu_.context.make<MemberExpr>(call->loc);
+        m->base = call;
+        m->member = std::string("xyzw").substr(0, size_t(alias.lanes));
+        m->memberLoc = call->loc;
+        result = m;
+        t = checkExpr(result);
+        if (!t) return nullptr;
+    }
+    ScalarKind k = alias.kind == 'h'   ? ScalarKind::Half
+                   : alias.kind == 'x' ? ScalarKind::Fixed
+                                       : ScalarKind::Float;
+    const ir::Type* to = types_.withScalarKind(t, k);
+    if (to != t) {
+        auto* conv = tu_.context.make<ImplicitConversionExpr>(call->loc);
+        conv->operand = result;
+        conv->type = to;
+        result = conv;
+    }
+    e = result;
+    return to;
+}
+
 const ir::Type* Checker::resolveUserCall(CallExpr* e, std::vector<FunctionDecl*> candidates,
                                          const std::vector<const ir::Type*>& argTypes) {
     // Appendix A function matching: per argument keep the best-converting candidates.
@@ -824,7 +863,7 @@ const ir::Type* Checker::checkBuiltinCall(CallExpr* e, const ir::BuiltinInfo& in
         // Float kind: promotion over the float-pattern arguments (literals don't promote).
         ArithRank rank = ArithRank::CInt;
         for (size_t i = 0; i < sig.params.size(); ++i)
-            if (sig.params[i].base == TypePattern::Base::Float)
+            if (sig.params[i].base == TypePattern::Base::Float && !sig.params[i].floatKind)
                 rank = std::max(rank, arithRank(e->args[i]));
         ScalarKind fk = rank >= ArithRank::CFloat ? kindOfRank(rank) : ScalarKind::Float;
         auto make = [&](const TypePattern& p) -> const ir::Type* {
@@ -846,10 +885,15 @@ const ir::Type* Checker::checkBuiltinCall(CallExpr* e, const ir::BuiltinInfo& in
             case TypePattern::Base::Int:
                 k = ScalarKind::Int;
                 break;
+            case TypePattern::Base::UInt:
+                k = ScalarKind::UInt;
+                break;
             case TypePattern::Base::Bool:
                 k = ScalarKind::Bool;
                 break;
             case TypePattern::Base::Float:
+                if (p.floatKind == 'F') k = ScalarKind::Float;
+                if (p.floatKind == 'h') k = ScalarKind::Half;
                 break;
             }
             if (p.dims == 0) return types_.scalar(k);

@@ -51,6 +51,7 @@ public:
     const ir::Type* resolveUserCall(ast::CallExpr* e, std::vector<ast::FunctionDecl*> candidates,
                                     const std::vector<const ir::Type*>& argTypes);
     void declareFunctionSignature(ast::FunctionDecl* f);
+    const ir::Type* checkCallOrAlias(ast::Expr*& e);
     const ir::Type* checkBuiltinCall(ast::CallExpr* e, const ir::BuiltinInfo& info);
     const ir::Type* checkConstruct(ast::ConstructExpr* e);
     const ir::Type* checkCast(ast::CastExpr* e);

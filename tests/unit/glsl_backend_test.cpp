@@ -1776,6 +1776,7 @@ TEST(GlslBackend, GenericAttributesNextToFixedFunctionOnes) {
 // (R, C, K); null for samplers of unknown dimension.
 const Type* instantiate(TypeTable& T, const TypePattern& p, int n) {
     ScalarKind k = p.base == TypePattern::Base::Int    ? SK::Int
+                   : p.base == TypePattern::Base::UInt ? SK::UInt
                    : p.base == TypePattern::Base::Bool ? SK::Bool
                                                        : SK::Float;
     auto size = [&](char d) { return d == 'N' ? n : (d >= '1' && d <= '4') ? d - '0' : 3; };

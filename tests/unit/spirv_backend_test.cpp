@@ -576,6 +576,7 @@ const Type* concrete(TypeTable& T, const TypePattern& p, int n) {
         break;
     }
     SK k = p.base == TypePattern::Base::Int    ? SK::Int
+           : p.base == TypePattern::Base::UInt ? SK::UInt
            : p.base == TypePattern::Base::Bool ? SK::Bool
                                                : SK::Float;
     if (p.dims == 0) return T.scalar(k);

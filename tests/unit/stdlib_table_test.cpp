@@ -26,10 +26,13 @@ std::string spell(const TypePattern& p, const std::map<char, int>& sizes) {
     case TypePattern::Base::Sampler:
         return "sampler" + p.sampler;
     case TypePattern::Base::Float:
-        base = "float";
+        base = p.floatKind == 'h' ? "half" : "float";
         break;
     case TypePattern::Base::Int:
         base = "int";
+        break;
+    case TypePattern::Base::UInt:
+        base = "uint";
         break;
     case TypePattern::Base::Bool:
         base = "bool";
@@ -48,7 +51,9 @@ std::string toFloat4(const std::string& t, const std::string& v) {
     if (t == "void") return "float4(0, 0, 0, 1)";
     bool isBool = t.rfind("bool", 0) == 0;
     std::string f = isBool ? "float" + t.substr(4) + "(" + v + ")" : v;
-    std::string shape = t.substr(isBool ? 4 : t.rfind("int", 0) == 0 ? 3 : 5);
+    std::string shape = t.substr(isBool || t.rfind("uint", 0) == 0 || t.rfind("half", 0) == 0 ? 4
+                                 : t.rfind("int", 0) == 0                                     ? 3
+                                                                                              : 5);
     if (shape.empty()) return "float4(" + f + ")";
     if (shape.find('x') != std::string::npos) return "float4(" + f + "[0][0])";
     int n = shape[0] - '0';
@@ -153,6 +158,65 @@ TEST(StdlibTable, EveryOverloadCompilesToSpirvOrIsRefusedByTheProfile) {
     EXPECT_GT(compiled, refused);
 }
 
+// Where the bit, bit-cast, pack and inverse functions are refused, explicitly: every overload
+// compiles (and validates) from the listed GLSL version on and is refused with C3004 below it;
+// SPIR-V takes them all. (Lower versions would need helpers without integer bit operations.)
+TEST(StdlibTable, BitPackAndInverseFunctionsAreRefusedExactlyBelowTheirVersions) {
+    struct Rule {
+        const char* fn;
+        int desktop; // lowest desktop GLSL version that compiles it
+        int es;      // lowest GLSL ES version
+    };
+    const Rule rules[] = {
+        {"bitCount", 130, 300},       {"bitfieldExtract", 130, 300},
+        {"bitfieldInsert", 130, 300}, {"bitfieldReverse", 130, 300},
+        {"findLSB", 130, 300},        {"findMSB", 130, 300},
+        {"floatToIntBits", 330, 300}, {"floatToRawIntBits", 330, 300},
+        {"intBitsToFloat", 330, 300}, {"inverse", 110, 100},
+        {"pack_2half", 420, 300},     {"unpack_2half", 420, 300},
+        {"pack_2ushort", 330, 300},   {"unpack_2ushort", 330, 300},
+        {"pack_4byte", 330, 300},     {"unpack_4byte", 330, 300},
+        {"pack_4ubyte", 330, 300},    {"unpack_4ubyte", 330, 300},
+    };
+    const std::vector<std::pair<int, bool>> versions = {
+        {110, false}, {120, false}, {130, false}, {150, false}, {330, false},
+        {400, false}, {420, false}, {450, false}, {100, true},  {300, true}};
+    const std::vector<Generated> programs = generatePrograms();
+    for (const Rule& rule : rules) {
+        int overloads = 0;
+        for (const Generated& g : programs) {
+            if (g.name.rfind(std::string(rule.fn) + "#", 0) != 0) continue;
+            ++overloads;
+            for (auto [version, es] : versions) {
+                std::string v = "version=" + std::to_string(version) + (es ? "es" : "");
+                SCOPED_TRACE(g.name + " glslf " + v + "\n" + g.source);
+                cgc::CompileOptions o;
+                o.profile = "glslf";
+                o.profileOptions = {v};
+                cgc::CompileResult r = cgc::compileSource(g.source, "stdlib.cg", o);
+                bool expected = version >= (es ? rule.es : rule.desktop);
+                if (!expected) {
+                    EXPECT_FALSE(r.success);
+                    bool c3004 = false;
+                    for (const auto& d : r.diagnostics)
+                        c3004 = c3004 ||
+                                (d.code == "C3004" && d.message.find(rule.fn) != std::string::npos);
+                    EXPECT_TRUE(c3004) << r.diagnosticText;
+                    continue;
+                }
+                ASSERT_TRUE(r.success) << r.diagnosticText;
+                auto check = cgc::test::compileGlsl(cgc::test::GlslStage::Fragment, r.output);
+                EXPECT_TRUE(check.ok) << check.log << "\n" << r.output;
+            }
+            cgc::CompileOptions o;
+            o.profile = "spirvf";
+            cgc::CompileResult r = cgc::compileSource(g.source, "stdlib.cg", o);
+            EXPECT_TRUE(r.success) << g.name << "\n" << r.diagnosticText;
+        }
+        EXPECT_GT(overloads, 0) << rule.fn;
+    }
+}
+
 TEST(StdlibTable, EveryOverloadCompilesOrIsRefusedByTheProfile) {
     const char* versions[] = {"version=110", "version=120", "version=330",
                               "version=450", "version=100", "version=300es"};
@@ -194,6 +258,68 @@ TEST(StdlibTable, EveryOverloadCompilesOrIsRefusedByTheProfile) {
     std::printf("stdlib table: %d outputs validated, %d refused by a profile limit\n", validated,
                 refused);
     EXPECT_GT(validated, refused);
+}
+
+} // namespace
+
+namespace {
+
+// The prefixed texture functions (h4tex2D & co) are aliases of the texture functions.
+TEST(StdlibTable, PrefixedTextureFunctionsAreAliases) {
+    using cgc::ir::findBuiltinAlias;
+    auto h4 = findBuiltinAlias("h4tex2D");
+    ASSERT_NE(h4.base, nullptr);
+    EXPECT_STREQ(h4.base->name, "tex2D");
+    EXPECT_EQ(h4.kind, 'h');
+    EXPECT_EQ(h4.lanes, 4);
+    auto f2 = findBuiltinAlias("f2texRECT");
+    ASSERT_NE(f2.base, nullptr);
+    EXPECT_STREQ(f2.base->name, "texRECT");
+    EXPECT_EQ(f2.lanes, 2);
+    EXPECT_EQ(findBuiltinAlias("x1texCUBEproj").kind, 'x');
+    EXPECT_NE(findBuiltinAlias("h4tex2Dfetch").base, nullptr);
+    // Not texture lookups returning float4, or not a prefix.
+    for (const char* n : {"h4tex2Dsize", "h4abs", "h5tex2D", "h0tex2D", "d4tex2D", "h4", "tex2D",
+                          "h4tex2Dfoo", "f4texRECTbilerp"})
+        EXPECT_EQ(findBuiltinAlias(n).base, nullptr) << n;
+}
+
+TEST(StdlibTable, PrefixedTextureFunctionsCompileAndReportBadArguments) {
+    const std::string good = "float4 main(float2 uv : TEXCOORD0, uniform sampler2D s) : COLOR {\n"
+                             "    half4 h = h4tex2D(s, uv);\n"
+                             "    fixed2 x = x2tex2D(s, uv);\n"
+                             "    float f = f1tex2Dproj(s, float3(uv, 1));\n"
+                             "    return h + float4(x, f, 0);\n"
+                             "}\n";
+    for (const char* profile : {"glslf", "spirvf"}) {
+        cgc::CompileOptions o;
+        o.profile = profile;
+        cgc::CompileResult r = cgc::compileSource(good, "alias.cg", o);
+        ASSERT_TRUE(r.success) << profile << "\n" << r.diagnosticText;
+        if (std::string(profile) == "glslf") {
+            EXPECT_NE(r.output.find("texture(s, uv).xy"), std::string::npos) << r.output;
+            auto check = cgc::test::compileGlsl(cgc::test::GlslStage::Fragment, r.output);
+            EXPECT_TRUE(check.ok) << check.log << "\n" << r.output;
+        }
+    }
+    // Wrong arguments: the base function's overload diagnostic, with a line; a user function of
+    // an alias's name is called instead of the alias.
+    cgc::CompileOptions o;
+    o.profile = "glslf";
+    cgc::CompileResult bad = cgc::compileSource(
+        "float4 main(uniform sampler2D s) : COLOR {\n    return h4tex2D(s, 1, 2, 3, 4);\n}\n",
+        "bad.cg", o);
+    EXPECT_FALSE(bad.success);
+    ASSERT_FALSE(bad.diagnostics.empty());
+    EXPECT_EQ(bad.diagnostics[0].code, "C1013") << bad.diagnosticText;
+    EXPECT_EQ(bad.diagnostics[0].loc.line, 2u) << bad.diagnosticText;
+    cgc::CompileResult user =
+        cgc::compileSource("float4 h4tex2D(sampler2D s, float2 t) { return float4(0.25); }\n"
+                           "float4 main(float2 uv : TEXCOORD0, uniform sampler2D s) : COLOR {\n"
+                           "    return h4tex2D(s, uv);\n}\n",
+                           "user.cg", o);
+    ASSERT_TRUE(user.success) << user.diagnosticText;
+    EXPECT_NE(user.output.find("0.25"), std::string::npos) << user.output;
 }
 
 } // namespace

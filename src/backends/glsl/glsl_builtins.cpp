@@ -30,6 +30,21 @@
 //                determinant (1.50+ / ES 3.00) else cg_determinant
 //   ddx/ddy/fwidth -> dFdx/dFdy/fwidth (+ GL_OES_standard_derivatives on ES 1.00)
 //   clip(x)   -> if (any(lessThan(x, vecN(0.0)))) discard;     debug(x) -> nothing
+//   bitCount, bitfieldExtract/Insert/Reverse, findLSB, findMSB -> GLSL's at 4.00 / ES 3.10;
+//                    cg_* helpers of integer bit operations at 1.30-3.30 / ES 3.00; before:
+//                    C3004 (no bit operations). bitfieldExtract/Insert follow gpu_shader5
+//                    (sign-extended int extract, insert masked to its width; the .txt pages'
+//                    sketches shift by offset - 1 and leave insert unmasked:
+//                    docs/stdlib-accuracy.md)
+//   floatToRawIntBits -> floatBitsToInt, intBitsToFloat -> intBitsToFloat, floatToIntBits ->
+//                    cg_floatToIntBits (NaN -> 0x7fc00000): 3.30 / ES 3.00, before C3004
+//   pack_2half/unpack_2half -> uintBitsToFloat(packHalf2x16(a)) / unpackHalf2x16(
+//                floatBitsToUint(a)): 4.20 / ES 3.00, before C3004
+//   pack_2ushort, pack_4byte, pack_4ubyte, unpack_*: Appendix B's formulas as cg_* helpers
+//                (pack_4byte is biased by 128, not GLSL's two's-complement packSnorm4x8;
+//                round = roundEven): 3.30 / ES 3.00, before C3004
+//   inverse   -> cg_inverse: adjugate / determinant (every version; GLSL's inverse is
+//                undefined for a singular matrix, Cg's gives inf/NaN)
 // Textures (1.30+ / ES 3.00: the overloaded texture*() family; before: texture2D & co):
 //   tex1D/2D/3D/CUBE/RECT(s, t)  -> texture(s, t) / texture1D, texture2D, texture3D,
 //                                   textureCube, texture2DRect
@@ -286,6 +301,188 @@ std::string requireDot(EmitContext& ctx, const Type* t) {
     body += ";\n";
     ctx.helpers.add("cg_dot:" + I, S + " cg_dot(" + I + " a, " + I + " b) {\n" + body + "}\n");
     return "cg_dot";
+}
+
+// ---------------------------------------------------------------- bits
+
+// GLSL 4.00 / ES 3.10 have bitCount, bitfieldExtract/Insert/Reverse, findLSB, findMSB.
+bool nativeBitFns(const Target& t) {
+    return t.desktopAtLeast(400) || t.esAtLeast(310);
+}
+
+// The uint- and int-shaped type names of an int/uint argument type.
+std::string uintShape(EmitContext& ctx, const Type* t) {
+    return ctx.typeName(ctx.module.types().withScalarKind(t, ScalarKind::UInt));
+}
+std::string intShape(EmitContext& ctx, const Type* t) {
+    return ctx.typeName(ctx.module.types().withScalarKind(t, ScalarKind::Int));
+}
+
+// Helpers for GLSL 1.30-3.30 / ES 3.00 (integer bit operations, no bit-field builtins).
+// Componentwise on vectors: every step is a vector-with-scalar bit operation.
+std::string requireBitCount(EmitContext& ctx, const Type* t) {
+    std::string T = ctx.typeName(t), U = uintShape(ctx, t), I = intShape(ctx, t);
+    ctx.helpers.add("cg_bitCount:" + T,
+                    I + " cg_bitCount(" + T + " x) {\n    " + U + " v = " + U +
+                        "(x);\n"
+                        "    v = v - ((v >> 1u) & 0x55555555u);\n"
+                        "    v = (v & 0x33333333u) + ((v >> 2u) & 0x33333333u);\n"
+                        "    v = (v + (v >> 4u)) & 0x0F0F0F0Fu;\n"
+                        "    return " +
+                        I + "((v * 0x01010101u) >> 24u);\n}\n");
+    return "cg_bitCount";
+}
+
+std::string requireBitfieldReverse(EmitContext& ctx, const Type* t) {
+    std::string T = ctx.typeName(t), U = uintShape(ctx, t);
+    ctx.helpers.add("cg_bitfieldReverse:" + T,
+                    T + " cg_bitfieldReverse(" + T + " x) {\n    " + U + " v = " + U +
+                        "(x);\n"
+                        "    v = ((v >> 1u) & 0x55555555u) | ((v & 0x55555555u) << 1u);\n"
+                        "    v = ((v >> 2u) & 0x33333333u) | ((v & 0x33333333u) << 2u);\n"
+                        "    v = ((v >> 4u) & 0x0F0F0F0Fu) | ((v & 0x0F0F0F0Fu) << 4u);\n"
+                        "    v = ((v >> 8u) & 0x00FF00FFu) | ((v & 0x00FF00FFu) << 8u);\n"
+                        "    return " +
+                        T + "((v >> 16u) | (v << 16u));\n}\n");
+    return "cg_bitfieldReverse";
+}
+
+// findLSB(x) = bitCount((x & -x) - 1), which is 32 for x == 0: mapped to -1.
+std::string requireFindLSB(EmitContext& ctx, const Type* t) {
+    std::string T = ctx.typeName(t), U = uintShape(ctx, t), I = intShape(ctx, t);
+    std::string count =
+        requireBitCount(ctx, ctx.module.types().withScalarKind(t, ScalarKind::UInt));
+    ctx.helpers.add("cg_findLSB:" + T, I + " cg_findLSB(" + T + " x) {\n    " + U + " v = " + U +
+                                           "(x);\n    " + I + " c = " + count +
+                                           "((v & (0u - v)) - 1u);\n"
+                                           "    return c - 33 * (c >> 5);\n}\n");
+    return "cg_findLSB";
+}
+
+// findMSB: the bits below the highest set bit smeared to ones, counted, minus one (-1 for 0).
+// A negative int counts its complement (findMSB.txt: the first zero bit).
+std::string requireFindMSB(EmitContext& ctx, const Type* t) {
+    std::string T = ctx.typeName(t), U = uintShape(ctx, t), I = intShape(ctx, t);
+    std::string count =
+        requireBitCount(ctx, ctx.module.types().withScalarKind(t, ScalarKind::UInt));
+    bool isSigned = t->scalarKind() == ScalarKind::Int;
+    ctx.helpers.add("cg_findMSB:" + T, I + " cg_findMSB(" + T + " x) {\n    " + U + " v = " + U +
+                                           (isSigned ? "(x ^ (x >> 31));\n" : "(x);\n") +
+                                           "    v = v | (v >> 1u);\n"
+                                           "    v = v | (v >> 2u);\n"
+                                           "    v = v | (v >> 4u);\n"
+                                           "    v = v | (v >> 8u);\n"
+                                           "    v = v | (v >> 16u);\n"
+                                           "    return " +
+                                           count + "(v) - 1;\n}\n");
+    return "cg_findMSB";
+}
+
+// bitfieldExtract(x, offset, bits): bits [offset, offset + bits) of x, sign-extended for int.
+std::string requireBitfieldExtract(EmitContext& ctx, const Type* t) {
+    std::string T = ctx.typeName(t);
+    ctx.helpers.add("cg_bitfieldExtract:" + T,
+                    T + " cg_bitfieldExtract(" + T +
+                        " x, int offset, int bits) {\n"
+                        "    if (bits == 0) return " +
+                        T + "(0);\n    return (x << (32 - offset - bits)) >> (32 - bits);\n}\n");
+    return "cg_bitfieldExtract";
+}
+
+// bitfieldInsert(base, insert, offset, bits): bits [0, bits) of insert replace bits
+// [offset, offset + bits) of base.
+std::string requireBitfieldInsert(EmitContext& ctx, const Type* t) {
+    std::string T = ctx.typeName(t), U = uintShape(ctx, t);
+    ctx.helpers.add("cg_bitfieldInsert:" + T,
+                    T + " cg_bitfieldInsert(" + T + " base, " + T +
+                        " insert, int offset, int bits) {\n"
+                        "    uint mask = bits == 0 ? 0u : (0xFFFFFFFFu >> (32 - bits)) << offset;\n"
+                        "    return " +
+                        T + "((" + U + "(base) & ~mask) | ((" + U +
+                        "(insert) << offset) & mask));\n}\n");
+    return "cg_bitfieldInsert";
+}
+
+// floatToIntBits: floatBitsToInt with every NaN as 0x7fc00000 (floatToIntBits.txt).
+std::string requireFloatToIntBits(EmitContext& ctx, const Type* t) {
+    std::string F = ctx.typeName(floatShape(ctx, t)), I = intShape(ctx, t);
+    ctx.helpers.add("cg_floatToIntBits:" + F,
+                    I + " cg_floatToIntBits(" + F + " x) {\n    " + I + " nan = -" + I +
+                        "(isnan(x));\n    return (floatBitsToInt(x) & ~nan) | "
+                        "(0x7FC00000 & nan);\n}\n");
+    return "cg_floatToIntBits";
+}
+
+// The determinant of the rows x cols minor of an n x n matrix m, by Laplace expansion along
+// its first row (the same expansion as the SPIR-V backend's inverse).
+std::string minorDeterminant(const std::vector<int>& rows, const std::vector<int>& cols) {
+    auto el = [](int r, int c) {
+        return "m[" + std::to_string(r) + "][" + std::to_string(c) + "]";
+    };
+    if (rows.size() == 1) return el(rows[0], cols[0]);
+    std::string s;
+    for (size_t k = 0; k < cols.size(); ++k) {
+        std::vector<int> r2(rows.begin() + 1, rows.end()), c2 = cols;
+        c2.erase(c2.begin() + long(k));
+        std::string minor = minorDeterminant(r2, c2);
+        if (r2.size() > 1) minor = "(" + minor + ")";
+        s += (k == 0 ? "" : k % 2 ? " - " : " + ") + el(rows[0], cols[k]) + " * " + minor;
+    }
+    return s;
+}
+
+// inverse(M) = adjugate(M) / determinant(M) (inverse.txt), also for a singular M (inf/NaN
+// entries, where GLSL's inverse is undefined).
+std::string requireInverse(EmitContext& ctx, const Type* m) {
+    int n = m->rows();
+    std::string T = ctx.typeName(floatShape(ctx, m));
+    std::string body;
+    std::vector<std::string> cof(size_t(n * n));
+    for (int i = 0; i < n; ++i)
+        for (int j = 0; j < n; ++j) {
+            std::vector<int> rows, cols;
+            for (int k = 0; k < n; ++k) {
+                if (k != i) rows.push_back(k);
+                if (k != j) cols.push_back(k);
+            }
+            std::string name = "c" + std::to_string(i) + std::to_string(j);
+            cof[size_t(i * n + j)] = name;
+            body += "    float " + name + " = " + ((i + j) % 2 ? "-(" : "(") +
+                    minorDeterminant(rows, cols) + ");\n";
+        }
+    body += "    float det = ";
+    for (int j = 0; j < n; ++j)
+        body += std::string(j ? " + " : "") + "m[0][" + std::to_string(j) + "] * " + cof[size_t(j)];
+    body += ";\n    return " + T + "(";
+    for (int i = 0; i < n; ++i)
+        for (int j = 0; j < n; ++j)
+            body += std::string(i || j ? ", " : "") + cof[size_t(j * n + i)];
+    body += ") / det;\n";
+    ctx.helpers.add("cg_inverse:" + T, T + " cg_inverse(" + T + " m) {\n" + body + "}\n");
+    return "cg_inverse";
+}
+
+// pack_2ushort / pack_4byte / pack_4ubyte: Appendix B's formulas (round = roundEven, as Cg's
+// round on profiles with a native one), the components packed x lowest.
+std::string requirePack(EmitContext& ctx, const std::string& name, int n,
+                        const std::string& quantize) {
+    std::string V = "vec" + std::to_string(n), U = "uvec" + std::to_string(n);
+    std::string bits =
+        n == 2 ? "(u.y << 16u) | u.x" : "(u.w << 24u) | (u.z << 16u) | (u.y << 8u) | u.x";
+    ctx.helpers.add(name, "float " + name + "(" + V + " a) {\n    " + U + " u = " + U +
+                              "(roundEven(" + quantize + "));\n    return uintBitsToFloat(" + bits +
+                              ");\n}\n");
+    return name;
+}
+
+// unpack_2ushort / unpack_4byte / unpack_4ubyte: the fields of a's bits (v), scaled by `scale`.
+std::string requireUnpack(EmitContext& ctx, const std::string& name, int n,
+                          const std::string& scale) {
+    std::string V = "vec" + std::to_string(n);
+    ctx.helpers.add(name, V + " " + name +
+                              "(float a) {\n    uint v = floatBitsToUint(a);\n    return " + scale +
+                              ";\n}\n");
+    return name;
 }
 
 // ---------------------------------------------------------------- lowerings
@@ -557,6 +754,75 @@ constexpr Lowering kLowerings[] = {
     {BuiltinFn::Normalize, [](Call& c) -> R { return direct(c, "normalize"); }},
     {BuiltinFn::Reflect, [](Call& c) -> R { return direct(c, "reflect"); }},
     {BuiltinFn::Refract, [](Call& c) -> R { return direct(c, "refract"); }},
+    {BuiltinFn::BitCount,
+     [](Call& c) -> R {
+         if (nativeBitFns(c.t)) return direct(c, "bitCount");
+         return c.all(requireBitCount(c.ctx, c.type(0)));
+     }},
+    {BuiltinFn::BitfieldExtract,
+     [](Call& c) -> R {
+         if (nativeBitFns(c.t)) return direct(c, "bitfieldExtract");
+         return c.all(requireBitfieldExtract(c.ctx, c.type(0)));
+     }},
+    {BuiltinFn::BitfieldInsert,
+     [](Call& c) -> R {
+         if (nativeBitFns(c.t)) return direct(c, "bitfieldInsert");
+         return c.all(requireBitfieldInsert(c.ctx, c.type(0)));
+     }},
+    {BuiltinFn::BitfieldReverse,
+     [](Call& c) -> R {
+         if (nativeBitFns(c.t)) return direct(c, "bitfieldReverse");
+         return c.all(requireBitfieldReverse(c.ctx, c.type(0)));
+     }},
+    {BuiltinFn::FindLSB,
+     [](Call& c) -> R {
+         if (nativeBitFns(c.t)) return direct(c, "findLSB");
+         return c.all(requireFindLSB(c.ctx, c.type(0)));
+     }},
+    {BuiltinFn::FindMSB,
+     [](Call& c) -> R {
+         if (nativeBitFns(c.t)) return direct(c, "findMSB");
+         return c.all(requireFindMSB(c.ctx, c.type(0)));
+     }},
+    {BuiltinFn::FloatToIntBits,
+     [](Call& c) -> R { return c.all(requireFloatToIntBits(c.ctx, c.type(0))); }},
+    {BuiltinFn::FloatToRawIntBits, [](Call& c) -> R { return direct(c, "floatBitsToInt"); }},
+    {BuiltinFn::IntBitsToFloat, [](Call& c) -> R { return direct(c, "intBitsToFloat"); }},
+    {BuiltinFn::Inverse,
+     [](Call& c) -> R { return c.fn(requireInverse(c.ctx, c.type(0)), {c.arg(0)}); }},
+    {BuiltinFn::Pack2Half,
+     [](Call& c) -> R { return c.fn("uintBitsToFloat", {c.fn("packHalf2x16", {c.arg(0)})}); }},
+    {BuiltinFn::Unpack2Half,
+     [](Call& c) -> R { return c.fn("unpackHalf2x16", {c.fn("floatBitsToUint", {c.arg(0)})}); }},
+    {BuiltinFn::Pack2Ushort,
+     [](Call& c) -> R {
+         return c.all(requirePack(c.ctx, "cg_pack_2ushort", 2, "65535.0 * clamp(a, 0.0, 1.0)"));
+     }},
+    {BuiltinFn::Unpack2Ushort,
+     [](Call& c) -> R {
+         return c.all(requireUnpack(c.ctx, "cg_unpack_2ushort", 2,
+                                    "vec2(uvec2(v, v >> 16u) & 0xFFFFu) / 65535.0"));
+     }},
+    {BuiltinFn::Pack4Byte,
+     [](Call& c) -> R {
+         return c.all(requirePack(c.ctx, "cg_pack_4byte", 4,
+                                  "127.0 * clamp(a, -128.0 / 127.0, 1.0) + 128.0"));
+     }},
+    {BuiltinFn::Unpack4Byte,
+     [](Call& c) -> R {
+         return c.all(requireUnpack(
+             c.ctx, "cg_unpack_4byte", 4,
+             "(vec4((uvec4(v) >> uvec4(0u, 8u, 16u, 24u)) & 0xFFu) - 128.0) / 127.0"));
+     }},
+    {BuiltinFn::Pack4Ubyte,
+     [](Call& c) -> R {
+         return c.all(requirePack(c.ctx, "cg_pack_4ubyte", 4, "255.0 * clamp(a, 0.0, 1.0)"));
+     }},
+    {BuiltinFn::Unpack4Ubyte,
+     [](Call& c) -> R {
+         return c.all(requireUnpack(c.ctx, "cg_unpack_4ubyte", 4,
+                                    "vec4((uvec4(v) >> uvec4(0u, 8u, 16u, 24u)) & 0xFFu) / 255.0"));
+     }},
     {BuiltinFn::Tex1D,
      [](Call& c) -> R {
          if (c.overload() == 1)
@@ -748,6 +1014,35 @@ std::string builtinUnsupported(const Target& t, const Instruction& inst) {
         return "it is only available in fragment programs";
     if (info.stages == BuiltinStages::Vertex && !t.vertex)
         return "it is only available in vertex programs";
+    switch (inst.builtin()) {
+    case BuiltinFn::BitCount:
+    case BuiltinFn::BitfieldExtract:
+    case BuiltinFn::BitfieldInsert:
+    case BuiltinFn::BitfieldReverse:
+    case BuiltinFn::FindLSB:
+    case BuiltinFn::FindMSB:
+        if (!t.integerOps()) return "bit operations need GLSL 1.30 or GLSL ES 3.00";
+        break;
+    case BuiltinFn::FloatToIntBits:
+    case BuiltinFn::FloatToRawIntBits:
+    case BuiltinFn::IntBitsToFloat:
+    case BuiltinFn::Pack2Ushort:
+    case BuiltinFn::Unpack2Ushort:
+    case BuiltinFn::Pack4Byte:
+    case BuiltinFn::Unpack4Byte:
+    case BuiltinFn::Pack4Ubyte:
+    case BuiltinFn::Unpack4Ubyte:
+        if (!t.bitsToFloat())
+            return "floatBitsToInt and intBitsToFloat need GLSL 3.30 or GLSL ES 3.00";
+        break;
+    case BuiltinFn::Pack2Half:
+    case BuiltinFn::Unpack2Half:
+        if (!t.desktopAtLeast(420) && !t.esAtLeast(300))
+            return "packHalf2x16 and unpackHalf2x16 need GLSL 4.20 or GLSL ES 3.00";
+        break;
+    default:
+        break;
+    }
     bool fetchOrSize = false;
     switch (inst.builtin()) {
     case BuiltinFn::Tex1DFetch:

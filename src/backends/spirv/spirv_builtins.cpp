@@ -21,7 +21,13 @@
 //   tex*fetch -> OpImage + OpImageFetch (Lod t.w); tex*size -> OpImageQuerySizeLod padded
 //   to int3 with zeros (capability ImageQuery)
 //   ddx/ddy/fwidth -> OpDPdx/OpDPdy/OpFwidth; clip(x) -> if (any(x < 0)) OpKill;
-//   debug -> nothing. RECT samplers and tex*RECT* are rejected by canGenerate (C3601).
+//   debug -> nothing. bitCount, bitfield*, findLSB/MSB -> OpBitCount, OpBitField{S,U}Extract,
+//   OpBitFieldInsert, OpBitReverse, FindILsb/FindSMsb/FindUMsb; floatToRawIntBits and
+//   intBitsToFloat -> OpBitcast, floatToIntBits -> IsNan ? 0x7fc00000 : OpBitcast; inverse ->
+//   adjugate / determinant (cofactors by Laplace expansion, as GLSL's cg_inverse);
+//   pack_2half/unpack_2half -> PackHalf2x16/UnpackHalf2x16 + OpBitcast; the other pack/unpack
+//   functions: Appendix B's formulas (RoundEven), fields packed x lowest. RECT samplers and
+//   tex*RECT* are rejected by canGenerate (C3601).
 #include "spirv_internal.h"
 
 namespace cgc::spirv {
@@ -121,6 +127,98 @@ struct B {
         uint32_t t = a(1);
         return op(spv::OpImageSampleImplicitLod, rt(),
                   {a(0), lanes(t, std::move(l)), spv::ImageOperandsBiasMask, lanes(t, {3})});
+    }
+    // The determinant of a minor of the square matrix argument 0 (element (r, c) = component c
+    // of column r), by Laplace expansion along its first row: the GLSL backend's cg_inverse.
+    uint32_t minorDet(uint32_t m, uint32_t f, const std::vector<uint32_t>& rows,
+                      const std::vector<uint32_t>& cols) {
+        auto el = [&](uint32_t r, uint32_t c) { return op(spv::OpCompositeExtract, f, {m, r, c}); };
+        if (rows.size() == 1) return el(rows[0], cols[0]);
+        uint32_t sum = 0;
+        for (size_t k = 0; k < cols.size(); ++k) {
+            std::vector<uint32_t> r2(rows.begin() + 1, rows.end()), c2 = cols;
+            c2.erase(c2.begin() + long(k));
+            uint32_t minor = minorDet(m, f, r2, c2);
+            uint32_t term = op(spv::OpFMul, f, {el(rows[0], cols[k]), minor});
+            sum = k == 0 ? term : op(k % 2 ? spv::OpFSub : spv::OpFAdd, f, {sum, term});
+        }
+        return sum;
+    }
+    // inverse(M) = adjugate(M) / determinant(M) (inverse.txt; inf/NaN for a singular M, where
+    // GLSL.std.450 MatrixInverse is undefined).
+    uint32_t inverse() {
+        const Type* mt = ty(0);
+        const uint32_t n = uint32_t(mt->rows());
+        uint32_t m = a(0);
+        uint32_t f = w.type(w.module.types().scalar(mt->scalarKind()));
+        uint32_t colT = w.vectorType(f, int(n));
+        std::vector<uint32_t> cof(n * n);
+        for (uint32_t i = 0; i < n; ++i)
+            for (uint32_t j = 0; j < n; ++j) {
+                std::vector<uint32_t> rows, cols;
+                for (uint32_t k = 0; k < n; ++k) {
+                    if (k != i) rows.push_back(k);
+                    if (k != j) cols.push_back(k);
+                }
+                uint32_t d = minorDet(m, f, rows, cols);
+                cof[i * n + j] = (i + j) % 2 ? op(spv::OpFNegate, f, {d}) : d;
+            }
+        uint32_t det = 0;
+        for (uint32_t j = 0; j < n; ++j) {
+            uint32_t term = op(spv::OpFMul, f, {op(spv::OpCompositeExtract, f, {m, 0, j}), cof[j]});
+            det = j == 0 ? term : op(spv::OpFAdd, f, {det, term});
+        }
+        uint32_t detV = op(spv::OpCompositeConstruct, colT, std::vector<uint32_t>(n, det));
+        std::vector<uint32_t> columns;
+        for (uint32_t i = 0; i < n; ++i) {
+            std::vector<uint32_t> lanes;
+            for (uint32_t j = 0; j < n; ++j) lanes.push_back(cof[j * n + i]);
+            uint32_t col = op(spv::OpCompositeConstruct, colT, lanes);
+            columns.push_back(op(spv::OpFDiv, colT, {col, detV}));
+        }
+        return op(spv::OpCompositeConstruct, rt(), columns);
+    }
+    // pack_2ushort / pack_4byte / pack_4ubyte: u = RoundEven(a * mul + add) clamped first
+    // (Appendix B), as uints packed x lowest, the bits as a float.
+    uint32_t pack(int n, float lo, float hi, float mul, float add) {
+        uint32_t f = w.floatType(), fv = w.vectorType(f, n);
+        uint32_t u = w.intType(false), uv = w.vectorType(u, n);
+        auto splatF = [&](float v) {
+            return w.constComposite(fv, std::vector<uint32_t>(size_t(n), w.constFloat(v)));
+        };
+        uint32_t x = ext(GLSLstd450FClamp, fv, {a(0), splatF(lo), splatF(hi)});
+        x = op(spv::OpFMul, fv, {x, splatF(mul)});
+        if (add != 0) x = op(spv::OpFAdd, fv, {x, splatF(add)});
+        uint32_t q = op(spv::OpConvertFToU, uv, {ext(GLSLstd450RoundEven, fv, {x})});
+        uint32_t bits = op(spv::OpCompositeExtract, u, {q, 0});
+        const uint32_t shift = n == 2 ? 16 : 8;
+        for (int i = 1; i < n; ++i) {
+            uint32_t c = op(spv::OpCompositeExtract, u, {q, uint32_t(i)});
+            c = op(spv::OpShiftLeftLogical, u, {c, w.constUInt(shift * uint32_t(i))});
+            bits = op(spv::OpBitwiseOr, u, {bits, c});
+        }
+        return op(spv::OpBitcast, f, {bits});
+    }
+    // unpack_2ushort / unpack_4byte / unpack_4ubyte: (fields of a's bits - sub) / div.
+    uint32_t unpack(int n, float sub, float div) {
+        uint32_t f = w.floatType(), fv = w.vectorType(f, n);
+        uint32_t u = w.intType(false), uv = w.vectorType(u, n);
+        const uint32_t width = n == 2 ? 16 : 8;
+        uint32_t v = op(spv::OpBitcast, u, {a(0)});
+        std::vector<uint32_t> shifts, masks;
+        for (int i = 0; i < n; ++i) {
+            shifts.push_back(w.constUInt(width * uint32_t(i)));
+            masks.push_back(w.constUInt((1u << width) - 1u));
+        }
+        uint32_t vv = op(spv::OpCompositeConstruct, uv, std::vector<uint32_t>(size_t(n), v));
+        vv = op(spv::OpShiftRightLogical, uv, {vv, w.constComposite(uv, shifts)});
+        vv = op(spv::OpBitwiseAnd, uv, {vv, w.constComposite(uv, masks)});
+        uint32_t x = op(spv::OpConvertUToF, fv, {vv});
+        auto splatF = [&](float c) {
+            return w.constComposite(fv, std::vector<uint32_t>(size_t(n), w.constFloat(c)));
+        };
+        if (sub != 0) x = op(spv::OpFSub, fv, {x, splatF(sub)});
+        return op(spv::OpFDiv, fv, {x, splatF(div)});
     }
     uint32_t sample(uint32_t coord, bool proj) {
         uint32_t s = a(0);
@@ -309,6 +407,51 @@ uint32_t lower(B& b) {
         return b.all(GLSLstd450Reflect);
     case BuiltinFn::Refract:
         return b.all(GLSLstd450Refract);
+    case BuiltinFn::BitCount:
+        return b.op(spv::OpBitCount, b.rt(), {b.a(0)});
+    case BuiltinFn::BitfieldExtract:
+        return b.op(b.ty(0)->scalarKind() == ScalarKind::UInt ? spv::OpBitFieldUExtract
+                                                              : spv::OpBitFieldSExtract,
+                    b.rt(), {b.a(0), b.a(1), b.a(2)});
+    case BuiltinFn::BitfieldInsert:
+        return b.op(spv::OpBitFieldInsert, b.rt(), {b.a(0), b.a(1), b.a(2), b.a(3)});
+    case BuiltinFn::BitfieldReverse:
+        return b.op(spv::OpBitReverse, b.rt(), {b.a(0)});
+    case BuiltinFn::FindLSB:
+        return b.all(GLSLstd450FindILsb);
+    case BuiltinFn::FindMSB:
+        return b.all(b.ty(0)->scalarKind() == ScalarKind::UInt ? GLSLstd450FindUMsb
+                                                               : GLSLstd450FindSMsb);
+    case BuiltinFn::FloatToRawIntBits:
+    case BuiltinFn::IntBitsToFloat:
+        return b.op(spv::OpBitcast, b.rt(), {b.a(0)});
+    case BuiltinFn::FloatToIntBits: {
+        // floatToIntBits.txt: every NaN is 0x7fc00000.
+        uint32_t x = b.a(0);
+        uint32_t bits = b.op(spv::OpBitcast, b.rt(), {x});
+        uint32_t nan = b.op(spv::OpIsNan, w.type(w.module.types().boolLike(t0)), {x});
+        return b.op(spv::OpSelect, b.rt(), {nan, b.c(in.type(), double(0x7fc00000)), bits});
+    }
+    case BuiltinFn::Inverse:
+        return b.inverse();
+    case BuiltinFn::Pack2Half:
+        return b.op(spv::OpBitcast, b.rt(),
+                    {b.ext(GLSLstd450PackHalf2x16, w.intType(false), {b.a(0)})});
+    case BuiltinFn::Unpack2Half:
+        return b.ext(GLSLstd450UnpackHalf2x16, b.rt(),
+                     {b.op(spv::OpBitcast, w.intType(false), {b.a(0)})});
+    case BuiltinFn::Pack2Ushort:
+        return b.pack(2, 0, 1, 65535, 0);
+    case BuiltinFn::Unpack2Ushort:
+        return b.unpack(2, 0, 65535);
+    case BuiltinFn::Pack4Byte:
+        return b.pack(4, float(-128.0 / 127.0), 1, 127, 128);
+    case BuiltinFn::Unpack4Byte:
+        return b.unpack(4, 128, 127);
+    case BuiltinFn::Pack4Ubyte:
+        return b.pack(4, 0, 1, 255, 0);
+    case BuiltinFn::Unpack4Ubyte:
+        return b.unpack(4, 0, 255);
     case BuiltinFn::Tex1D:
         if (in.overload() == 2) return b.grad({});
         if (in.overload() == 3) return b.grad({0});
