@@ -18,6 +18,8 @@ using namespace cgrender;
 const char* kUsage =
     "usage: cgrender [SCENE_FILE] [--vs FILE:ENTRY] [--fs FILE:ENTRY] [options]\n"
     "  --path spirv|glsl     compile through cgc's SPIR-V (default) or cgc's GLSL + glslang\n"
+    "                        (glsl:VERSION: that desktop GLSL version, e.g. glsl:330; default "
+    "450)\n"
     "  --mesh NAME           quad (default) plane cube sphere torus\n"
     "  --texcoords MODE      surface (default) or object (3D texcoords for volumes)\n"
     "  --world TRANSFORM     object transform, e.g. \"rotate=30,0,1,0 translate=0,0.5,0\"\n"
@@ -78,8 +80,13 @@ CommandLine parseArgs(int argc, char** argv) {
                 c.render.path = CompilePath::Spirv;
             else if (v == "glsl")
                 c.render.path = CompilePath::Glsl;
-            else
-                usageError("--path is spirv or glsl");
+            else if (v == "glsl:140" || v == "glsl:150" || v == "glsl:330" || v == "glsl:400" ||
+                     v == "glsl:410" || v == "glsl:420" || v == "glsl:430" || v == "glsl:440" ||
+                     v == "glsl:450" || v == "glsl:460") {
+                c.render.path = CompilePath::Glsl;
+                c.render.glslVersion = std::stoi(v.substr(5));
+            } else
+                usageError("--path is spirv, glsl or glsl:VERSION (140 ... 460)");
         } else if (a == "--mesh") {
             c.draw.mesh = next();
             auto& names = meshNames();

@@ -90,7 +90,7 @@ std::vector<uint32_t> glslToSpirv(const std::string& glsl, bool vertex, uint32_t
 } // namespace
 
 CompiledStage compileStage(const std::string& file, const std::string& entry, bool vertex,
-                           CompilePath path, bool optimize) {
+                           CompilePath path, bool optimize, int glslVersion) {
     cgc::CompileOptions opts;
     opts.entry = entry;
     if (path == CompilePath::Spirv) {
@@ -98,7 +98,7 @@ CompiledStage compileStage(const std::string& file, const std::string& entry, bo
         opts.optimize = optimize;
     } else {
         opts.profile = vertex ? "glslv" : "glslf";
-        opts.profileOptions.push_back("version=450");
+        opts.profileOptions.push_back("version=" + std::to_string(glslVersion));
     }
     std::string name = file.empty() ? "<builtin-vs>" : file;
     cgc::CompileResult r = file.empty() ? cgc::compileSource(kBuiltinVertexProgram, name, opts)

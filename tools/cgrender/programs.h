@@ -23,8 +23,9 @@ struct CompiledStage {
 };
 
 // Compiles FILE:ENTRY (an empty file: the built-in pass-through vertex program). Prints cgc's
-// diagnostics to stderr; throws std::runtime_error when the compile fails.
+// diagnostics to stderr; throws std::runtime_error when the compile fails. `glslVersion`: the
+// desktop GLSL version of the GLSL path (glslang compiles it under relaxed Vulkan rules).
 CompiledStage compileStage(const std::string& file, const std::string& entry, bool vertex,
-                           CompilePath path, bool optimize);
+                           CompilePath path, bool optimize, int glslVersion = 450);
 
 } // namespace cgrender

@@ -164,8 +164,9 @@ private:
         auto it = programs_.find(key);
         if (it != programs_.end()) return it->second;
         it = programs_
-                 .emplace(key, compileStage(ref.file, ref.file.empty() ? "main_v" : ref.entry,
-                                            vertex, options_.path, options_.optimize))
+                 .emplace(key,
+                          compileStage(ref.file, ref.file.empty() ? "main_v" : ref.entry, vertex,
+                                       options_.path, options_.optimize, options_.glslVersion))
                  .first;
         if (options_.verbose) {
             const ModuleLayout& l = it->second.layout;

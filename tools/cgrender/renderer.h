@@ -27,6 +27,7 @@ namespace cgrender {
 
 struct RenderOptions {
     CompilePath path = CompilePath::Spirv;
+    int glslVersion = 450; // GLSL path: the desktop version cgc writes (--path glsl:330)
     bool optimize = false; // cgc -O (SPIR-V path)
     std::string device;    // substring of the device name; empty: lavapipe if present
     int frames = 0;        // > 0: render the scene this many more times, timing each
