@@ -184,7 +184,8 @@ struct Fn {
     std::string metric;   // how the report names the unit
     RefFn ref;
     std::vector<In> cases;
-    bool glsl330 = false; // also checked through cgc's GLSL 3.30
+    bool glsl330 = false;   // also checked through cgc's GLSL 3.30
+    bool optimized = false; // also checked through cgc's SPIR-V with -O
 };
 
 // Cases (a.x, a.y) = consecutive values of a sweep: two lanes per pixel for the two-output
@@ -1405,7 +1406,8 @@ std::vector<Fn> functions() {
             cases);
     }
     // unpack_*: fields of 32-bit patterns (built from two 16-bit halves), scaled: one float
-    // division (Vulkan allows 2.5 ulp; lavapipe rounds correctly, bound 1).
+    // division, bound by Vulkan's 2.5 ulp (lavapipe rounds correctly; with -O the division by
+    // a constant becomes a multiplication by its reciprocal, 1.25 ulp).
     auto addUnpack = [&](const std::string& name, int n, double sub, double div, double bound) {
         addVec(
             name, cgBits + "r = " + name + "(intBitsToFloat(x0))" + (n == 2 ? ".xyxy" : "") + ";",
@@ -1420,9 +1422,9 @@ std::vector<Fn> functions() {
             },
             bitCases(0));
     };
-    addUnpack("unpack_4ubyte", 4, 0, 255, 1);
-    addUnpack("unpack_4byte", 4, 128, 127, 1);
-    addUnpack("unpack_2ushort", 2, 0, 65535, 1);
+    addUnpack("unpack_4ubyte", 4, 0, 255, 2.5);
+    addUnpack("unpack_4byte", 4, 128, 127, 2.5);
+    addUnpack("unpack_2ushort", 2, 0, 65535, 2.5);
     {
         // unpack_2half: the two halves of the pattern, exactly (NaN halves give NaN).
         auto halfValue = [](uint32_t h) {
@@ -1523,6 +1525,7 @@ std::vector<Fn> functions() {
             o[3] = r1[1];
         },
         matCases(2, 64));
+    for (size_t i = firstIntegerFn; i < fns.size(); ++i) fns[i].optimized = true;
     return fns;
 }
 
@@ -1667,12 +1670,16 @@ TEST(StdlibConformance, MathFunctionsOnLavapipe) {
     report << "| function | path | unit | bound | worst | worst abs | checked | unchecked | "
               "deviations |\n"
               "|---|---|---|---|---|---|---|---|---|\n";
-    std::map<std::string, std::array<Stats, 3>> all;
+    std::map<std::string, std::array<Stats, 4>> all;
     // glsl330: cgc's GLSL 3.30 (glslang, relaxed Vulkan rules), checked for the functions whose
-    // 3.30 lowering differs (the bit functions' cg_* helpers): Fn::glsl330.
-    const char* paths[] = {"spirv", "glsl", "glsl330"};
-    const char* pathArgs[] = {"spirv", "glsl", "glsl:330"};
-    for (int pi = 0; pi < 3; ++pi) {
+    // 3.30 lowering differs (the bit functions' cg_* helpers): Fn::glsl330. spirv-O: cgc's
+    // SPIR-V through SPIRV-Tools' performance passes, for Fn::optimized.
+    const char* paths[] = {"spirv", "glsl", "glsl330", "spirv-O"};
+    const char* pathArgs[] = {"spirv", "glsl", "glsl:330", "spirv -O"};
+    auto checkedOn = [](const Fn& fn, int pi) {
+        return pi < 2 || (pi == 2 && fn.glsl330) || (pi == 3 && fn.optimized);
+    };
+    for (int pi = 0; pi < 4; ++pi) {
         const std::string path = paths[pi];
         const std::filesystem::path outFile = dir / ("out_" + path + ".exr");
         std::filesystem::remove(outFile);
@@ -1692,7 +1699,7 @@ TEST(StdlibConformance, MathFunctionsOnLavapipe) {
         ASSERT_EQ(out->height, H);
         for (size_t p = 0; p < slots.size(); ++p) {
             const Fn& fn = fns[slots[p].fn];
-            if (pi == 2 && !fn.glsl330) continue;
+            if (!checkedOn(fn, pi)) continue;
             const In& in = fn.cases[slots[p].index];
             Out e = expectationOf(fn, in);
             Stats& st = all[fn.name][size_t(pi)];
@@ -1735,8 +1742,8 @@ TEST(StdlibConformance, MathFunctionsOnLavapipe) {
         }
     }
     for (const Fn& fn : fns) {
-        for (int pi = 0; pi < 3; ++pi) {
-            if (pi == 2 && !fn.glsl330) continue;
+        for (int pi = 0; pi < 4; ++pi) {
+            if (!checkedOn(fn, pi)) continue;
             const Stats& st = all[fn.name][size_t(pi)];
             std::string unit = fn.floorUnit > 0
                                    ? "ulp, unit >= 2^" + std::to_string(std::ilogb(fn.floorUnit))
