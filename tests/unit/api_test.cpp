@@ -70,6 +70,45 @@ TEST(Api, VersionSelectsInterfaceStyle) {
     EXPECT_NE(es.output.find("layout(location = 0) in vec4"), std::string::npos);
 }
 
+TEST(Api, FlattenedArraysOfArraysAreReflectedAsEmitted) {
+    // Before GLSL 4.30 `uniform float2 w[2][3]` is emitted as `uniform vec2 w[6]` (w[i][j] at
+    // i * 3 + j): reflection keeps the Cg name and reports the emitted array. GLSL 4.30 and
+    // SPIR-V keep the array of arrays.
+    const char* src = R"(
+uniform float2 w[2][3] = {{{1, 2}, {3, 4}, {5, 6}}, {{7, 8}, {9, 10}, {11, 12}}};
+float4 main_f(float2 uv : TEXCOORD0) : COLOR { return float4(w[1][2], w[0][1]); }
+)";
+    cgc::CompileOptions o;
+    o.profile = "glslf";
+    o.entry = "main_f";
+    for (const char* v : {"version=110", "version=330", "version=300es", "version=430"}) {
+        o.profileOptions = {v};
+        cgc::CompileResult r = cgc::compileSource(src, "w.cg", o);
+        ASSERT_TRUE(r.success) << v << "\n" << r.diagnosticText;
+        const auto* w = find(r.reflection.uniforms, "w");
+        ASSERT_NE(w, nullptr) << v;
+        EXPECT_EQ(w->glslName, "w");
+        bool flat = std::string(v) != "version=430";
+        EXPECT_EQ(w->type, flat ? "float2" : "float2[3]") << v;
+        EXPECT_EQ(w->arraySize, flat ? 6 : 2) << v;
+        EXPECT_EQ(w->defaultValue, (std::vector<double>{1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12}));
+        EXPECT_NE(r.output.find(flat ? "uniform vec2 w[6]" : "uniform vec2 w[2][3]"),
+                  std::string::npos)
+            << r.output;
+        if (flat) {
+            EXPECT_NE(r.output.find("w[5], w[1]"), std::string::npos) << r.output;
+        }
+    }
+    o.profile = "spirvf";
+    o.profileOptions = {};
+    cgc::CompileResult r = cgc::compileSource(src, "w.cg", o);
+    ASSERT_TRUE(r.success) << r.diagnosticText;
+    const auto* w = find(r.reflection.uniforms, "w");
+    ASSERT_NE(w, nullptr);
+    EXPECT_EQ(w->type, "float2[3]");
+    EXPECT_EQ(w->arraySize, 2);
+}
+
 TEST(Api, FailureHasNoOutputAndFormattedDiagnostics) {
     auto r = cgc::compileSource("float4 main() : COLOR { return undefinedThing; }\n", "bad.cg", {});
     EXPECT_FALSE(r.success);

@@ -1316,8 +1316,26 @@ TEST(GlslBackend, CanGenerateReportsWhatTheTargetCannotExpress) {
         b.ret(m->splatConstant(t.f4, 1));
         check(*m, Stage::Fragment, {110, false},
               "C3505: function 'pair' returns an array, which needs GLSL 1.20 or GLSL ES 3.00");
+        // Arrays of arrays are flattened before 4.30 (FlattenArrays), so only C3505 remains.
+        DiagnosticEngine d;
+        EXPECT_TRUE(glsl::canGenerate(*m, profileFor(Stage::Fragment, {330, false}), d))
+            << diagText(d);
+    }
+    { // ... unless the flat array would exceed Cg's 65536-element limit, or the array of
+      // arrays is a stage input/output (varyings must match between stages).
+        auto m = std::make_unique<Module>(Stage::Fragment);
+        Types t(*m);
+        uniform(*m, "huge", t.T.array(t.T.array(t.f, 300), 300));
+        fragmentShell(*m, {});
+        Builder b(*m);
+        b.setInsertBlock(m->functions()[0]->body());
+        b.ret(m->splatConstant(t.f4, 1));
         check(*m, Stage::Fragment, {330, false},
-              "C3501: arrays of arrays (float[2][2]) need GLSL 4.30");
+              "C3501: array of arrays float[300][300] has more than 65536 elements, too many to "
+              "flatten for GLSL 3.30 (arrays of arrays need GLSL 4.30)");
+        DiagnosticEngine d;
+        EXPECT_TRUE(glsl::canGenerate(*m, profileFor(Stage::Fragment, {430, false}), d))
+            << diagText(d);
     }
 }
 

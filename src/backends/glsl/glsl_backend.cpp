@@ -1,6 +1,8 @@
 // GLSL backend driver: Raise (IR passes) then Print (see glsl_backend.h).
 //
 // Design: generate() first runs the IR passes that shape the module for GLSL:
+//   0. FlattenArrays (ir/passes/flatten_arrays.h), before GLSL 4.30: arrays of arrays
+//      become one-dimensional arrays (a[i][j] of T a[N][M] is element i * M + j);
 //   1. WidenVaryings (ir/passes/widen_varyings.h): color/texcoord/fog varyings become
 //      float4 (FOG a float where it maps to gl_FogFragCoord), so any vertex program
 //      links with any fragment program using the same semantics;
@@ -27,6 +29,7 @@
 #include "glsl_emit.h"
 #include "glsl_interface.h"
 #include "glsl_printer.h"
+#include "ir/passes/flatten_arrays.h"
 #include "ir/passes/retype_interface.h"
 #include "ir/passes/widen_varyings.h"
 
@@ -105,7 +108,12 @@ GlslOutput generate(Module& m, const Profile& profile) {
     Target t = Target::of(profile);
 
     // ---- Raise
-    passes::GlobalReplacements widened, retyped;
+    passes::GlobalReplacements flattened, widened, retyped;
+    if (!t.arraysOfArrays()) {
+        passes::FlattenArraysConfig fc;
+        fc.replaced = &flattened;
+        passes::FlattenArrays(m, fc);
+    }
     passes::WidenVaryingsConfig wc;
     wc.scalarFog = t.fixedFunctionInterface();
     wc.replaced = &widened;
@@ -216,6 +224,7 @@ GlslOutput generate(Module& m, const Profile& profile) {
     GlslOutput result;
     result.code = std::move(out);
     for (const Instruction* g : m.globals()) result.globalNames[g] = ctx.globalName[g];
+    for (const auto& [old, now] : flattened) result.globalNames[old] = ctx.globalName[now];
     for (const auto& [old, now] : retyped) result.globalNames[old] = ctx.globalName[now];
     for (const auto& [old, mid] : widened) {
         auto it = retyped.find(mid);

@@ -11,8 +11,9 @@
 //   C3500  the module's stage does not match the profile, or it has no entry point
 //   C3501  a type GLSL (or this version) cannot express: matrices with a dimension of 1,
 //          int/bool matrices, non-square matrices before 1.20 / ES 3.00, 1D and
-//          rectangle samplers on ES, untyped samplers, arrays of arrays before 4.30,
-//          unsized arrays, strings
+//          rectangle samplers on ES, untyped samplers, unsized arrays, strings; before
+//          4.30, arrays of arrays of more than 65536 elements (smaller ones are flattened)
+//          and arrays of arrays as stage inputs/outputs
 //   C3503  discard in a vertex program
 //   C3504  integer bitwise / shift operators before GLSL 1.30 / ES 3.00
 //   C3505  a function returning an array before GLSL 1.20 / ES 3.00
@@ -26,6 +27,7 @@
 #include "glsl_backend.h"
 #include "glsl_builtins.h"
 #include "glsl_target.h"
+#include "ir/passes/flatten_arrays.h"
 
 #include <cctype>
 #include <set>
@@ -36,6 +38,9 @@ namespace cgc::glsl {
 using namespace cgc::ir;
 
 namespace {
+
+// The largest one-dimensional array Cg accepts (sema), and so the largest flattened one.
+constexpr long long kMaxFlatArray = 65536;
 
 class Checker {
 public:
@@ -79,8 +84,14 @@ private:
             type(ty->element(), loc);
             break;
         case Type::Kind::Array:
-            if (ty->element()->isArray() && !t_.arraysOfArrays())
-                error("C3501", loc, "arrays of arrays (" + ty->str() + ") need GLSL 4.30");
+            // Before 4.30 arrays of arrays are flattened (ir/passes/flatten_arrays.h), within
+            // the limit of a one-dimensional Cg array.
+            if (ty->element()->isArray() && !t_.arraysOfArrays() &&
+                passes::flattenedLength(ty) > kMaxFlatArray)
+                error("C3501", loc,
+                      "array of arrays " + ty->str() + " has more than " +
+                          std::to_string(kMaxFlatArray) + " elements, too many to flatten for " +
+                          versionName() + " (arrays of arrays need GLSL 4.30)");
             if (ty->arrayLength() <= 0)
                 error("C3501", loc,
                       "unsized array type " + ty->str() + " is not supported in GLSL output");
@@ -144,6 +155,11 @@ private:
         const Type* ty = g->type()->element();
         const Type* e = ty;
         while (e->isArray()) e = e->element();
+        if (ty->isArray() && ty->element()->isArray() && !t_.arraysOfArrays())
+            error("C3501", loc,
+                  "stage " + std::string(s == AddressSpace::Input ? "input" : "output") + " '" +
+                      g->name() + "' is an array of arrays (" + ty->str() +
+                      "), which needs GLSL 4.30");
         if (e->isStruct())
             error("C3507", loc,
                   "stage " + std::string(s == AddressSpace::Input ? "input" : "output") + " '" +

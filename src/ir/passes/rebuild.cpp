@@ -9,7 +9,10 @@ namespace cgc::ir::passes {
 Value* ModuleRebuilder::lookup(Value* old) const {
     if (!old) return nullptr;
     auto it = values_.find(old);
-    return it == values_.end() ? old : it->second;
+    if (it != values_.end()) return it->second;
+    if (old->valueKind() == Value::Kind::Undef && newType(old->type()) != old->type())
+        return m_.undef(newType(old->type()));
+    return old;
 }
 
 void ModuleRebuilder::run() {
@@ -20,10 +23,10 @@ void ModuleRebuilder::run() {
         std::vector<std::pair<const Type*, ParamDirection>> params;
         std::vector<std::string> names;
         for (size_t i = 0; i < f->params().size(); ++i) {
-            params.emplace_back(f->params()[i]->type(), f->paramDirection(i));
+            params.emplace_back(newType(f->params()[i]->type()), f->paramDirection(i));
             names.push_back(f->params()[i]->name());
         }
-        Function* nf = m_.createFunction(f->name(), f->returnType(), params, names);
+        Function* nf = m_.createFunction(f->name(), newType(f->returnType()), params, names);
         functions_[f] = nf;
         for (size_t i = 0; i < f->params().size(); ++i) map(f->params()[i], nf->params()[i]);
     }
@@ -57,7 +60,8 @@ void ModuleRebuilder::copyInstruction(Instruction* old) {
     Value* result = nullptr;
     switch (old->op()) {
     case Op::Var:
-        result = b_.var(old->name(), old->type()->element(), ops.empty() ? nullptr : ops[0]);
+        result =
+            b_.var(old->name(), newType(old->type()->element()), ops.empty() ? nullptr : ops[0]);
         break;
     case Op::Load:
         result = b_.load(ops.at(0));
@@ -71,26 +75,26 @@ void ModuleRebuilder::copyInstruction(Instruction* old) {
     case Op::Access: {
         const Type* element = old->type()->isPointer() ? old->type()->element() : old->type();
         std::vector<Value*> indices(ops.begin() + 1, ops.end());
-        result = b_.access(ops.at(0), indices, element);
+        result = b_.access(ops.at(0), indices, newType(element));
         break;
     }
     case Op::Swizzle:
         result = b_.swizzle(ops.at(0), old->components());
         break;
     case Op::Construct:
-        result = b_.construct(old->type(), ops);
+        result = b_.construct(newType(old->type()), ops);
         break;
     case Op::Convert:
-        result = b_.convert(old->type(), ops.at(0));
+        result = b_.convert(newType(old->type()), ops.at(0));
         break;
     case Op::Splat:
-        result = b_.splat(old->type(), ops.at(0));
+        result = b_.splat(newType(old->type()), ops.at(0));
         break;
     case Op::Unary:
         result = b_.unary(old->unaryOp(), ops.at(0));
         break;
     case Op::Binary:
-        result = b_.binary(old->binaryOp(), old->type(), ops.at(0), ops.at(1));
+        result = b_.binary(old->binaryOp(), newType(old->type()), ops.at(0), ops.at(1));
         break;
     case Op::Select:
         result = b_.select(ops.at(0), ops.at(1), ops.at(2));
@@ -101,7 +105,7 @@ void ModuleRebuilder::copyInstruction(Instruction* old) {
         break;
     }
     case Op::Builtin:
-        result = b_.builtin(old->builtin(), old->overload(), old->type(), ops);
+        result = b_.builtin(old->builtin(), old->overload(), newType(old->type()), ops);
         break;
     case Op::If: {
         Instruction* i = b_.ifElse(ops.at(0));

@@ -10,7 +10,10 @@
 //     replacement code through builder() and record the result with map(), and returns
 //     true when it handled the instruction (false: copied as is);
 //   - `functionStart` runs at the start of each new body, `functionEnd` at its end when
-//     the body does not already end with a terminator.
+//     the body does not already end with a terminator;
+//   - `retype` (optional) gives the type the copy uses for each old type: parameter and
+//     return types, the result types of copied instructions, and undefs used as operands
+//     (a pass that changes a type everywhere, e.g. FlattenArrays).
 // Values that are not mapped (constants, undefs, globals) are used as they are;
 // map(old, new) also redirects globals (e.g. to a replacement variable).
 //
@@ -38,6 +41,7 @@ public:
     std::function<bool(Instruction* old, ModuleRebuilder& r)> instruction;
     std::function<void(Function* oldF, ModuleRebuilder& r)> functionStart;
     std::function<void(Function* oldF, ModuleRebuilder& r)> functionEnd;
+    std::function<const Type*(const Type*)> retype;
 
     // Rebuilds every function of the module; call once.
     void run();
@@ -49,8 +53,11 @@ public:
     Function* newFunction() const { return newF_; }
 
     void map(const Value* old, Value* now) { values_[old] = now; }
-    // The copy of `old`, or `old` itself when it was never mapped.
+    // The copy of `old`, or `old` itself when it was never mapped (an undef of a type that
+    // `retype` changes: an undef of the new type).
     Value* lookup(Value* old) const;
+    // `retype` applied to t (t itself without a retype hook).
+    const Type* newType(const Type* t) const { return retype && t ? retype(t) : t; }
     // The default copy of one instruction (operands looked up, result mapped).
     void copyInstruction(Instruction* old);
 
