@@ -1102,12 +1102,23 @@ TEST(GlslBackend, MatricesAreTransposedGlslMatrices) {
         auto m = matrixVertex(false);
         Profile p = profileFor(Stage::Vertex, v);
         if (!nonSquare) {
-            DiagnosticEngine d;
-            EXPECT_FALSE(glsl::canGenerate(*m, p, d));
-            expectContains(
-                diagText(d),
-                "C3501: non-square matrix type float4x3 needs GLSL 1.20 or GLSL ES 3.00");
-            // Square matrices still work there.
+            // Non-square matrices are arrays of rows (MatricesAsRowArrays): float4x3 is vec3[4].
+            Generated rows = generateChecked(*m, p);
+            ASSERT_TRUE(rows.ok) << rows.diagnostics;
+            const std::string& c = rows.code;
+            expectContains(c, "uniform vec3 M43[4];\n");
+            expectContains(c, "uniform vec4 M34[3];\n");
+            expectContains(c, "    vec4 a = vec4(dot(M43[0], position.xyz), dot(M43[1], "
+                              "position.xyz), dot(M43[2], position.xyz), dot(M43[3], "
+                              "position.xyz));\n"); // mul(M, v)
+            expectContains(c, "    vec3 q = M43[0] * position.x + M43[1] * position.y + M43[2] * "
+                              "position.z + M43[3] * position.w;\n"); // mul(v, M)
+            expectContains(c, "    mat3 P = mat3(M43[0] * M34[0].x + M43[1] * M34[0].y + "
+                              "M43[2] * M34[0].z + M43[3] * M34[0].w, "); // mul(A, B)
+            expectContains(c, "    vec3 T[4];\n    T[0] = vec3(M34[0].x, M34[1].x, M34[2].x);\n");
+            expectContains(c, "    vec3 row = M43[1];\n");
+            expectContains(c, "    float e = M43[2].y;\n"); // Cg M43[2][1]
+            // Square matrices stay GLSL matrices.
             Generated g = generateFor([] { return matrixVertex(true); }, Stage::Vertex, v);
             expectContains(g.code, "mat3 C = matrixCompMult(cg_transpose(N33), N33);\n");
             expectContains(g.code, "mat3 S = C * 2.0;\n");
@@ -1331,8 +1342,8 @@ TEST(GlslBackend, CanGenerateReportsWhatTheTargetCannotExpress) {
         b.setInsertBlock(m->functions()[0]->body());
         b.ret(m->splatConstant(t.f4, 1));
         check(*m, Stage::Fragment, {330, false},
-              "C3501: array of arrays float[300][300] has more than 65536 elements, too many to "
-              "flatten for GLSL 3.30 (arrays of arrays need GLSL 4.30)");
+              "C3501: array float[300][300] flattened for GLSL 3.30 has 90000 elements, more "
+              "than the 65536 an array may have (arrays of arrays need GLSL 4.30)");
         DiagnosticEngine d;
         EXPECT_TRUE(glsl::canGenerate(*m, profileFor(Stage::Fragment, {430, false}), d))
             << diagText(d);

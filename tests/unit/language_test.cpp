@@ -19,8 +19,8 @@ cgc::CompileResult compile(const std::string& src, const std::string& profile = 
 }
 
 // "CODE:LINE" of every error, space separated.
-std::string errors(const std::string& src) {
-    cgc::CompileResult r = compile(src);
+std::string errors(const std::string& src, const std::string& version = "version=330") {
+    cgc::CompileResult r = compile(src, "glslf", version);
     std::string s;
     for (const auto& d : r.diagnostics) {
         if (d.severity != cgc::Severity::Error) continue;
@@ -96,6 +96,29 @@ TEST(Language, UnsizedParameterIsSpecialisedPerLength) {
     cgc::CompileResult r = compile(src);
     EXPECT_NE(r.output.find("float x[2]"), std::string::npos) << r.output;
     EXPECT_NE(r.output.find("float x[3]"), std::string::npos) << r.output;
+}
+
+TEST(Language, NonSquareMatricesAtGlsl110) {
+    // GLSL 1.10 stores non-square matrices as arrays of rows (ir/passes/matrix_rows.h):
+    // everything compiles except what GLSL 1.10 cannot do with arrays: return them from a
+    // function, or pass them between stages.
+    const char* ok = "uniform float4x3 M;\n"
+                     "float3 f(float2x3 a, float3 v) { return mul(v, transpose(a)).xyx; }\n"
+                     "float4 main(float3 n : TEXCOORD0) : COLOR {\n"
+                     " float2x3 a = float2x3(n, n.zyx) * 2;\n"
+                     " return float4(f(a, n), mul(M, n).x); }";
+    EXPECT_EQ(errors(ok, "version=110"), "");
+    EXPECT_EQ(errors("float3x2 f(float x) { return float3x2(x, 1, 2, 3, 4, 5); }\n"
+                     "float4 main() : COLOR {\n return f(0)[0].xyxy; }",
+                     "version=110"),
+              "C3505:1");
+    EXPECT_EQ(errors("float3x2 f(float x) { return float3x2(x, 1, 2, 3, 4, 5); }\n"
+                     "float4 main() : COLOR {\n return f(0)[0].xyxy; }",
+                     "version=120"),
+              "");
+    EXPECT_EQ(errors("float4 main(float2x3 m : TEXCOORD0) : COLOR {\n return m[0].xyzx; }",
+                     "version=110"),
+              "C3501:1");
 }
 
 TEST(Language, InterfaceRules) {

@@ -1,8 +1,10 @@
 // GLSL backend driver: Raise (IR passes) then Print (see glsl_backend.h).
 //
 // Design: generate() first runs the IR passes that shape the module for GLSL:
-//   0. FlattenArrays (ir/passes/flatten_arrays.h), before GLSL 4.30: arrays of arrays
-//      become one-dimensional arrays (a[i][j] of T a[N][M] is element i * M + j);
+//   0. before GLSL 1.20 / ES 3.00, MatricesAsRowArrays (ir/passes/matrix_rows.h):
+//      non-square matrices become arrays of their rows (float4x3 is vec3[4]); then, before
+//      GLSL 4.30, FlattenArrays (ir/passes/flatten_arrays.h): arrays of arrays become
+//      one-dimensional arrays (a[i][j] of T a[N][M] is element i * M + j);
 //   1. WidenVaryings (ir/passes/widen_varyings.h): color/texcoord/fog varyings become
 //      float4 (FOG a float where it maps to gl_FogFragCoord), so any vertex program
 //      links with any fragment program using the same semantics;
@@ -30,6 +32,7 @@
 #include "glsl_interface.h"
 #include "glsl_printer.h"
 #include "ir/passes/flatten_arrays.h"
+#include "ir/passes/matrix_rows.h"
 #include "ir/passes/retype_interface.h"
 #include "ir/passes/widen_varyings.h"
 
@@ -109,6 +112,12 @@ GlslOutput generate(Module& m, const Profile& profile) {
 
     // ---- Raise
     passes::GlobalReplacements flattened, widened, retyped;
+    passes::GlobalReplacements rowArrays;
+    if (!t.nonSquareMatrices()) {
+        passes::MatricesAsRowArraysConfig mc;
+        mc.replaced = &rowArrays;
+        passes::MatricesAsRowArrays(m, mc);
+    }
     if (!t.arraysOfArrays()) {
         passes::FlattenArraysConfig fc;
         fc.replaced = &flattened;
@@ -225,6 +234,10 @@ GlslOutput generate(Module& m, const Profile& profile) {
     result.code = std::move(out);
     for (const Instruction* g : m.globals()) result.globalNames[g] = ctx.globalName[g];
     for (const auto& [old, now] : flattened) result.globalNames[old] = ctx.globalName[now];
+    for (const auto& [old, mid] : rowArrays) {
+        auto it = flattened.find(mid);
+        result.globalNames[old] = ctx.globalName[it == flattened.end() ? mid : it->second];
+    }
     for (const auto& [old, now] : retyped) result.globalNames[old] = ctx.globalName[now];
     for (const auto& [old, mid] : widened) {
         auto it = retyped.find(mid);

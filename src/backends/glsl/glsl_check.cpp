@@ -10,13 +10,15 @@
 //          program, ...)
 //   C3500  the module's stage does not match the profile, or it has no entry point
 //   C3501  a type GLSL (or this version) cannot express: matrices with a dimension of 1,
-//          int/bool matrices, non-square matrices before 1.20 / ES 3.00, 1D and
+//          int/bool matrices, non-square matrices as stage inputs/outputs before 1.20
+//          (elsewhere they are arrays of rows there), 1D and
 //          rectangle samplers on ES, untyped samplers, unsized arrays, strings; before
 //          4.30, arrays of arrays of more than 65536 elements (smaller ones are flattened)
 //          and arrays of arrays as stage inputs/outputs
 //   C3503  discard in a vertex program
 //   C3504  integer bitwise / shift operators before GLSL 1.30 / ES 3.00
-//   C3505  a function returning an array before GLSL 1.20 / ES 3.00
+//   C3505  a function returning an array, or a non-square matrix (or a struct holding one)
+//          before GLSL 1.20
 //   C3506  render target outputs the version cannot have (COLOR1+ on ES 1.00, > COLOR7)
 //   C3507  a stage input/output whose type cannot be an attribute/varying (struct)
 //   C3508  warning: the shadow comparison of tex2D(s, float3) & co is not performed
@@ -28,6 +30,7 @@
 #include "glsl_builtins.h"
 #include "glsl_target.h"
 #include "ir/passes/flatten_arrays.h"
+#include "ir/passes/matrix_rows.h"
 
 #include <cctype>
 #include <set>
@@ -86,12 +89,12 @@ private:
         case Type::Kind::Array:
             // Before 4.30 arrays of arrays are flattened (ir/passes/flatten_arrays.h), within
             // the limit of a one-dimensional Cg array.
-            if (ty->element()->isArray() && !t_.arraysOfArrays() &&
-                passes::flattenedLength(ty) > kMaxFlatArray)
+            if (!t_.arraysOfArrays() && becomesArrayOfArrays(ty) && flatLength(ty) > kMaxFlatArray)
                 error("C3501", loc,
-                      "array of arrays " + ty->str() + " has more than " +
-                          std::to_string(kMaxFlatArray) + " elements, too many to flatten for " +
-                          versionName() + " (arrays of arrays need GLSL 4.30)");
+                      "array " + ty->str() + " flattened for " + versionName() + " has " +
+                          std::to_string(flatLength(ty)) + " elements, more than the " +
+                          std::to_string(kMaxFlatArray) +
+                          " an array may have (arrays of arrays need GLSL 4.30)");
             if (ty->arrayLength() <= 0)
                 error("C3501", loc,
                       "unsized array type " + ty->str() + " is not supported in GLSL output");
@@ -106,10 +109,8 @@ private:
                 error("C3501", loc,
                       "GLSL has no " + std::string(scalarKindName(ty->scalarKind())) +
                           " matrices (" + ty->str() + ")");
-            else if (ty->rows() != ty->cols() && !t_.nonSquareMatrices())
-                error("C3501", loc,
-                      "non-square matrix type " + ty->str() +
-                          " needs GLSL 1.20 or GLSL ES 3.00 (target: " + versionName() + ")");
+            // Before 1.20 non-square matrices are arrays of rows (ir/passes/matrix_rows.h);
+            // global() and reach() refuse the places where arrays cannot go.
             break;
         case Type::Kind::Sampler:
             switch (ty->samplerDim()) {
@@ -139,6 +140,31 @@ private:
         }
     }
 
+    // True if ty is a non-square matrix the target stores as an array of rows.
+    bool rowArray(const Type* ty) const {
+        return passes::isRowArrayMatrix(ty) && !t_.nonSquareMatrices();
+    }
+    bool containsRowArray(const Type* ty) const {
+        while (ty->isArray()) ty = ty->element();
+        if (rowArray(ty)) return true;
+        if (ty->isStruct())
+            for (const StructMember& mem : ty->members())
+                if (containsRowArray(mem.type)) return true;
+        return false;
+    }
+    // An array that FlattenArrays turns into one array (after MatricesAsRowArrays), and the
+    // number of elements it then has.
+    bool becomesArrayOfArrays(const Type* ty) const {
+        const Type* e = ty->element();
+        return e->isArray() || rowArray(e);
+    }
+    long long flatLength(const Type* ty) const {
+        long long n = passes::flattenedLength(ty);
+        const Type* e = ty;
+        while (e->isArray()) e = e->element();
+        return rowArray(e) ? n * e->rows() : n;
+    }
+
     static std::pair<std::string, int> splitIndex(const std::string& s) {
         size_t i = s.size();
         while (i > 0 && std::isdigit(static_cast<unsigned char>(s[i - 1]))) --i;
@@ -146,15 +172,35 @@ private:
         return {s.substr(0, i), std::stoi(s.substr(i))};
     }
 
+    // Where code first uses global g (stage variables and entry uniforms carry no location).
+    static SourceLoc firstUse(const Block* b, const Instruction* g) {
+        for (const Instruction* inst : b->instructions()) {
+            for (const Value* op : inst->operands())
+                if (op == g && inst->loc().valid()) return inst->loc();
+            for (const Block* child : inst->blocks())
+                if (SourceLoc l = firstUse(child, g); l.valid()) return l;
+        }
+        return {};
+    }
+
     void global(const Instruction* g) {
         if (!g->type()->isPointer()) return;
         SourceLoc loc = g->loc();
+        for (const Function* f : m_.functions())
+            if (!loc.valid()) loc = firstUse(f->body(), g);
         type(g->type(), loc);
         AddressSpace s = g->type()->addressSpace();
         if (s != AddressSpace::Input && s != AddressSpace::Output) return;
         const Type* ty = g->type()->element();
         const Type* e = ty;
         while (e->isArray()) e = e->element();
+        if (containsRowArray(ty))
+            error("C3501", loc,
+                  "stage " + std::string(s == AddressSpace::Input ? "input" : "output") + " '" +
+                      g->name() + "' of non-square matrix type " + ty->str() +
+                      " needs GLSL 1.20 (target: " + versionName() +
+                      ", where such matrices are arrays of rows, which cannot be attributes "
+                      "or varyings)");
         if (ty->isArray() && ty->element()->isArray() && !t_.arraysOfArrays())
             error("C3501", loc,
                   "stage " + std::string(s == AddressSpace::Input ? "input" : "output") + " '" +
@@ -190,6 +236,12 @@ private:
             error("C3505", loc,
                   "function '" + f->name() +
                       "' returns an array, which needs GLSL 1.20 or GLSL ES 3.00");
+        else if (containsRowArray(rt))
+            error("C3505", loc,
+                  "function '" + f->name() + "' returns " + rt->str() +
+                      ", which holds a non-square matrix and needs GLSL 1.20 (target: " +
+                      versionName() +
+                      ", where it is an array of rows, and functions cannot return arrays)");
         for (const Param* p : f->params()) type(p->type(), loc);
         block(f->body());
     }
