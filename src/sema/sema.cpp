@@ -99,7 +99,7 @@ const ir::Type* Checker::resolveStruct(StructDecl* s) {
     for (VarDecl* f : s->fields) {
         const ir::Type* ft = resolveType(f->typeSpec);
         if (!ft) continue;
-        ft = applyArrayDims(ft, f->arrayDims, f->loc, false);
+        ft = applyArrayDims(ft, f->arrayDims, f->loc, false, f->typeSpec.isPacked);
         f->type = ft;
         if (std::any_of(members.begin(), members.end(),
                         [&](const ir::StructMember& m) { return m.name == f->name; }))
@@ -202,10 +202,41 @@ std::optional<long long> Checker::evalConstInt(Expr* e) {
     }
 }
 
+// Spec, "Arrays" / "Vector and matrix types": a packed array of 1-4 elements of a numeric
+// scalar type is the vector type (`packed float a[4]` is float4), a packed array of 1-4
+// vectors the matrix type (`packed float2 m[3]` and `packed float m[3][2]` are float3x2).
+// A packed array of unpacked arrays cannot be declared; cgc's profiles support no other
+// packed arrays (more than 4 elements, matrices or non-numeric elements). `innerLength`: the
+// length of the packed level just inside this one in the same declaration (0: none), so that
+// `packed float m[3][1]` is float3x1 although float1 is float.
+const ir::Type* Checker::packedArray(const ir::Type* element, int length, int innerLength,
+                                     SourceLoc loc) {
+    if (element->isArray()) {
+        diags_.error("C1064", loc,
+                     "packed array of unpacked array type " + element->str() +
+                         " is not allowed (declare the inner array packed, e.g. in a typedef)");
+    } else if (!element->isScalar() && !element->isVector()) {
+        diags_.error("C1064", loc,
+                     "packed array of " + element->str() +
+                         ": packed arrays are vectors (of scalars) and matrices (of vectors)");
+    } else if (length < 1 || length > 4) {
+        diags_.error("C1064", loc,
+                     "packed array of " + std::to_string(length) +
+                         " elements: packed arrays (vectors and matrices) have 1 to 4");
+    } else if (element->isScalar() && innerLength == 0) {
+        return types_.vector(element->scalarKind(), length);
+    } else {
+        int cols = element->isScalar() ? 1 : element->vectorSize();
+        return types_.matrix(element->scalarKind(), length, cols);
+    }
+    return types_.array(element, std::max(length, 1));
+}
+
 const ir::Type* Checker::applyArrayDims(const ir::Type* base, std::vector<Expr*>& dims,
-                                        SourceLoc loc, bool allowUnsized) {
+                                        SourceLoc loc, bool allowUnsized, bool packed) {
     // C order: `float a[2][3]` is an array of 2 arrays of 3, so wrap innermost first.
     const ir::Type* t = base;
+    int inner = 0;
     for (auto it = dims.rbegin(); it != dims.rend(); ++it) {
         int length = 0;
         if (*it) {
@@ -217,11 +248,20 @@ const ir::Type* Checker::applyArrayDims(const ir::Type* base, std::vector<Expr*>
             } else {
                 length = static_cast<int>(*v);
             }
+        } else if (packed) {
+            diags_.error("C1064", loc, "a packed array needs a size (it is a vector or matrix)");
+            length = 1;
         } else if (!allowUnsized) {
             diags_.error("C1060", loc, "unsized array is only allowed as a parameter");
             length = 1;
         }
-        t = types_.array(t, length);
+        if (packed) {
+            t = packedArray(t, length, inner, *it ? (*it)->loc : loc);
+            if (!t->isScalar() && !t->isVector() && !t->isMatrix()) packed = false; // reported
+            inner = length;
+        } else {
+            t = types_.array(t, length);
+        }
     }
     return t;
 }
@@ -237,7 +277,7 @@ void Checker::declareGlobal(TopLevel& top) {
         TypedefDecl* td = top.typedefDecl;
         const ir::Type* t = resolveType(td->typeSpec);
         if (!t) return;
-        td->type = applyArrayDims(t, td->arrayDims, td->loc, false);
+        td->type = applyArrayDims(t, td->arrayDims, td->loc, false, td->typeSpec.isPacked);
         scopes_.back()[td->name].type = td->type;
         break;
     }
@@ -289,7 +329,7 @@ void Checker::declareFunctionSignature(FunctionDecl* f) {
     for (VarDecl* p : f->params) {
         p->scope = VarDecl::Scope::Parameter;
         const ir::Type* pt = resolveType(p->typeSpec);
-        if (pt) p->type = applyArrayDims(pt, p->arrayDims, p->loc, true);
+        if (pt) p->type = applyArrayDims(pt, p->arrayDims, p->loc, true, p->typeSpec.isPacked);
     }
 }
 
@@ -304,11 +344,14 @@ void Checker::checkVarDecl(VarDecl* v) {
         v->init->kind == ExprKind::InitList) {
         // `float c[] = {...}` takes its size from the initializer (spec, "Unsized Arrays").
         std::vector<Expr*> inner(v->arrayDims.begin() + 1, v->arrayDims.end());
-        t = applyArrayDims(t, inner, v->loc, false);
+        t = applyArrayDims(t, inner, v->loc, false, v->typeSpec.isPacked);
         size_t n = static_cast<InitListExpr*>(v->init)->elements.size();
-        t = types_.array(t, static_cast<int>(std::clamp<size_t>(n, 1, 65536)));
+        int length = static_cast<int>(std::clamp<size_t>(n, 1, 65536));
+        t = v->typeSpec.isPacked
+                ? packedArray(t, length, static_cast<int>(inner.empty() ? 0 : 1), v->loc)
+                : types_.array(t, length);
     } else {
-        t = applyArrayDims(t, v->arrayDims, v->loc, false);
+        t = applyArrayDims(t, v->arrayDims, v->loc, false, v->typeSpec.isPacked);
     }
     v->type = t;
     if (v->init) checkInitializer(v->init, t, v->init->loc);
@@ -319,8 +362,10 @@ void Checker::checkVarDecl(VarDecl* v) {
 void Checker::checkLocalDecl(DeclStmt* d) {
     if (d->structDecl) resolveStruct(d->structDecl);
     if (d->typedefDecl) {
-        const ir::Type* t = resolveType(d->typedefDecl->typeSpec);
-        if (t) scopes_.back()[d->typedefDecl->name].type = t;
+        TypedefDecl* td = d->typedefDecl;
+        const ir::Type* t = resolveType(td->typeSpec);
+        if (t) t = applyArrayDims(t, td->arrayDims, td->loc, false, td->typeSpec.isPacked);
+        if (t) scopes_.back()[td->name].type = td->type = t;
     }
     for (VarDecl* v : d->vars) {
         v->scope = VarDecl::Scope::Local;

@@ -35,8 +35,11 @@ public:
     void checkVarDecl(ast::VarDecl* v);
     const ir::Type* resolveType(ast::TypeSpec& spec);
     const ir::Type* resolveStruct(ast::StructDecl* s);
+    // `packed`: the declaration's arrays are packed (vectors and matrices, C1064).
     const ir::Type* applyArrayDims(const ir::Type* base, std::vector<ast::Expr*>& dims,
-                                   SourceLoc loc, bool allowUnsized);
+                                   SourceLoc loc, bool allowUnsized, bool packed = false);
+    const ir::Type* packedArray(const ir::Type* element, int length, int innerLength,
+                                SourceLoc loc);
     std::optional<long long> evalConstInt(ast::Expr* e);
     void checkEntrySemantics(ast::FunctionDecl* entry);
     void computeReachable(SemaResult& out);

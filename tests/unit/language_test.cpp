@@ -121,6 +121,33 @@ TEST(Language, NonSquareMatricesAtGlsl110) {
               "C3501:1");
 }
 
+TEST(Language, PackedArraysAreVectorsAndMatrices) {
+    // Spec, "Arrays": typedef packed TYPE TYPE4[4]; packed TYPE4 TYPE3x4[3].
+    EXPECT_EQ(errors("float f(float4 v) { return v.w; }\n"
+                     "float4 main() : COLOR {\n packed float a[4] = {1, 2, 3, 4};\n"
+                     " packed float m[3][4] = float3x4(a, a, a);\n"
+                     " typedef packed float2 R[2];\n R q = float2x2(1, 2, 3, 4);\n"
+                     " return float4(f(a), mul(m, a).xy, determinant(q)); }"),
+              "");
+    // A packed array of unpacked arrays cannot be declared.
+    EXPECT_EQ(errors("typedef float A[4];\npacked A x[3];\nfloat4 main() : COLOR { return 1; }"),
+              "C1064:2");
+    // Packed arrays are vectors and matrices only: at most 4 elements, numeric elements,
+    // no packed arrays of matrices, always sized.
+    EXPECT_EQ(errors("float4 main() : COLOR {\n packed float a[5];\n return 1; }"), "C1064:2");
+    EXPECT_EQ(errors("struct T { float x; };\nfloat4 main() : COLOR {\n packed T t[2];\n"
+                     " return 1; }"),
+              "C1064:3");
+    EXPECT_EQ(errors("float4 main() : COLOR {\n packed float4x4 q[2];\n return 1; }"), "C1064:2");
+    EXPECT_EQ(errors("float f(packed float v[]) { return 1; }\n"
+                     "float4 main() : COLOR { return 1; }"),
+              "C1064:1");
+    // An unpacked array of a packed typedef is an ordinary array of vectors.
+    EXPECT_EQ(errors("typedef packed float V[2];\nfloat4 main() : COLOR {\n V a[3];\n"
+                     " a[2] = float2(1, 2);\n return a[2].yxyx; }"),
+              "");
+}
+
 TEST(Language, InterfaceRules) {
     // Interfaces hold member functions only, without bodies; a struct inherits one interface
     // and defines all of its member functions.
