@@ -248,6 +248,11 @@ struct VarDecl : Node {
     std::string registerBinding;    // `register(s0)` -> "s0"
     Expr* init = nullptr;           // initializer or parameter default
     const ir::Type* type = nullptr; // sema: full type including array dims
+    // sema: for a local or entry parameter of interface type, the implementation it holds
+    // (Cg resolves interface calls at compile time): a struct type, or a parameter of
+    // interface type it was assigned from (then it holds whatever that parameter holds).
+    const ir::Type* implType = nullptr;
+    const VarDecl* implParam = nullptr;
     // A uniform the parser synthesized for an OpenGL state reference (`glstate.matrix.mvp`):
     // the dotted Cg path and the GLSL compatibility built-in it reads, if any.
     std::string glstatePath;

@@ -146,7 +146,7 @@ void Lowerer::run() {
     declareGlobals();
     for (VarDecl* p : sema_.entry->params) {
         if (!isUniformParam(p)) continue;
-        ir::Instruction* u = m_.addGlobal(p->name, p->type, ir::AddressSpace::Uniform);
+        ir::Instruction* u = m_.addGlobal(p->name, paramType(p), ir::AddressSpace::Uniform);
         ir::UniformInfo& info = m_.uniformOf(u);
         info.cgName = p->name;
         info.semantic = p->semantic;
@@ -429,6 +429,7 @@ void Lowerer::declareGlobals() {
 }
 
 const ir::Type* Lowerer::paramType(const VarDecl* p) const {
+    if (p->implType) return p->implType; // an entry parameter of interface type
     auto it = concreteParams_.find(p);
     return it != concreteParams_.end() ? it->second : p->type;
 }
@@ -634,8 +635,14 @@ void Lowerer::buildEntryWrapper(FunctionDecl* entry) {
 
 void Lowerer::lowerLocal(VarDecl* v) {
     if (!v->type) return;
-    ir::Value* init = v->init ? initializer(v->init, v->type) : nullptr;
-    storage_[v] = b_.var(v->name, v->type, init);
+    const ir::Type* t = v->type;
+    if (interfaceOf(t, sema_)) {
+        // An interface object is stored as the struct it holds (sema: implType/implParam).
+        t = v->implType ? v->implType : v->implParam ? paramType(v->implParam) : nullptr;
+        if (!t || interfaceOf(t, sema_)) return; // never given an implementation: unused
+    }
+    ir::Value* init = v->init ? initializer(v->init, t) : nullptr;
+    storage_[v] = b_.var(v->name, t, init);
 }
 
 void Lowerer::lowerStmt(Stmt* s) {

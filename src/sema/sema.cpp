@@ -355,6 +355,8 @@ void Checker::checkVarDecl(VarDecl* v) {
     }
     v->type = t;
     if (v->init) checkInitializer(v->init, t, v->init->loc);
+    if (v->init && v->scope == VarDecl::Scope::Local && isInterfaceType(t))
+        bindInterfaceLocal(v, v->init, v->init->loc);
     if (v->quals.isConst && !v->init && v->scope == VarDecl::Scope::Local)
         diags_.error("C1027", v->loc, "const variable \"" + v->name + "\" needs an initializer");
 }
@@ -497,6 +499,102 @@ void Checker::checkStmt(Stmt* s) {
 
 // ---------------------------------------------------------------- entry function
 
+// ---------------------------------------------------------------- interface objects
+//
+// Cg resolves calls through an interface at compile time. A parameter of interface type
+// takes the implementation of each argument (lowering specialises the function). A local of
+// interface type holds the implementation first assigned to it (its initializer or first
+// assignment, in source order); assigning another implementation later, or using it before
+// any, cannot be resolved statically (C1072). An entry parameter of interface type is
+// resolved to the only struct implementing the interface; with none or several, C1072.
+
+bool Checker::interfaceImpl(Expr* value, const ir::Type*& type, const VarDecl*& param) {
+    type = nullptr;
+    param = nullptr;
+    while (value && value->kind == ExprKind::ImplicitConversion)
+        value = static_cast<ImplicitConversionExpr*>(value)->operand;
+    if (!value || !value->type) return false;
+    if (value->type->isStruct() && !isInterfaceType(value->type)) {
+        type = value->type;
+        return true;
+    }
+    if (value->kind != ExprKind::Name) return false;
+    const VarDecl* d = static_cast<NameExpr*>(value)->decl;
+    if (!d) return false;
+    if (d->implType || d->implParam) {
+        type = d->implType;
+        param = d->implParam;
+        return true;
+    }
+    if (d->scope == VarDecl::Scope::Parameter) {
+        param = d;
+        return true;
+    }
+    return false;
+}
+
+void Checker::bindInterfaceLocal(VarDecl* v, Expr* value, SourceLoc loc) {
+    const ir::Type* type = nullptr;
+    const VarDecl* param = nullptr;
+    if (!interfaceImpl(value, type, param)) {
+        diags_.error("C1072", loc,
+                     "cannot tell at compile time which struct implementing \"" +
+                         typeName(v->type) + "\" is assigned to \"" + v->name +
+                         "\" (assign a struct variable or an interface parameter)");
+        return;
+    }
+    if (!v->implType && !v->implParam) {
+        v->implType = type;
+        v->implParam = param;
+        return;
+    }
+    if (v->implType != type || v->implParam != param)
+        diags_.error("C1072", loc,
+                     "\"" + v->name + "\" already holds " +
+                         (v->implType
+                              ? "a \"" + typeName(v->implType) + "\""
+                              : "the implementation of parameter \"" + v->implParam->name + "\"") +
+                         "; calls through an interface are resolved at compile time, so one "
+                         "variable cannot hold different implementations");
+}
+
+void Checker::requireImplementation(Expr* e) {
+    while (e && e->kind == ExprKind::ImplicitConversion)
+        e = static_cast<ImplicitConversionExpr*>(e)->operand;
+    if (!e || e->kind != ExprKind::Name || !e->type || !isInterfaceType(e->type)) return;
+    const VarDecl* d = static_cast<NameExpr*>(e)->decl;
+    if (d && d->scope == VarDecl::Scope::Local && !d->implType && !d->implParam)
+        diags_.error("C1072", e->loc,
+                     "\"" + d->name + "\" of interface type \"" + typeName(d->type) +
+                         "\" is used before a struct implementing it is assigned to it");
+}
+
+void Checker::resolveEntryInterfaces(FunctionDecl* entry) {
+    for (VarDecl* p : entry->params) {
+        if (!p->type || !isInterfaceType(p->type)) continue;
+        std::vector<const StructDecl*> impls;
+        for (const StructDecl* s : structs_)
+            if (s->implements && s->implements->type == p->type && s->type) impls.push_back(s);
+        if (impls.size() == 1 && p->quals.isUniform && p->quals.direction == ParamDirection::None) {
+            p->implType = impls.front()->type;
+            continue;
+        }
+        std::string why;
+        if (!p->quals.isUniform || p->quals.direction != ParamDirection::None)
+            why = "an entry parameter of interface type must be a uniform input";
+        else if (impls.empty())
+            why = "no struct implements it";
+        else {
+            why = "several structs implement it (";
+            for (size_t i = 0; i < impls.size(); ++i) why += (i ? ", " : "") + impls[i]->name;
+            why += "); declare the parameter with one of them";
+        }
+        diags_.error("C1072", p->loc,
+                     "entry parameter \"" + p->name + "\" of interface type \"" +
+                         typeName(p->type) + "\" cannot be resolved at compile time: " + why);
+    }
+}
+
 void Checker::checkEntrySemantics(FunctionDecl* entry) {
     bool vertex = profile_.stage == TargetStage::Vertex;
     bool hasPosition = false;
@@ -631,6 +729,7 @@ SemaResult Checker::run() {
         return out;
     }
     out.entry = candidates.front();
+    resolveEntryInterfaces(out.entry);
     checkEntrySemantics(out.entry);
     computeReachable(out);
     return out;

@@ -543,6 +543,10 @@ const ir::Type* Checker::checkAssign(AssignExpr* e) {
     requireLValue(e->target, loc);
     if (e->op == AssignOp::None) {
         convertTo(e->value, tt, "C1020", "assignment");
+        if (e->target->kind == ExprKind::Name && isInterfaceType(tt)) {
+            VarDecl* d = static_cast<NameExpr*>(e->target)->decl;
+            if (d && d->scope == VarDecl::Scope::Local) bindInterfaceLocal(d, e->value, loc);
+        }
         return tt;
     }
     const ir::Type* vt = checkExpr(e->value);
@@ -660,6 +664,7 @@ const ir::Type* Checker::checkCall(CallExpr* e) {
     }
     std::vector<FunctionDecl*> candidates;
     if (e->object) {
+        requireImplementation(e->object);
         auto decl = structDecls_.find(objectType);
         if (decl != structDecls_.end())
             for (FunctionDecl* m : decl->second->methods)
@@ -767,8 +772,10 @@ const ir::Type* Checker::resolveUserCall(CallExpr* e, std::vector<FunctionDecl*>
         if (p->quals.direction == ParamDirection::Out ||
             p->quals.direction == ParamDirection::InOut)
             requireLValue(e->args[i], e->args[i]->loc);
-        else if (p->type->isArray() || isInterfaceType(p->type))
-            continue; // unsized arrays take any length, interfaces any implementation
+        else if (isInterfaceType(p->type))
+            requireImplementation(e->args[i]); // any implementation, known at compile time
+        else if (p->type->isArray())
+            continue; // unsized arrays take any length
         else
             convertTo(e->args[i], p->type, "C1102", "parameter " + std::to_string(i + 1));
     }

@@ -41,6 +41,12 @@ public:
     const ir::Type* packedArray(const ir::Type* element, int length, int innerLength,
                                 SourceLoc loc);
     std::optional<long long> evalConstInt(ast::Expr* e);
+    // Interface-typed locals and entry parameters (C1072): the implementation an expression
+    // of interface type holds, recorded on a local when it is initialised or assigned.
+    bool interfaceImpl(ast::Expr* value, const ir::Type*& type, const ast::VarDecl*& param);
+    void bindInterfaceLocal(ast::VarDecl* v, ast::Expr* value, SourceLoc loc);
+    void requireImplementation(ast::Expr* e);
+    void resolveEntryInterfaces(ast::FunctionDecl* entry);
     void checkEntrySemantics(ast::FunctionDecl* entry);
     void computeReachable(SemaResult& out);
 

@@ -169,6 +169,35 @@ TEST(Language, InterfaceRules) {
               "C1102:5");
 }
 
+TEST(Language, InterfaceObjectsAreResolvedAtCompileTime) {
+    const char* decls = "interface Op { float get(float x); };\n"
+                        "struct Half : Op { float get(float x) { return x / 2; } };\n"
+                        "struct Twice : Op { float get(float x) { return x * 2; } };\n";
+    std::string d = decls;
+    // A local holds one implementation: the first assigned.
+    EXPECT_EQ(errors(d + "float4 main() : COLOR { Half h; Twice t;\n Op o = h;\n o = t;\n"
+                         " return o.get(1); }"),
+              "C1072:6");
+    // Used before any implementation is assigned (call, argument).
+    EXPECT_EQ(errors(d + "float4 main() : COLOR {\n Op o;\n return o.get(1); }"), "C1072:6");
+    EXPECT_EQ(errors(d + "float f(Op o) { return o.get(1); }\nfloat4 main() : COLOR {\n"
+                         " Op o;\n return f(o); }"),
+              "C1072:7");
+    // An entry parameter of an interface with several implementations, or none.
+    EXPECT_EQ(errors(d + "float4 main(uniform Op op) : COLOR {\n return op.get(1); }"), "C1072:4");
+    EXPECT_EQ(errors("interface I { float get(); };\n"
+                     "float4 main(uniform I i) : COLOR {\n return i.get(); }"),
+              "C1072:2");
+    // ... and one that is not a uniform.
+    EXPECT_EQ(errors("interface I { float get(); };\nstruct S : I { float get() { return 1; } };\n"
+                     "float4 main(I i : TEXCOORD0) : COLOR {\n return i.get(); }"),
+              "C1072:3");
+    // A local assigned in both branches of an if, with the same implementation, is fine.
+    EXPECT_EQ(errors(d + "float4 main(float2 uv : TEXCOORD0) : COLOR { Half h, g;\n Op o;\n"
+                         " if (uv.x > 0) o = h; else o = g;\n return o.get(1); }"),
+              "");
+}
+
 TEST(Language, CallThroughInterfaceOnEveryTarget) {
     const char* src = "interface Op { float get(float x); };\n"
                       "struct Half : Op { float get(float x) { return x / 2; } };\n"
