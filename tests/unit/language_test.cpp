@@ -38,7 +38,26 @@ TEST(Language, ModuloNeedsIntegers) {
 }
 
 TEST(Language, SwitchIsReserved) {
+    // Spec: switch, case and default are reserved and not supported. One error each, with
+    // the file, line and column of the word.
     EXPECT_EQ(errors("float4 main() : COLOR {\n switch (1) { }\n return 1; }"), "C0502:2");
+    cgc::CompileResult r =
+        compile("float4 main() : COLOR {\n  int i = 1;\n    switch (i) { case 0: break; }\n"
+                " return 1; }");
+    EXPECT_FALSE(r.success);
+    ASSERT_FALSE(r.diagnostics.empty());
+    const cgc::Diagnostic& d = r.diagnostics.front();
+    EXPECT_EQ(d.code, "C0502");
+    EXPECT_EQ(d.loc.line, 3u);
+    EXPECT_EQ(d.loc.column, 5u);
+    EXPECT_NE(r.diagnosticText.find("lang.cg(3) : error C0502: \"switch\" is reserved and not "
+                                    "supported"),
+              std::string::npos)
+        << r.diagnosticText;
+    EXPECT_EQ(errors("float4 main() : COLOR {\n int case = 1;\n return 1; }"), "C0502:2");
+    EXPECT_EQ(errors("float4 main() : COLOR {\n int i = 1;\n while (i) { default: break; }\n"
+                     " return 1; }"),
+              "C0502:3");
 }
 
 TEST(Language, WriteMaskMayNotRepeat) {
