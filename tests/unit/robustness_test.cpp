@@ -116,4 +116,25 @@ TEST(Robustness, HugeButValidProgramCompiles) {
     EXPECT_TRUE(r.success) << r.diagnosticText.substr(0, 2000);
 }
 
+TEST(Robustness, HugeArraysOfArraysAreFlattenedOrRefused) {
+    // GLSL 1.10 flattens arrays of arrays (FlattenArrays) and stores non-square matrices as
+    // rows (MatricesAsRowArrays): a 65536-element row copy compiles in linear time; beyond
+    // 65536 flattened elements the backend refuses (C3501) instead of building the array.
+    cgc::CompileOptions o;
+    o.profile = "glslf";
+    o.entry = "main";
+    o.profileOptions = {"version=110"};
+    auto big = cgc::compileSource("float4 main() : COLOR {\n float a[1][65536];\n a[0][5] = 2;\n"
+                                  " float r[65536] = a[0];\n return r[5]; }\n",
+                                  "big.cg", o);
+    EXPECT_TRUE(big.success) << big.diagnosticText.substr(0, 2000);
+    for (const char* src : {"float4 main() : COLOR {\n float a[65536][65536];\n return a[1][2]; }",
+                            "uniform float4x3 m[65536];\n"
+                            "float4 main() : COLOR {\n return m[1][2].xyzx; }"}) {
+        auto r = cgc::compileSource(src, "huge.cg", o);
+        EXPECT_FALSE(r.success);
+        EXPECT_NE(r.diagnosticText.find("C3501"), std::string::npos) << r.diagnosticText;
+    }
+}
+
 } // namespace

@@ -215,10 +215,26 @@ private:
         return c;
     }
 
+    // Up to this many elements a copied row is a constructor of its elements; a longer one
+    // is copied element by element into a temporary (each element used at once, so the
+    // code stays linear in the row's length however long it is).
+    static constexpr long long kMaxConstructed = 16;
+
     // The value seen through a view (of type flat(v.type)).
     Value* materialize(const View& v) {
         bool ptr = v.base->type()->isPointer();
         if (v.whole) return ptr ? b().load(v.base) : v.base;
+        long long n = flattenedLength(v.type);
+        if (n > kMaxConstructed) {
+            Instruction* tmp = b().var("row", flat(v.type));
+            const Type* leaf = flat(innermost(v.type));
+            for (long long k = 0; k < n; ++k) {
+                Value* e = element(v, k);
+                b().store(b().access(tmp, {b().constInt(static_cast<int>(k))}, leaf),
+                          ptr ? b().load(e) : e);
+            }
+            return b().load(tmp);
+        }
         std::vector<Value*> elems;
         appendElements(v, elems);
         return construct(v.type, std::move(elems));
@@ -354,6 +370,17 @@ private:
 
     void constructFlat(Instruction* inst, ModuleRebuilder& r) {
         const Type* rowType = inst->type()->element();
+        if (flattenedLength(inst->type()) > kMaxConstructed) {
+            // Row by row into a temporary (see kMaxConstructed).
+            Instruction* tmp = b().var("init", flat(inst->type()));
+            long long n = flattenedLength(rowType);
+            for (size_t i = 0; i < inst->operands().size(); ++i) {
+                View row{tmp, b().constInt(static_cast<int>(i * n)), rowType, false};
+                storeView(row, valueOf(inst->operand(i), r));
+            }
+            r.map(inst, b().load(tmp));
+            return;
+        }
         std::vector<Value*> elems;
         for (Value* op : inst->operands()) {
             if (const View* v = subView(op)) {

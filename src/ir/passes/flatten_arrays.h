@@ -18,6 +18,8 @@
 //     of a constructor) is copied element by element: a load of a[1] builds
 //     float[3](a[3], a[4], a[5]), a store to a[1] stores each element, a view passed to an
 //     out/inout parameter goes through a temporary copied in before and out after the call.
+//     A view of more than 16 elements (and a brace initialiser of more) is copied into a
+//     temporary element by element instead, so that the code stays linear in its length.
 //   - Brace initialisers and other constructors of arrays of arrays (`{{1, 2, 3}, {4, 5, 6}}`)
 //     build the flat array from the elements of their rows.
 //   - Whole-array loads, stores and copies of a flattened variable stay whole (float[6]).
