@@ -99,7 +99,7 @@ const ir::Type* Checker::resolveStruct(StructDecl* s) {
     for (VarDecl* f : s->fields) {
         const ir::Type* ft = resolveType(f->typeSpec);
         if (!ft) continue;
-        ft = applyArrayDims(ft, f->arrayDims, f->loc, false);
+        ft = applyArrayDims(ft, f->arrayDims, f->loc, false, f->typeSpec.isPacked);
         f->type = ft;
         if (std::any_of(members.begin(), members.end(),
                         [&](const ir::StructMember& m) { return m.name == f->name; }))
@@ -202,10 +202,41 @@ std::optional<long long> Checker::evalConstInt(Expr* e) {
     }
 }
 
+// Spec, "Arrays" / "Vector and matrix types": a packed array of 1-4 elements of a numeric
+// scalar type is the vector type (`packed float a[4]` is float4), a packed array of 1-4
+// vectors the matrix type (`packed float2 m[3]` and `packed float m[3][2]` are float3x2).
+// A packed array of unpacked arrays cannot be declared; cgc's profiles support no other
+// packed arrays (more than 4 elements, matrices or non-numeric elements). `innerLength`: the
+// length of the packed level just inside this one in the same declaration (0: none), so that
+// `packed float m[3][1]` is float3x1 although float1 is float.
+const ir::Type* Checker::packedArray(const ir::Type* element, int length, int innerLength,
+                                     SourceLoc loc) {
+    if (element->isArray()) {
+        diags_.error("C1064", loc,
+                     "packed array of unpacked array type " + element->str() +
+                         " is not allowed (declare the inner array packed, e.g. in a typedef)");
+    } else if (!element->isScalar() && !element->isVector()) {
+        diags_.error("C1064", loc,
+                     "packed array of " + element->str() +
+                         ": packed arrays are vectors (of scalars) and matrices (of vectors)");
+    } else if (length < 1 || length > 4) {
+        diags_.error("C1064", loc,
+                     "packed array of " + std::to_string(length) +
+                         " elements: packed arrays (vectors and matrices) have 1 to 4");
+    } else if (element->isScalar() && innerLength == 0) {
+        return types_.vector(element->scalarKind(), length);
+    } else {
+        int cols = element->isScalar() ? 1 : element->vectorSize();
+        return types_.matrix(element->scalarKind(), length, cols);
+    }
+    return types_.array(element, std::max(length, 1));
+}
+
 const ir::Type* Checker::applyArrayDims(const ir::Type* base, std::vector<Expr*>& dims,
-                                        SourceLoc loc, bool allowUnsized) {
+                                        SourceLoc loc, bool allowUnsized, bool packed) {
     // C order: `float a[2][3]` is an array of 2 arrays of 3, so wrap innermost first.
     const ir::Type* t = base;
+    int inner = 0;
     for (auto it = dims.rbegin(); it != dims.rend(); ++it) {
         int length = 0;
         if (*it) {
@@ -217,11 +248,20 @@ const ir::Type* Checker::applyArrayDims(const ir::Type* base, std::vector<Expr*>
             } else {
                 length = static_cast<int>(*v);
             }
+        } else if (packed) {
+            diags_.error("C1064", loc, "a packed array needs a size (it is a vector or matrix)");
+            length = 1;
         } else if (!allowUnsized) {
             diags_.error("C1060", loc, "unsized array is only allowed as a parameter");
             length = 1;
         }
-        t = types_.array(t, length);
+        if (packed) {
+            t = packedArray(t, length, inner, *it ? (*it)->loc : loc);
+            if (!t->isScalar() && !t->isVector() && !t->isMatrix()) packed = false; // reported
+            inner = length;
+        } else {
+            t = types_.array(t, length);
+        }
     }
     return t;
 }
@@ -237,7 +277,7 @@ void Checker::declareGlobal(TopLevel& top) {
         TypedefDecl* td = top.typedefDecl;
         const ir::Type* t = resolveType(td->typeSpec);
         if (!t) return;
-        td->type = applyArrayDims(t, td->arrayDims, td->loc, false);
+        td->type = applyArrayDims(t, td->arrayDims, td->loc, false, td->typeSpec.isPacked);
         scopes_.back()[td->name].type = td->type;
         break;
     }
@@ -291,7 +331,7 @@ void Checker::declareFunctionSignature(FunctionDecl* f) {
     for (VarDecl* p : f->params) {
         p->scope = VarDecl::Scope::Parameter;
         const ir::Type* pt = resolveType(p->typeSpec);
-        if (pt) p->type = applyArrayDims(pt, p->arrayDims, p->loc, true);
+        if (pt) p->type = applyArrayDims(pt, p->arrayDims, p->loc, true, p->typeSpec.isPacked);
     }
 }
 
@@ -306,14 +346,19 @@ void Checker::checkVarDecl(VarDecl* v) {
         v->init->kind == ExprKind::InitList) {
         // `float c[] = {...}` takes its size from the initializer (spec, "Unsized Arrays").
         std::vector<Expr*> inner(v->arrayDims.begin() + 1, v->arrayDims.end());
-        t = applyArrayDims(t, inner, v->loc, false);
+        t = applyArrayDims(t, inner, v->loc, false, v->typeSpec.isPacked);
         size_t n = static_cast<InitListExpr*>(v->init)->elements.size();
-        t = types_.array(t, static_cast<int>(std::clamp<size_t>(n, 1, 65536)));
+        int length = static_cast<int>(std::clamp<size_t>(n, 1, 65536));
+        t = v->typeSpec.isPacked
+                ? packedArray(t, length, static_cast<int>(inner.empty() ? 0 : 1), v->loc)
+                : types_.array(t, length);
     } else {
-        t = applyArrayDims(t, v->arrayDims, v->loc, false);
+        t = applyArrayDims(t, v->arrayDims, v->loc, false, v->typeSpec.isPacked);
     }
     v->type = t;
     if (v->init) checkInitializer(v->init, t, v->init->loc);
+    if (v->init && v->scope == VarDecl::Scope::Local && isInterfaceType(t))
+        bindInterfaceLocal(v, v->init, v->init->loc);
     if (v->quals.isConst && !v->init && v->scope == VarDecl::Scope::Local)
         diags_.error("C1027", v->loc, "const variable \"" + v->name + "\" needs an initializer");
 }
@@ -321,8 +366,10 @@ void Checker::checkVarDecl(VarDecl* v) {
 void Checker::checkLocalDecl(DeclStmt* d) {
     if (d->structDecl) resolveStruct(d->structDecl);
     if (d->typedefDecl) {
-        const ir::Type* t = resolveType(d->typedefDecl->typeSpec);
-        if (t) scopes_.back()[d->typedefDecl->name].type = t;
+        TypedefDecl* td = d->typedefDecl;
+        const ir::Type* t = resolveType(td->typeSpec);
+        if (t) t = applyArrayDims(t, td->arrayDims, td->loc, false, td->typeSpec.isPacked);
+        if (t) scopes_.back()[td->name].type = td->type = t;
     }
     for (VarDecl* v : d->vars) {
         v->scope = VarDecl::Scope::Local;
@@ -453,6 +500,102 @@ void Checker::checkStmt(Stmt* s) {
 }
 
 // ---------------------------------------------------------------- entry function
+
+// ---------------------------------------------------------------- interface objects
+//
+// Cg resolves calls through an interface at compile time. A parameter of interface type
+// takes the implementation of each argument (lowering specialises the function). A local of
+// interface type holds the implementation first assigned to it (its initializer or first
+// assignment, in source order); assigning another implementation later, or using it before
+// any, cannot be resolved statically (C1072). An entry parameter of interface type is
+// resolved to the only struct implementing the interface; with none or several, C1072.
+
+bool Checker::interfaceImpl(Expr* value, const ir::Type*& type, const VarDecl*& param) {
+    type = nullptr;
+    param = nullptr;
+    while (value && value->kind == ExprKind::ImplicitConversion)
+        value = static_cast<ImplicitConversionExpr*>(value)->operand;
+    if (!value || !value->type) return false;
+    if (value->type->isStruct() && !isInterfaceType(value->type)) {
+        type = value->type;
+        return true;
+    }
+    if (value->kind != ExprKind::Name) return false;
+    const VarDecl* d = static_cast<NameExpr*>(value)->decl;
+    if (!d) return false;
+    if (d->implType || d->implParam) {
+        type = d->implType;
+        param = d->implParam;
+        return true;
+    }
+    if (d->scope == VarDecl::Scope::Parameter) {
+        param = d;
+        return true;
+    }
+    return false;
+}
+
+void Checker::bindInterfaceLocal(VarDecl* v, Expr* value, SourceLoc loc) {
+    const ir::Type* type = nullptr;
+    const VarDecl* param = nullptr;
+    if (!interfaceImpl(value, type, param)) {
+        diags_.error("C1072", loc,
+                     "cannot tell at compile time which struct implementing \"" +
+                         typeName(v->type) + "\" is assigned to \"" + v->name +
+                         "\" (assign a struct variable or an interface parameter)");
+        return;
+    }
+    if (!v->implType && !v->implParam) {
+        v->implType = type;
+        v->implParam = param;
+        return;
+    }
+    if (v->implType != type || v->implParam != param)
+        diags_.error("C1072", loc,
+                     "\"" + v->name + "\" already holds " +
+                         (v->implType
+                              ? "a \"" + typeName(v->implType) + "\""
+                              : "the implementation of parameter \"" + v->implParam->name + "\"") +
+                         "; calls through an interface are resolved at compile time, so one "
+                         "variable cannot hold different implementations");
+}
+
+void Checker::requireImplementation(Expr* e) {
+    while (e && e->kind == ExprKind::ImplicitConversion)
+        e = static_cast<ImplicitConversionExpr*>(e)->operand;
+    if (!e || e->kind != ExprKind::Name || !e->type || !isInterfaceType(e->type)) return;
+    const VarDecl* d = static_cast<NameExpr*>(e)->decl;
+    if (d && d->scope == VarDecl::Scope::Local && !d->implType && !d->implParam)
+        diags_.error("C1072", e->loc,
+                     "\"" + d->name + "\" of interface type \"" + typeName(d->type) +
+                         "\" is used before a struct implementing it is assigned to it");
+}
+
+void Checker::resolveEntryInterfaces(FunctionDecl* entry) {
+    for (VarDecl* p : entry->params) {
+        if (!p->type || !isInterfaceType(p->type)) continue;
+        std::vector<const StructDecl*> impls;
+        for (const StructDecl* s : structs_)
+            if (s->implements && s->implements->type == p->type && s->type) impls.push_back(s);
+        if (impls.size() == 1 && p->quals.isUniform && p->quals.direction == ParamDirection::None) {
+            p->implType = impls.front()->type;
+            continue;
+        }
+        std::string why;
+        if (!p->quals.isUniform || p->quals.direction != ParamDirection::None)
+            why = "an entry parameter of interface type must be a uniform input";
+        else if (impls.empty())
+            why = "no struct implements it";
+        else {
+            why = "several structs implement it (";
+            for (size_t i = 0; i < impls.size(); ++i) why += (i ? ", " : "") + impls[i]->name;
+            why += "); declare the parameter with one of them";
+        }
+        diags_.error("C1072", p->loc,
+                     "entry parameter \"" + p->name + "\" of interface type \"" +
+                         typeName(p->type) + "\" cannot be resolved at compile time: " + why);
+    }
+}
 
 void Checker::checkEntrySemantics(FunctionDecl* entry) {
     bool vertex = profile_.stage == TargetStage::Vertex;
@@ -597,6 +740,7 @@ SemaResult Checker::run() {
         return out;
     }
     out.entry = candidates.front();
+    resolveEntryInterfaces(out.entry);
     checkEntrySemantics(out.entry);
     computeReachable(out);
     return out;

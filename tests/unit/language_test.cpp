@@ -19,8 +19,8 @@ cgc::CompileResult compile(const std::string& src, const std::string& profile = 
 }
 
 // "CODE:LINE" of every error, space separated.
-std::string errors(const std::string& src) {
-    cgc::CompileResult r = compile(src);
+std::string errors(const std::string& src, const std::string& version = "version=330") {
+    cgc::CompileResult r = compile(src, "glslf", version);
     std::string s;
     for (const auto& d : r.diagnostics) {
         if (d.severity != cgc::Severity::Error) continue;
@@ -38,7 +38,26 @@ TEST(Language, ModuloNeedsIntegers) {
 }
 
 TEST(Language, SwitchIsReserved) {
+    // Spec: switch, case and default are reserved and not supported. One error each, with
+    // the file, line and column of the word.
     EXPECT_EQ(errors("float4 main() : COLOR {\n switch (1) { }\n return 1; }"), "C0502:2");
+    cgc::CompileResult r =
+        compile("float4 main() : COLOR {\n  int i = 1;\n    switch (i) { case 0: break; }\n"
+                " return 1; }");
+    EXPECT_FALSE(r.success);
+    ASSERT_FALSE(r.diagnostics.empty());
+    const cgc::Diagnostic& d = r.diagnostics.front();
+    EXPECT_EQ(d.code, "C0502");
+    EXPECT_EQ(d.loc.line, 3u);
+    EXPECT_EQ(d.loc.column, 5u);
+    EXPECT_NE(r.diagnosticText.find("lang.cg(3) : error C0502: \"switch\" is reserved and not "
+                                    "supported"),
+              std::string::npos)
+        << r.diagnosticText;
+    EXPECT_EQ(errors("float4 main() : COLOR {\n int case = 1;\n return 1; }"), "C0502:2");
+    EXPECT_EQ(errors("float4 main() : COLOR {\n int i = 1;\n while (i) { default: break; }\n"
+                     " return 1; }"),
+              "C0502:3");
 }
 
 TEST(Language, WriteMaskMayNotRepeat) {
@@ -98,6 +117,56 @@ TEST(Language, UnsizedParameterIsSpecialisedPerLength) {
     EXPECT_NE(r.output.find("float x[3]"), std::string::npos) << r.output;
 }
 
+TEST(Language, NonSquareMatricesAtGlsl110) {
+    // GLSL 1.10 stores non-square matrices as arrays of rows (ir/passes/matrix_rows.h):
+    // everything compiles except what GLSL 1.10 cannot do with arrays: return them from a
+    // function, or pass them between stages.
+    const char* ok = "uniform float4x3 M;\n"
+                     "float3 f(float2x3 a, float3 v) { return mul(v, transpose(a)).xyx; }\n"
+                     "float4 main(float3 n : TEXCOORD0) : COLOR {\n"
+                     " float2x3 a = float2x3(n, n.zyx) * 2;\n"
+                     " return float4(f(a, n), mul(M, n).x); }";
+    EXPECT_EQ(errors(ok, "version=110"), "");
+    EXPECT_EQ(errors("float3x2 f(float x) { return float3x2(x, 1, 2, 3, 4, 5); }\n"
+                     "float4 main() : COLOR {\n return f(0)[0].xyxy; }",
+                     "version=110"),
+              "C3505:1");
+    EXPECT_EQ(errors("float3x2 f(float x) { return float3x2(x, 1, 2, 3, 4, 5); }\n"
+                     "float4 main() : COLOR {\n return f(0)[0].xyxy; }",
+                     "version=120"),
+              "");
+    EXPECT_EQ(errors("float4 main(float2x3 m : TEXCOORD0) : COLOR {\n return m[0].xyzx; }",
+                     "version=110"),
+              "C3501:1");
+}
+
+TEST(Language, PackedArraysAreVectorsAndMatrices) {
+    // Spec, "Arrays": typedef packed TYPE TYPE4[4]; packed TYPE4 TYPE3x4[3].
+    EXPECT_EQ(errors("float f(float4 v) { return v.w; }\n"
+                     "float4 main() : COLOR {\n packed float a[4] = {1, 2, 3, 4};\n"
+                     " packed float m[3][4] = float3x4(a, a, a);\n"
+                     " typedef packed float2 R[2];\n R q = float2x2(1, 2, 3, 4);\n"
+                     " return float4(f(a), mul(m, a).xy, determinant(q)); }"),
+              "");
+    // A packed array of unpacked arrays cannot be declared.
+    EXPECT_EQ(errors("typedef float A[4];\npacked A x[3];\nfloat4 main() : COLOR { return 1; }"),
+              "C1064:2");
+    // Packed arrays are vectors and matrices only: at most 4 elements, numeric elements,
+    // no packed arrays of matrices, always sized.
+    EXPECT_EQ(errors("float4 main() : COLOR {\n packed float a[5];\n return 1; }"), "C1064:2");
+    EXPECT_EQ(errors("struct T { float x; };\nfloat4 main() : COLOR {\n packed T t[2];\n"
+                     " return 1; }"),
+              "C1064:3");
+    EXPECT_EQ(errors("float4 main() : COLOR {\n packed float4x4 q[2];\n return 1; }"), "C1064:2");
+    EXPECT_EQ(errors("float f(packed float v[]) { return 1; }\n"
+                     "float4 main() : COLOR { return 1; }"),
+              "C1064:1");
+    // An unpacked array of a packed typedef is an ordinary array of vectors.
+    EXPECT_EQ(errors("typedef packed float V[2];\nfloat4 main() : COLOR {\n V a[3];\n"
+                     " a[2] = float2(1, 2);\n return a[2].yxyx; }"),
+              "");
+}
+
 TEST(Language, InterfaceRules) {
     // Interfaces hold member functions only, without bodies; a struct inherits one interface
     // and defines all of its member functions.
@@ -117,6 +186,35 @@ TEST(Language, InterfaceRules) {
                      "float g(I i) { return i.f(); }\n"
                      "float4 main() : COLOR { S s;\n return g(s); }"),
               "C1102:5");
+}
+
+TEST(Language, InterfaceObjectsAreResolvedAtCompileTime) {
+    const char* decls = "interface Op { float get(float x); };\n"
+                        "struct Half : Op { float get(float x) { return x / 2; } };\n"
+                        "struct Twice : Op { float get(float x) { return x * 2; } };\n";
+    std::string d = decls;
+    // A local holds one implementation: the first assigned.
+    EXPECT_EQ(errors(d + "float4 main() : COLOR { Half h; Twice t;\n Op o = h;\n o = t;\n"
+                         " return o.get(1); }"),
+              "C1072:6");
+    // Used before any implementation is assigned (call, argument).
+    EXPECT_EQ(errors(d + "float4 main() : COLOR {\n Op o;\n return o.get(1); }"), "C1072:6");
+    EXPECT_EQ(errors(d + "float f(Op o) { return o.get(1); }\nfloat4 main() : COLOR {\n"
+                         " Op o;\n return f(o); }"),
+              "C1072:7");
+    // An entry parameter of an interface with several implementations, or none.
+    EXPECT_EQ(errors(d + "float4 main(uniform Op op) : COLOR {\n return op.get(1); }"), "C1072:4");
+    EXPECT_EQ(errors("interface I { float get(); };\n"
+                     "float4 main(uniform I i) : COLOR {\n return i.get(); }"),
+              "C1072:2");
+    // ... and one that is not a uniform.
+    EXPECT_EQ(errors("interface I { float get(); };\nstruct S : I { float get() { return 1; } };\n"
+                     "float4 main(I i : TEXCOORD0) : COLOR {\n return i.get(); }"),
+              "C1072:3");
+    // A local assigned in both branches of an if, with the same implementation, is fine.
+    EXPECT_EQ(errors(d + "float4 main(float2 uv : TEXCOORD0) : COLOR { Half h, g;\n Op o;\n"
+                         " if (uv.x > 0) o = h; else o = g;\n return o.get(1); }"),
+              "");
 }
 
 TEST(Language, CallThroughInterfaceOnEveryTarget) {
