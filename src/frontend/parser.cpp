@@ -1547,6 +1547,10 @@ bool isBuiltinTypeName(std::string_view word) {
     };
     for (std::string_view w : plain)
         if (word == w) return true;
+    static constexpr std::string_view samplers[] = {"samplerCUBEARRAY", "samplerBUF", "sampler2DMS",
+                                                    "sampler2DMSARRAY"};
+    for (std::string_view w : samplers)
+        if (word == w) return true;
     static constexpr std::string_view scalars[] = {"bool", "int",   "uint",  "float",
                                                    "half", "fixed", "double"};
     auto dim = [](char c) { return c >= '1' && c <= '4'; };

@@ -303,6 +303,10 @@ public:
 
     // No operand replacement: passes rebuild functions instead (keeps handles simple).
     void removeGlobal(Instruction* var);
+    // Gives a value another type of the same meaning, in place. Only for sampler refinements
+    // (passes/shadow_samplers.h: sampler2D -> its depth-compare variant, and pointers to it);
+    // the caller keeps loads, stores, calls and parameters consistent.
+    void retypeSampler(Value* v, const Type* t) { v->type_ = t; }
     void removeFunction(Function* f);
 
 private:

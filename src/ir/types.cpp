@@ -100,21 +100,7 @@ std::string Type::str() const {
     case Kind::Struct:
         return name_.empty() ? "<anonymous struct>" : name_;
     case Kind::Sampler:
-        switch (dim_) {
-        case SamplerDim::Generic:
-            return "sampler";
-        case SamplerDim::Dim1D:
-            return "sampler1D";
-        case SamplerDim::Dim2D:
-            return "sampler2D";
-        case SamplerDim::Dim3D:
-            return "sampler3D";
-        case SamplerDim::Cube:
-            return "samplerCUBE";
-        case SamplerDim::Rect:
-            return "samplerRECT";
-        }
-        return "sampler";
+        return std::string("sampler") + samplerDimName(dim_); // Cg spelling, shadow or not
     case Kind::Pointer: {
         return std::string("ptr<") + addressSpaceName(space_) + ", " + element_->str() + ">";
     }
@@ -177,11 +163,47 @@ const Type* TypeTable::array(const Type* element, int length) {
     return intern(t);
 }
 
-const Type* TypeTable::sampler(SamplerDim dim) {
+const Type* TypeTable::sampler(SamplerDim dim, bool shadow) {
     Type t;
     t.kind_ = Type::Kind::Sampler;
     t.dim_ = dim;
+    t.shadow_ = shadow;
+    t.length_ = shadow ? 1 : 0; // the intern key's slot for the shadow flag
     return intern(t);
+}
+
+namespace {
+const std::pair<SamplerDim, const char*> kSamplerDimNames[] = {
+    {SamplerDim::Generic, ""},
+    {SamplerDim::Dim1D, "1D"},
+    {SamplerDim::Dim2D, "2D"},
+    {SamplerDim::Dim3D, "3D"},
+    {SamplerDim::Cube, "CUBE"},
+    {SamplerDim::Rect, "RECT"},
+    {SamplerDim::Dim1DArray, "1DARRAY"},
+    {SamplerDim::Dim2DArray, "2DARRAY"},
+    {SamplerDim::CubeArray, "CUBEARRAY"},
+    {SamplerDim::Buffer, "BUF"},
+    {SamplerDim::Dim2DMS, "2DMS"},
+    {SamplerDim::Dim2DMSArray, "2DMSARRAY"},
+};
+} // namespace
+
+const char* samplerDimName(SamplerDim d) {
+    for (const auto& [dim, name] : kSamplerDimNames)
+        if (dim == d) return name;
+    return "";
+}
+
+SamplerDim samplerDimFromName(const std::string& name) {
+    for (const auto& [dim, n] : kSamplerDimNames)
+        if (name == n) return dim;
+    return SamplerDim::Generic;
+}
+
+bool isArraySamplerDim(SamplerDim d) {
+    return d == SamplerDim::Dim1DArray || d == SamplerDim::Dim2DArray ||
+           d == SamplerDim::CubeArray || d == SamplerDim::Dim2DMSArray;
 }
 
 const Type* TypeTable::pointer(const Type* pointee, AddressSpace space) {

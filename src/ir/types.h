@@ -19,7 +19,28 @@
 namespace cgc::ir {
 
 enum class ScalarKind : uint8_t { Bool, Int, UInt, Fixed, Half, Float };
-enum class SamplerDim : uint8_t { Generic, Dim1D, Dim2D, Dim3D, Cube, Rect };
+// Sampler dimensions: Cg's sampler1D ... samplerRECT, the array samplers (sampler1DARRAY,
+// sampler2DARRAY, samplerCUBEARRAY), buffers (samplerBUF) and multisample 2D textures
+// (sampler2DMS, sampler2DMSARRAY). docs/textures.md.
+enum class SamplerDim : uint8_t {
+    Generic,
+    Dim1D,
+    Dim2D,
+    Dim3D,
+    Cube,
+    Rect,
+    Dim1DArray,
+    Dim2DArray,
+    CubeArray,
+    Buffer,
+    Dim2DMS,
+    Dim2DMSArray,
+};
+// builtins.def spelling of a sampler dimension ("1D", "2DARRAY", "BUF", ...; Generic: "");
+// samplerDimFromName is its inverse (Generic for an unknown name).
+const char* samplerDimName(SamplerDim d);
+SamplerDim samplerDimFromName(const std::string& name);
+bool isArraySamplerDim(SamplerDim d); // 1D/2D/CUBE arrays and 2DMSARRAY
 enum class AddressSpace : uint8_t { Function, Private, Uniform, Input, Output };
 
 class Type;
@@ -76,6 +97,9 @@ public:
     int memberIndex(const std::string& name) const; // -1 if absent
 
     SamplerDim samplerDim() const { return dim_; }
+    // A depth-compare sampler (GLSL sampler2DShadow, SPIR-V image Depth=1): not a Cg type of
+    // its own; the ShadowSamplers pass gives it to samplers used by shadow-compare lookups.
+    bool isShadowSampler() const { return kind_ == Kind::Sampler && shadow_; }
 
     // Cg spelling: float4, half3x3, float[4], struct name, sampler2D, ptr<float4>.
     std::string str() const;
@@ -89,6 +113,7 @@ private:
     const Type* element_ = nullptr;
     AddressSpace space_ = AddressSpace::Function;
     SamplerDim dim_ = SamplerDim::Generic;
+    bool shadow_ = false;
     std::string name_;
     std::vector<StructMember> members_;
 };
@@ -109,7 +134,7 @@ public:
     const Type* vector(ScalarKind k, int size);
     const Type* matrix(ScalarKind k, int rows, int cols);
     const Type* array(const Type* element, int length);
-    const Type* sampler(SamplerDim dim);
+    const Type* sampler(SamplerDim dim, bool shadow = false);
     const Type* pointer(const Type* pointee, AddressSpace space);
     // A new nominal struct type (never deduplicated).
     Type* createStruct(std::string name);

@@ -183,12 +183,7 @@ std::string patternStr(const TypePattern& p) {
 }
 
 SamplerDim samplerDimOf(const std::string& s) {
-    if (s == "1D") return SamplerDim::Dim1D;
-    if (s == "2D") return SamplerDim::Dim2D;
-    if (s == "3D") return SamplerDim::Dim3D;
-    if (s == "CUBE") return SamplerDim::Cube;
-    if (s == "RECT") return SamplerDim::Rect;
-    return SamplerDim::Generic;
+    return samplerDimFromName(s);
 }
 
 // Generic dimension letters bound while matching one builtin signature.

@@ -41,12 +41,9 @@ const ir::Type* builtinNumericType(ir::TypeTable& types, const std::string& name
 
 const ir::Type* samplerType(ir::TypeTable& types, const std::string& name) {
     if (name == "sampler") return types.sampler(ir::SamplerDim::Generic);
-    if (name == "sampler1D") return types.sampler(ir::SamplerDim::Dim1D);
-    if (name == "sampler2D") return types.sampler(ir::SamplerDim::Dim2D);
-    if (name == "sampler3D") return types.sampler(ir::SamplerDim::Dim3D);
-    if (name == "samplerCUBE") return types.sampler(ir::SamplerDim::Cube);
-    if (name == "samplerRECT") return types.sampler(ir::SamplerDim::Rect);
-    return nullptr;
+    if (!name.starts_with("sampler")) return nullptr;
+    ir::SamplerDim d = ir::samplerDimFromName(name.substr(7));
+    return d == ir::SamplerDim::Generic ? nullptr : types.sampler(d);
 }
 
 } // namespace

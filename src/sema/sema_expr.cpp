@@ -832,17 +832,8 @@ const ir::Type* Checker::checkBuiltinCall(CallExpr* e, const ir::BuiltinInfo& in
             switch (p.base) {
             case TypePattern::Base::Void:
                 return types_.voidType();
-            case TypePattern::Base::Sampler: {
-                static const std::pair<const char*, ir::SamplerDim> dimsTable[] = {
-                    {"1D", ir::SamplerDim::Dim1D},
-                    {"2D", ir::SamplerDim::Dim2D},
-                    {"3D", ir::SamplerDim::Dim3D},
-                    {"CUBE", ir::SamplerDim::Cube},
-                    {"RECT", ir::SamplerDim::Rect}};
-                for (auto& [n, d] : dimsTable)
-                    if (p.sampler == n) return types_.sampler(d);
-                return types_.sampler(ir::SamplerDim::Generic);
-            }
+            case TypePattern::Base::Sampler:
+                return types_.sampler(ir::samplerDimFromName(p.sampler));
             case TypePattern::Base::Int:
                 k = ScalarKind::Int;
                 break;

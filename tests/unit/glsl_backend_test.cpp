@@ -893,7 +893,6 @@ std::unique_ptr<Module> textureBuiltinsFragment() {
     add(tex(BuiltinFn::TexCUBEProj, 0, sc, {c}));
     add(tex(BuiltinFn::Tex2D, 2, s2,
             {b.swizzle(a, {0, 1}), b.swizzle(c, {0, 1}), b.swizzle(c, {2, 3})}));
-    add(tex(BuiltinFn::Tex2D, 1, s2, {b.swizzle(a, {0, 1, 2})}));
     add(b.builtin(BuiltinFn::Ddx, 0, t.f4, {a}));
     add(b.builtin(BuiltinFn::Ddy, 0, t.f4, {a}));
     add(b.builtin(BuiltinFn::Fwidth, 0, t.f4, {a}));
@@ -907,8 +906,7 @@ TEST(GlslBackend, TextureBuiltinsPerVersion) {
         Profile p = profileFor(Stage::Fragment, v);
         DiagnosticEngine d;
         EXPECT_TRUE(glsl::canGenerate(*m, p, d)) << diagText(d);
-        // The shadow-compare overload is sampled without the comparison: a warning.
-        EXPECT_NE(diagText(d).find("C3508"), std::string::npos) << diagText(d);
+        EXPECT_EQ(diagText(d), "");
         Generated g = generateChecked(*m, p);
         const std::string& c = g.code;
         bool modern = v.es ? v.number >= 300 : v.number >= 130;
@@ -921,7 +919,6 @@ TEST(GlslBackend, TextureBuiltinsPerVersion) {
             expectContains(c, "r += textureProj(volume, a);\n");
             expectContains(c, "r += texture(cube, c.xyz / c.w);\n");
             expectContains(c, "r += textureGrad(map2D, a.xy, c.xy, c.zw);\n");
-            expectContains(c, "r += texture(map2D, a.xy);\n"); // shadow compare dropped
             expectMissing(c, "#extension");
         } else {
             expectContains(c, "r += texture2DProj(map2D, a.xyz);\n");
@@ -950,6 +947,78 @@ TEST(GlslBackend, TextureBuiltinsPerVersion) {
 }
 
 // 1D and rectangle textures: desktop only.
+// Shadow-compare lookups (ir/passes/shadow_samplers.h): a sampler read by tex2D(s, float3) &
+// co becomes sampler2DShadow, each lookup GLSL's compare form with the result smeared to vec4.
+std::unique_ptr<Module> shadowFragment() {
+    auto m = std::make_unique<Module>(Stage::Fragment);
+    Types t(*m);
+    Shell s = fragmentShell(*m, {{"a", t.f4, "TEXCOORD0"}});
+    Instruction* sm = uniform(*m, "shadowMap", t.T.sampler(SamplerDim::Dim2D));
+    Instruction* s1 = uniform(*m, "depth1D", t.T.sampler(SamplerDim::Dim1D));
+    Builder b(*m);
+    b.setInsertBlock(s.cg->body());
+    Value* a = s.in[0];
+    Instruction* r = b.var("r", t.f4, m->splatConstant(t.f4, 0));
+    auto add = [&](Value* v) { b.store(r, b.binary(BinaryOp::Add, t.f4, b.load(r), v)); };
+    auto tex = [&](BuiltinFn fn, int ov, Instruction* smp, std::vector<Value*> args) {
+        args.insert(args.begin(), b.load(smp));
+        return b.builtin(fn, ov, t.f4, args);
+    };
+    add(tex(BuiltinFn::Tex2D, 1, sm, {b.swizzle(a, {0, 1, 2})}));
+    add(tex(BuiltinFn::Tex2DProj, 1, sm, {a}));
+    add(tex(BuiltinFn::Tex1D, 1, s1, {b.swizzle(a, {0, 1})}));
+    b.ret(b.load(r));
+    return m;
+}
+
+TEST(GlslBackend, ShadowCompareLookups) {
+    for (Version v : kAllVersions) {
+        if (v.es) continue; // no 1D textures on ES
+        auto m = shadowFragment();
+        Profile p = profileFor(Stage::Fragment, v);
+        DiagnosticEngine d;
+        ASSERT_TRUE(glsl::canGenerate(*m, p, d)) << diagText(d);
+        EXPECT_EQ(diagText(d), "");
+        Generated g = generateChecked(*m, p);
+        const std::string& c = g.code;
+        expectContains(c, "uniform sampler2DShadow shadowMap;\n");
+        expectContains(c, "uniform sampler1DShadow depth1D;\n");
+        if (v.number >= 130) {
+            expectContains(c, "r += vec4(texture(shadowMap, a.xyz));\n");
+            expectContains(c, "r += vec4(textureProj(shadowMap, a));\n");
+            expectContains(c, "texture(depth1D, vec3(a.x, 0.0, a.y))");
+        } else {
+            expectContains(c, "r += vec4(shadow2D(shadowMap, a.xyz).x);\n");
+            expectContains(c, "r += vec4(shadow2DProj(shadowMap, a).x);\n");
+            expectContains(c, "shadow1D(depth1D, vec3(a.x, 0.0, a.y)).x");
+        }
+    }
+}
+
+TEST(GlslBackend, ShadowSamplersOnGlslEs) {
+    // ES 1.00: GL_EXT_shadow_samplers; ES 3.00: core, with a precision for the sampler type.
+    for (bool es3 : {false, true}) {
+        auto m = std::make_unique<Module>(Stage::Fragment);
+        Types t(*m);
+        Shell s = fragmentShell(*m, {{"a", t.f4, "TEXCOORD0"}});
+        Instruction* sm = uniform(*m, "shadowMap", t.T.sampler(SamplerDim::Dim2D));
+        Builder b(*m);
+        b.setInsertBlock(s.cg->body());
+        b.ret(b.builtin(BuiltinFn::Tex2D, 1, t.f4, {b.load(sm), b.swizzle(s.in[0], {0, 1, 2})}));
+        Profile p = profileFor(Stage::Fragment, es3 ? Version{300, true} : Version{100, true});
+        DiagnosticEngine d;
+        ASSERT_TRUE(glsl::canGenerate(*m, p, d)) << diagText(d);
+        Generated g = generateChecked(*m, p);
+        if (es3) {
+            expectContains(g.code, "precision highp sampler2DShadow;\n");
+            expectContains(g.code, "texture(shadowMap, a.xyz)");
+        } else {
+            expectContains(g.code, "#extension GL_EXT_shadow_samplers : require\n");
+            expectContains(g.code, "vec4(shadow2DEXT(shadowMap, a.xyz))");
+        }
+    }
+}
+
 std::unique_ptr<Module> desktopTexturesFragment() {
     auto m = std::make_unique<Module>(Stage::Fragment);
     Types t(*m);
@@ -1783,12 +1852,7 @@ const Type* instantiate(TypeTable& T, const TypePattern& p, int n) {
     case TypePattern::Base::Void:
         return T.voidType();
     case TypePattern::Base::Sampler:
-        if (p.sampler == "1D") return T.sampler(SamplerDim::Dim1D);
-        if (p.sampler == "2D") return T.sampler(SamplerDim::Dim2D);
-        if (p.sampler == "3D") return T.sampler(SamplerDim::Dim3D);
-        if (p.sampler == "CUBE") return T.sampler(SamplerDim::Cube);
-        if (p.sampler == "RECT") return T.sampler(SamplerDim::Rect);
-        return nullptr;
+        return T.sampler(samplerDimFromName(p.sampler));
     default:
         break;
     }

@@ -565,12 +565,7 @@ const Type* concrete(TypeTable& T, const TypePattern& p, int n) {
     case TypePattern::Base::Void:
         return T.voidType();
     case TypePattern::Base::Sampler: {
-        SamplerDim d = p.sampler == "1D"     ? SamplerDim::Dim1D
-                       : p.sampler == "3D"   ? SamplerDim::Dim3D
-                       : p.sampler == "CUBE" ? SamplerDim::Cube
-                       : p.sampler == "RECT" ? SamplerDim::Rect
-                                             : SamplerDim::Dim2D;
-        return T.sampler(d);
+        return T.sampler(samplerDimFromName(p.sampler));
     }
     default:
         break;

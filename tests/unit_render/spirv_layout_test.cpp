@@ -128,5 +128,20 @@ TEST(SpirvLayout, RowMajorMatricesSwapTheStrides) {
     EXPECT_EQ(l.elementOffset(1, 2), 32u + 32u + 4u);
 }
 
+TEST(SpirvLayout, ShadowSamplersAreDepthImages) {
+    // tex2D(s, float3) compares: the sampler's image has Depth = 1; a plain sampler has not.
+    ModuleLayout l = readModuleLayout(
+        compileSpirv("float4 main_f(float2 uv : TEXCOORD0, uniform sampler2D shadowMap,"
+                     " uniform sampler2D colorMap) : COLOR"
+                     " { return tex2D(shadowMap, float3(uv, 0.5)) * tex2D(colorMap, uv); }",
+                     "spirvf", "main_f"));
+    ASSERT_EQ(l.samplers.size(), 2u);
+    for (const SamplerBinding& s : l.samplers) {
+        EXPECT_EQ(s.dim, SamplerDim::Dim2D);
+        EXPECT_EQ(s.depth, s.name == "shadowMap") << s.name;
+        EXPECT_FALSE(s.arrayed);
+    }
+}
+
 } // namespace
 } // namespace cgrender

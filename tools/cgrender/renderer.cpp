@@ -85,6 +85,7 @@ struct BoundTexture {
     VkImageView view = VK_NULL_HANDLE;
     VkSampler sampler = VK_NULL_HANDLE;
     TextureKind kind = TextureKind::Tex2D;
+    bool arrayed = false;
 };
 
 struct PassTarget {
@@ -197,22 +198,41 @@ private:
         return meshes_.emplace(key, b).first->second;
     }
 
-    BoundTexture texture(const std::string& spec) {
+    // The texture of a spec; `depth`: for a shadow sampler (the image of a depth-compare
+    // lookup, Depth = 1 in the SPIR-V): a VK_FORMAT_D32_SFLOAT image holding the texture's
+    // red channel, read through a compare sampler (LESS_OR_EQUAL: 1 where ref <= depth).
+    BoundTexture texture(const std::string& spec, bool depthCompare = false) {
         if (spec.rfind("pass:", 0) == 0) {
             auto it = targets_.find(spec.substr(5));
             if (it == targets_.end())
                 throw std::runtime_error(spec + ": no earlier pass of that name");
+            if (depthCompare)
+                throw std::runtime_error(spec + ": a shadow-compare sampler needs a depth "
+                                                "texture; pass outputs are colour images");
             if (!passSampler_) passSampler_ = vk_.createSampler(true, true);
             return {it->second.color->view, passSampler_, TextureKind::Tex2D};
         }
-        auto it = textures_.find(spec);
+        std::string key = depthCompare ? spec + "#depth" : spec;
+        auto it = textures_.find(key);
         if (it != textures_.end()) return it->second;
         std::string error;
         auto data = makeTexture(spec, error);
         if (!data) throw std::runtime_error("texture '" + spec + "': " + error);
         VkFormat format = VK_FORMAT_R32G32B32A32_SFLOAT;
-        if (data->linearFilter && !vk_.supportsLinearFilter(format))
+        if (depthCompare) {
+            if (data->kind == TextureKind::Tex3D)
+                throw std::runtime_error("texture '" + spec +
+                                         "': 3D textures cannot be depth "
+                                         "textures");
+            for (size_t i = 0; i < data->texels.size(); i += 4)
+                if (!(data->texels[i] >= 0.0f && data->texels[i] <= 1.0f))
+                    throw std::runtime_error("texture '" + spec +
+                                             "': depth texels (red) must lie in 0..1");
+            format = VK_FORMAT_D32_SFLOAT;
+            if (data->linearFilter && !vk_.supportsLinearFilter(format)) data->linearFilter = false;
+        } else if (data->linearFilter && !vk_.supportsLinearFilter(format)) {
             format = VK_FORMAT_R16G16B16A16_SFLOAT;
+        }
         VkImageType type = VK_IMAGE_TYPE_2D;
         VkImageViewType view = VK_IMAGE_VIEW_TYPE_2D;
         uint32_t layers = 1, depth = 1;
@@ -220,8 +240,10 @@ private:
         switch (data->kind) {
         case TextureKind::Tex1D:
             type = VK_IMAGE_TYPE_1D, view = VK_IMAGE_VIEW_TYPE_1D;
+            if (data->arrayed) view = VK_IMAGE_VIEW_TYPE_1D_ARRAY, layers = uint32_t(data->depth);
             break;
         case TextureKind::Tex2D:
+            if (data->arrayed) view = VK_IMAGE_VIEW_TYPE_2D_ARRAY, layers = uint32_t(data->depth);
             break;
         case TextureKind::Tex3D:
             type = VK_IMAGE_TYPE_3D, view = VK_IMAGE_VIEW_TYPE_3D, depth = uint32_t(data->depth);
@@ -232,12 +254,13 @@ private:
         }
         GpuImage& img = vk_.createImage(
             type, view, format, uint32_t(data->width), uint32_t(data->height), depth, layers,
-            VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT, VK_IMAGE_ASPECT_COLOR_BIT,
-            flags);
+            VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT,
+            depthCompare ? VK_IMAGE_ASPECT_DEPTH_BIT : VK_IMAGE_ASPECT_COLOR_BIT, flags);
         vk_.uploadImage(img, data->texels);
-        BoundTexture t{img.view, vk_.createSampler(data->linearFilter, data->clampToEdge),
-                       data->kind};
-        return textures_.emplace(spec, t).first->second;
+        BoundTexture t{img.view,
+                       vk_.createSampler(data->linearFilter, data->clampToEdge, depthCompare),
+                       data->kind, data->arrayed};
+        return textures_.emplace(key, t).first->second;
     }
 
     PassTarget& target(const Pass& pass) {
@@ -345,7 +368,7 @@ private:
         const CompiledStage& fs = program(pass.fs, false);
         for (const CompiledStage* st : {&vs, &fs})
             for (const SamplerBinding& s : st->layout.samplers)
-                if (s.dim == SamplerDim::Rect || s.dim == SamplerDim::Other)
+                if (s.dim == SamplerDim::Rect || s.dim == SamplerDim::Other || s.multisampled)
                     throw std::runtime_error("sampler " + s.name +
                                              ": only 1D, 2D, 3D and cube samplers are supported");
 
@@ -354,11 +377,12 @@ private:
         std::map<std::pair<uint32_t, uint32_t>, BoundTexture> bound;
         for (const CompiledStage* st : {&vs, &fs})
             for (const SamplerBinding& s : st->layout.samplers) {
-                BoundTexture t = texture(textureSpecFor(pass, *st, s, matched));
-                if (t.kind != kindOf(s.dim))
+                BoundTexture t = texture(textureSpecFor(pass, *st, s, matched), s.depth);
+                if (t.kind != kindOf(s.dim) || t.arrayed != s.arrayed)
                     throw std::runtime_error("pass " + pass.name + ": sampler '" + s.name +
                                              "' is " + kindName(kindOf(s.dim)) +
-                                             " but its texture is " + kindName(t.kind));
+                                             (s.arrayed ? " array" : "") + " but its texture is " +
+                                             kindName(t.kind) + (t.arrayed ? " array" : ""));
                 bound[{s.set, s.binding}] = t;
             }
         for (const TextureBinding& b : pass.textures)

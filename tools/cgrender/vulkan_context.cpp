@@ -222,9 +222,14 @@ void VulkanContext::uploadImage(GpuImage& img, const std::vector<float>& texels)
     size_t count = size_t(img.width) * img.height * img.depth * img.layers;
     if (texels.size() != count * 4) throw std::runtime_error("texture data has the wrong size");
     bool half = img.format == VK_FORMAT_R16G16B16A16_SFLOAT;
-    VkDeviceSize bytes = VkDeviceSize(count) * (half ? 8 : 16);
+    bool depthFormat = img.format == VK_FORMAT_D32_SFLOAT;
+    VkImageAspectFlags aspect = depthFormat ? VK_IMAGE_ASPECT_DEPTH_BIT : VK_IMAGE_ASPECT_COLOR_BIT;
+    VkDeviceSize bytes = VkDeviceSize(count) * (depthFormat ? 4 : half ? 8 : 16);
     HostBuffer& staging = createBuffer(bytes, VK_BUFFER_USAGE_TRANSFER_SRC_BIT);
-    if (!half) {
+    if (depthFormat) {
+        auto* out = static_cast<float*>(staging.mapped);
+        for (size_t i = 0; i < count; ++i) out[i] = texels[i * 4];
+    } else if (!half) {
         std::memcpy(staging.mapped, texels.data(), size_t(bytes));
     } else {
         auto* out = static_cast<uint16_t*>(staging.mapped);
@@ -256,12 +261,12 @@ void VulkanContext::uploadImage(GpuImage& img, const std::vector<float>& texels)
     b.newLayout = VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL;
     b.srcQueueFamilyIndex = b.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
     b.image = img.image;
-    b.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, img.layers};
+    b.subresourceRange = {aspect, 0, 1, 0, img.layers};
     b.dstAccessMask = VK_ACCESS_TRANSFER_WRITE_BIT;
     vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT, VK_PIPELINE_STAGE_TRANSFER_BIT, 0,
                          0, nullptr, 0, nullptr, 1, &b);
     VkBufferImageCopy region{};
-    region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, img.layers};
+    region.imageSubresource = {aspect, 0, 0, img.layers};
     region.imageExtent = {img.width, img.height, img.depth};
     vkCmdCopyBufferToImage(cmd, staging.buffer, img.image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1,
                            &region);
@@ -283,9 +288,11 @@ bool VulkanContext::supportsLinearFilter(VkFormat format) const {
     return p.optimalTilingFeatures & VK_FORMAT_FEATURE_SAMPLED_IMAGE_FILTER_LINEAR_BIT;
 }
 
-VkSampler VulkanContext::createSampler(bool linear, bool clampToEdge) {
+VkSampler VulkanContext::createSampler(bool linear, bool clampToEdge, bool compare) {
     VkSamplerCreateInfo ci{};
     ci.sType = VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO;
+    ci.compareEnable = compare ? VK_TRUE : VK_FALSE;
+    ci.compareOp = compare ? VK_COMPARE_OP_LESS_OR_EQUAL : VK_COMPARE_OP_NEVER;
     ci.magFilter = ci.minFilter = linear ? VK_FILTER_LINEAR : VK_FILTER_NEAREST;
     ci.mipmapMode = VK_SAMPLER_MIPMAP_MODE_NEAREST;
     ci.addressModeU = ci.addressModeV = ci.addressModeW =

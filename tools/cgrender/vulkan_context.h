@@ -56,8 +56,10 @@ public:
                           VkImageCreateFlags flags = 0);
     // Fills a sampled image from RGBA float texels (layers after one another) and leaves it in
     // SHADER_READ_ONLY_OPTIMAL.
+    // A VK_FORMAT_D32_SFLOAT image takes the red channel of each texel as its depth.
     void uploadImage(GpuImage& image, const std::vector<float>& texels);
-    VkSampler createSampler(bool linear, bool clampToEdge);
+    // compare: a depth-compare sampler (VK_COMPARE_OP_LESS_OR_EQUAL, GL's default GL_LEQUAL).
+    VkSampler createSampler(bool linear, bool clampToEdge, bool compare = false);
     bool supportsLinearFilter(VkFormat format) const;
 
     // Owned objects of other kinds, destroyed with the context.

@@ -5,7 +5,9 @@
 //      float4 (FOG a float where it maps to gl_FogFragCoord), so any vertex program
 //      links with any fragment program using the same semantics;
 //   2. RetypeInterfaceVars (ir/passes/retype_interface.h) with the GLSL-side type of
-//      each built-in or otherwise constrained interface variable (glsl_interface.h).
+//      each built-in or otherwise constrained interface variable (glsl_interface.h);
+//   3. ShadowSamplers (ir/passes/shadow_samplers.h): samplers read by shadow-compare
+//      lookups become sampler*Shadow.
 // Then it names everything at module scope (glsl_interface.cpp for the stage
 // interface; uniforms and statics keep their Cg names unless GLSL reserves them, see
 // glsl_names.h), prints the functions reachable from the entry point callees first
@@ -28,6 +30,7 @@
 #include "glsl_interface.h"
 #include "glsl_printer.h"
 #include "ir/passes/retype_interface.h"
+#include "ir/passes/shadow_samplers.h"
 #include "ir/passes/widen_varyings.h"
 
 #include <functional>
@@ -80,14 +83,14 @@ void collectBlockTypes(const Block* b, std::vector<const Type*>& structs,
     }
 }
 
-std::string precisionBlock(const Target& t, const std::set<SamplerDim>& samplers) {
+std::string precisionBlock(const Target& t, const std::set<std::string>& samplers) {
     if (!t.es) return "";
     std::vector<std::string> types{"float", "int"};
-    for (SamplerDim d : samplers) {
-        if (d == SamplerDim::Dim2D) types.push_back("sampler2D");
-        if (d == SamplerDim::Cube) types.push_back("samplerCube");
-        if (d == SamplerDim::Dim3D) types.push_back("sampler3D");
-    }
+    // ES sampler types that may carry a precision (sampler3D and the shadow/array ones have
+    // no default in fragment shaders), in a fixed order.
+    for (const char* s : {"sampler2D", "samplerCube", "sampler3D", "sampler2DShadow",
+                          "samplerCubeShadow", "sampler2DArray", "sampler2DArrayShadow"})
+        if (samplers.count(s)) types.push_back(s);
     auto lines = [&](const char* q) {
         std::string s;
         for (const std::string& ty : types) s += std::string("precision ") + q + " " + ty + ";\n";
@@ -114,6 +117,7 @@ GlslOutput generate(Module& m, const Profile& profile) {
     rc.vars = interfaceRetypes(m, t);
     rc.replaced = &retyped;
     passes::RetypeInterfaceVars(m, rc);
+    passes::ShadowSamplers(m);
 
     // ---- Names
     EmitContext ctx(m, t);

@@ -50,9 +50,13 @@
 //   tex*size(s, lod)             -> textureSize(s, lod) padded to ivec3 with zeros; fetch and
 //                                   size need 1.30 / ES 3.00 (C3004), RECT ones 1.40
 //   shadow-compare overloads (tex1D(s, float2), tex1Dproj(s, float3), tex2D(s, float3),
-//   texCUBE(s, float4), texRECT(s, float3), and their explicit-derivative forms):
-//     the plain lookup with the compare coordinate dropped (canGenerate warns); a
-//     tex2Dproj(s, float4) is GLSL's projective lookup, which ignores z the same way.
+//   texCUBE(s, float4), texRECT(s, float3), their explicit-derivative forms, tex1D/2Dcmpbias,
+//   tex1D/2Dcmplod; tex2Dproj(s, float4) / texRECTproj(s, float4) when the sampler is a
+//   shadow sampler): passes/shadow_samplers.h makes the sampler sampler*Shadow, then
+//     texture / textureProj / textureGrad / textureLod (1.30+, ES 3.00), shadow1D/2D/2DRect
+//     (+Proj, Lod, GradARB) before, shadow2DEXT / shadow2DProjEXT on ES 1.00
+//     (GL_EXT_shadow_samplers); 1D coordinates become vec3(x, 0, compare); the result is
+//     smeared to vec4 (legacy: .r of the vec4 result). Cube shadows need 1.30 / ES 3.00.
 #include "glsl_builtins.h"
 
 #include <iterator>
@@ -416,6 +420,75 @@ R sizeQuery(Call& c, const TexDim& d) {
     return c.fn("ivec3", {size, Expr("0", kPostfix, true)});
 }
 
+// ---------------------------------------------------------------- shadow compare
+// A lookup of a depth-compare sampler (passes/shadow_samplers.h retyped it): GLSL's shadow
+// functions with the compare value where GLSL wants it (the third component for 1D and 2D,
+// the fourth for cube; 1D's second component is unused), the result smeared to float4
+// (1.30+ / ES: a float; 1.10/1.20: shadow*() return a vec4 whose contents depend on
+// DEPTH_TEXTURE_MODE, so only .r is read; docs/textures.md).
+bool isShadow(Call& c) {
+    return c.type(0)->isShadowSampler();
+}
+
+// Legacy names: shadow1D, shadow2D, shadow2DRect (+ suffix), ES 1.00: shadow2DEXT.
+std::string legacyShadow(const TexDim& d, const char* suffix = "") {
+    std::string dim = d.legacy;
+    return "shadow" + dim + suffix;
+}
+
+Expr smearShadow(Call& c, Expr r) {
+    if (c.t.legacy() && !c.t.es) r = swizzled(r, {0}, 4);
+    return c.fn("vec4", {r});
+}
+
+// (x, compare) of a 1D lookup as GLSL's vec3(x, 0, compare); `x`, `cmp`: lanes of arg 1.
+Expr shadow1DCoord(Call& c, const char* x, const char* cmp, const char* q = nullptr) {
+    std::vector<Expr> parts{c.lanes(1, x), c.lit(0.0), c.lanes(1, cmp)};
+    if (q) parts.push_back(c.lanes(1, q));
+    return c.fn(q ? "vec4" : "vec3", parts);
+}
+
+// texture(s, coord) / shadow*(s, coord) / shadow2DEXT(s, coord), projective or not.
+R shadowLookup(Call& c, const TexDim& d, Expr coord, bool proj) {
+    std::string n;
+    if (c.t.modern())
+        n = proj ? "textureProj" : "texture";
+    else if (c.t.es)
+        n = proj ? "shadow2DProjEXT" : "shadow2DEXT";
+    else
+        n = legacyShadow(d, proj ? "Proj" : "");
+    return smearShadow(c, c.fn(n, {c.arg(0), coord}));
+}
+
+// textureGrad / shadow*GradARB.
+R shadowGrad(Call& c, const TexDim& d, Expr coord) {
+    std::string n = "textureGrad";
+    if (!c.t.gradFns()) {
+        c.ctx.requireExtension("GL_ARB_shader_texture_lod");
+        n = legacyShadow(d, "GradARB");
+    }
+    return smearShadow(c, c.fn(n, {c.arg(0), coord, c.arg(2), c.arg(3)}));
+}
+
+// tex*cmplod: textureLod / shadow*Lod (fragment programs: GL_ARB_shader_texture_lod).
+R shadowLod(Call& c, const TexDim& d, Expr coord) {
+    std::string n = "textureLod";
+    if (c.t.legacy()) {
+        n = legacyShadow(d, "Lod");
+        if (c.t.fragment())
+            c.ctx.requireExtension("GL_ARB_shader_texture_lod");
+        else
+            c.ctx.enableExtension("GL_ARB_shader_texture_lod");
+    }
+    return smearShadow(c, c.fn(n, {c.arg(0), coord, c.lanes(1, "w")}));
+}
+
+// tex*cmpbias: texture(s, coord, bias) / shadow*(s, coord, bias).
+R shadowBias(Call& c, const TexDim& d, Expr coord) {
+    std::string n = c.t.modern() ? "texture" : legacyShadow(d);
+    return smearShadow(c, c.fn(n, {c.arg(0), coord, c.lanes(1, "w")}));
+}
+
 constexpr Lowering kLowerings[] = {
     {BuiltinFn::Abs, [](Call& c) -> R { return intAware(c, "abs"); }},
     {BuiltinFn::Acos, [](Call& c) -> R { return direct(c, "acos"); }},
@@ -559,6 +632,10 @@ constexpr Lowering kLowerings[] = {
     {BuiltinFn::Refract, [](Call& c) -> R { return direct(c, "refract"); }},
     {BuiltinFn::Tex1D,
      [](Call& c) -> R {
+         if (isShadow(c) && c.overload() == 1)
+             return shadowLookup(c, k1D, shadow1DCoord(c, "x", "y"), false);
+         if (isShadow(c) && c.overload() == 3)
+             return shadowGrad(c, k1D, shadow1DCoord(c, "x", "y"));
          if (c.overload() == 1)
              return c.fn(textureName(c, "texture1D"), {c.arg(0), c.lanes(1, "x")});
          if (c.overload() == 2) return gradLookup(c, k1D, nullptr);
@@ -567,12 +644,16 @@ constexpr Lowering kLowerings[] = {
      }},
     {BuiltinFn::Tex1DProj,
      [](Call& c) -> R {
+         if (isShadow(c) && c.overload() == 1)
+             return shadowLookup(c, k1D, shadow1DCoord(c, "x", "y", "z"), true);
          std::string n = textureName(c, "texture1DProj", "textureProj");
          if (c.overload() == 1) return c.fn(n, {c.arg(0), c.lanes(1, "xz")});
          return c.fn(n, {c.arg(0), c.arg(1)});
      }},
     {BuiltinFn::Tex2D,
      [](Call& c) -> R {
+         if (isShadow(c) && c.overload() == 1) return shadowLookup(c, k2D, c.arg(1), false);
+         if (isShadow(c) && c.overload() == 3) return shadowGrad(c, k2D, c.arg(1));
          if (c.overload() == 1)
              return c.fn(textureName(c, "texture2D"), {c.arg(0), c.lanes(1, "xy")});
          if (c.overload() == 2) return gradLookup(c, k2D, nullptr);
@@ -580,7 +661,10 @@ constexpr Lowering kLowerings[] = {
          return textureLookup(c, "texture2D");
      }},
     {BuiltinFn::Tex2DProj,
-     [](Call& c) -> R { return textureLookup(c, "texture2DProj", "textureProj"); }},
+     [](Call& c) -> R {
+         if (isShadow(c)) return shadowLookup(c, k2D, c.arg(1), true);
+         return textureLookup(c, "texture2DProj", "textureProj");
+     }},
     {BuiltinFn::Tex2DLod, [](Call& c) -> R { return lodLookup(c, k2D); }},
     {BuiltinFn::Tex2DBias, [](Call& c) -> R { return biasLookup(c, k2D); }},
     {BuiltinFn::Tex3D,
@@ -592,6 +676,8 @@ constexpr Lowering kLowerings[] = {
      [](Call& c) -> R { return textureLookup(c, "texture3DProj", "textureProj"); }},
     {BuiltinFn::TexCUBE,
      [](Call& c) -> R {
+         if (isShadow(c) && c.overload() == 1) return shadowLookup(c, kCube, c.arg(1), false);
+         if (isShadow(c) && c.overload() == 3) return shadowGrad(c, kCube, c.arg(1));
          if (c.overload() == 1)
              return c.fn(textureName(c, "textureCube"), {c.arg(0), c.lanes(1, "xyz")});
          if (c.overload() == 2) return gradLookup(c, kCube, nullptr);
@@ -605,6 +691,8 @@ constexpr Lowering kLowerings[] = {
      }},
     {BuiltinFn::TexRECT,
      [](Call& c) -> R {
+         if (isShadow(c) && c.overload() == 1) return shadowLookup(c, kRect, c.arg(1), false);
+         if (isShadow(c) && c.overload() == 3) return shadowGrad(c, kRect, c.arg(1));
          if (c.overload() == 1)
              return c.fn(textureName(c, "texture2DRect"), {c.arg(0), c.lanes(1, "xy")});
          if (c.overload() == 2) return gradLookup(c, kRect, nullptr);
@@ -612,7 +700,10 @@ constexpr Lowering kLowerings[] = {
          return textureLookup(c, "texture2DRect");
      }},
     {BuiltinFn::TexRECTProj,
-     [](Call& c) -> R { return textureLookup(c, "texture2DRectProj", "textureProj"); }},
+     [](Call& c) -> R {
+         if (isShadow(c)) return shadowLookup(c, kRect, c.arg(1), true);
+         return textureLookup(c, "texture2DRectProj", "textureProj");
+     }},
     {BuiltinFn::Tex1DLod, [](Call& c) -> R { return lodLookup(c, k1D); }},
     {BuiltinFn::Tex1DBias, [](Call& c) -> R { return biasLookup(c, k1D); }},
     {BuiltinFn::Tex3DLod, [](Call& c) -> R { return lodLookup(c, k3D); }},
@@ -621,6 +712,12 @@ constexpr Lowering kLowerings[] = {
     {BuiltinFn::TexCUBEBias, [](Call& c) -> R { return biasLookup(c, kCube); }},
     {BuiltinFn::TexRECTLod, [](Call& c) -> R { return lodLookup(c, kRect); }},
     {BuiltinFn::TexRECTBias, [](Call& c) -> R { return biasLookup(c, kRect); }},
+    {BuiltinFn::Tex1DCmpBias,
+     [](Call& c) -> R { return shadowBias(c, k1D, shadow1DCoord(c, "x", "y")); }},
+    {BuiltinFn::Tex1DCmpLod,
+     [](Call& c) -> R { return shadowLod(c, k1D, shadow1DCoord(c, "x", "y")); }},
+    {BuiltinFn::Tex2DCmpBias, [](Call& c) -> R { return shadowBias(c, k2D, c.lanes(1, "xyz")); }},
+    {BuiltinFn::Tex2DCmpLod, [](Call& c) -> R { return shadowLod(c, k2D, c.lanes(1, "xyz")); }},
     {BuiltinFn::Tex1DFetch, [](Call& c) -> R { return fetchLookup(c, k1D); }},
     {BuiltinFn::Tex2DFetch, [](Call& c) -> R { return fetchLookup(c, k2D); }},
     {BuiltinFn::Tex3DFetch, [](Call& c) -> R { return fetchLookup(c, k3D); }},
@@ -728,26 +825,23 @@ std::optional<Expr> lowerBuiltin(FunctionPrinter& fp, const Instruction& inst) {
     return r;
 }
 
-bool builtinDropsShadowCompare(const Instruction& inst) {
-    switch (inst.builtin()) {
-    case BuiltinFn::Tex1D:
-    case BuiltinFn::Tex2D:
-    case BuiltinFn::TexCUBE:
-    case BuiltinFn::TexRECT:
-        return inst.overload() == 1 || inst.overload() == 3;
-    case BuiltinFn::Tex1DProj:
-        return inst.overload() == 1;
-    default:
-        return false;
-    }
-}
-
-std::string builtinUnsupported(const Target& t, const Instruction& inst) {
+std::string builtinUnsupported(const Target& t, const Instruction& inst, bool shadow) {
     const BuiltinInfo& info = builtinInfo(inst.builtin());
     if (info.stages == BuiltinStages::Fragment && t.vertex)
         return "it is only available in fragment programs";
     if (info.stages == BuiltinStages::Vertex && !t.vertex)
         return "it is only available in vertex programs";
+    if (shadow) {
+        BuiltinFn fn = inst.builtin();
+        bool cube = fn == BuiltinFn::TexCUBE;
+        if (cube && t.legacy())
+            return "shadow-compare lookups of cube textures need GLSL 1.30 or GLSL ES 3.00";
+        bool plain2D =
+            (fn == BuiltinFn::Tex2D && inst.operands().size() == 2) || fn == BuiltinFn::Tex2DProj;
+        if (t.es && t.legacy() && !plain2D)
+            return "GLSL ES 1.00 (GL_EXT_shadow_samplers) has only shadow2DEXT and "
+                   "shadow2DProjEXT; this shadow-compare form needs GLSL ES 3.00";
+    }
     bool fetchOrSize = false;
     switch (inst.builtin()) {
     case BuiltinFn::Tex1DFetch:

@@ -21,11 +21,9 @@ namespace cgc::glsl {
 // statements instead (sincos, clip, debug).
 std::optional<Expr> lowerBuiltin(FunctionPrinter& fp, const ir::Instruction& inst);
 
-// Why `inst` cannot be printed for `t` (empty: it can). Stage rules included.
-std::string builtinUnsupported(const Target& t, const ir::Instruction& inst);
-// True for the overloads whose extra coordinate asks for a shadow comparison that the
-// GLSL lowering does not perform (tex1D(s, float2), tex1Dproj(s, float3), tex2D(s, float3)).
-bool builtinDropsShadowCompare(const ir::Instruction& inst);
+// Why `inst` cannot be printed for `t` (empty: it can). Stage rules included. `shadow`: the
+// lookup compares (its sampler will be a shadow sampler, passes/shadow_samplers.h).
+std::string builtinUnsupported(const Target& t, const ir::Instruction& inst, bool shadow);
 
 // Helpers used by the operator printer too; each returns the helper's name.
 std::string requireFmodHelper(EmitContext& ctx, const ir::Type* t);

@@ -18,7 +18,8 @@
 //   C3505  a function returning an array before GLSL 1.20 / ES 3.00
 //   C3506  render target outputs the version cannot have (COLOR1+ on ES 1.00, > COLOR7)
 //   C3507  a stage input/output whose type cannot be an attribute/varying (struct)
-//   C3508  warning: the shadow comparison of tex2D(s, float3) & co is not performed
+//   C3509  a sampler read by shadow-compare lookups and by plain ones (one GLSL sampler is
+//          either sampler*Shadow or not), or a compared sampler inside a struct/array
 // Choices that need no diagnostic: sampler3D / tex3D on ES 1.00 use GL_OES_texture_3D;
 // derivatives on ES 1.00 use GL_OES_standard_derivatives; DEPTH on ES 1.00 uses
 // GL_EXT_frag_depth; tex2Dlod in 1.10/1.20 / ES 1.00 fragment programs uses
@@ -26,6 +27,7 @@
 #include "glsl_backend.h"
 #include "glsl_builtins.h"
 #include "glsl_target.h"
+#include "ir/passes/shadow_samplers.h"
 
 #include <cctype>
 #include <set>
@@ -49,6 +51,7 @@ public:
                       " program cannot be compiled for a " + (t_.vertex ? "vertex" : "fragment") +
                       " profile");
         for (const Instruction* g : m_.globals()) global(g);
+        shadowSamplers();
         const Function* entry = m_.entryPoint();
         if (!entry) {
             error("C3500", {}, "the program has no entry point");
@@ -58,6 +61,35 @@ public:
     }
 
 private:
+    // Samplers read by shadow-compare lookups (passes/shadow_samplers.h): the lookups that
+    // will compare, and the samplers that cannot be one GLSL sampler (C3509).
+    void shadowSamplers() {
+        for (const passes::SamplerGroupReport& r : passes::analyzeShadowSamplers(m_)) {
+            std::string name = r.name.empty() ? "a sampler" : "sampler '" + r.name + "'";
+            std::string cmp = builtinName(r.compare->builtin());
+            if (r.plain) {
+                error("C3509", r.plain->loc(),
+                      name + " is read both with a shadow comparison (\"" + cmp + "\", line " +
+                          std::to_string(r.compare->loc().line) + ") and without one (\"" +
+                          builtinName(r.plain->builtin()) +
+                          "\"): one GLSL sampler cannot be both; use two samplers");
+            } else if (r.aggregate) {
+                error("C3509", r.compare->loc(),
+                      "shadow comparison (\"" + cmp +
+                          "\") of a sampler in a struct or array is not supported");
+            } else {
+                markCompared(r);
+            }
+        }
+    }
+    void markCompared(const passes::SamplerGroupReport& r) {
+        for (const Instruction* i : r.lookups) {
+            passes::SamplerUse u = passes::builtinSamplerUse(i->builtin(), i->overload());
+            if (u == passes::SamplerUse::Compare || u == passes::SamplerUse::Either)
+                compared_.insert(i);
+        }
+    }
+
     void error(const std::string& code, SourceLoc loc, const std::string& msg) {
         if (seen_.insert(code + msg).second) d_.error(code, loc, msg);
     }
@@ -190,16 +222,11 @@ private:
         if (inst->type()) type(inst->type(), loc);
         switch (inst->op()) {
         case Op::Builtin: {
-            std::string why = builtinUnsupported(t_, *inst);
+            std::string why = builtinUnsupported(t_, *inst, compared_.count(inst) > 0);
             if (!why.empty())
                 error("C3004", loc,
                       std::string("function \"") + builtinName(inst->builtin()) +
                           "\" not supported in this profile (" + why + ")");
-            if (builtinDropsShadowCompare(*inst))
-                warning("C3508", loc,
-                        std::string("shadow comparison of \"") + builtinName(inst->builtin()) +
-                            "\" is not performed in GLSL output; the texture is sampled "
-                            "with the compare coordinate dropped");
             break;
         }
         case Op::Discard:
@@ -232,6 +259,7 @@ private:
     std::set<std::string> seen_;
     std::unordered_set<const Type*> checked_;
     std::unordered_set<const Function*> functions_;
+    std::unordered_set<const Instruction*> compared_;
 };
 
 } // namespace

@@ -246,22 +246,33 @@ std::string EmitContext::typeName(const Type* t) {
     }
     case Type::Kind::Struct:
         return structNameOf(t);
-    case Type::Kind::Sampler:
-        samplersUsed.insert(t->samplerDim());
+    case Type::Kind::Sampler: {
+        std::string n = "sampler2D";
         switch (t->samplerDim()) {
         case SamplerDim::Dim1D:
-            return "sampler1D";
+            n = "sampler1D";
+            break;
         case SamplerDim::Dim3D:
             if (target.sampler3DNeedsExtension()) requireExtension("GL_OES_texture_3D");
-            return "sampler3D";
+            n = "sampler3D";
+            break;
         case SamplerDim::Cube:
-            return "samplerCube";
+            n = "samplerCube";
+            break;
         case SamplerDim::Rect:
             if (target.samplerRectNeedsExtension()) requireExtension("GL_ARB_texture_rectangle");
-            return "sampler2DRect";
+            n = "sampler2DRect";
+            break;
         default:
-            return "sampler2D";
+            break;
         }
+        if (t->isShadowSampler()) {
+            n += "Shadow";
+            if (target.es && target.version < 300) requireExtension("GL_EXT_shadow_samplers");
+        }
+        samplersUsed.insert(n);
+        return n;
+    }
     case Type::Kind::String:
         return "int"; // never printed for valid programs
     case Type::Kind::Pointer:

@@ -123,8 +123,8 @@ public:
     // `enable`: used where the core language already has the feature but some
     // front ends (glslang) still ask for the extension.
     std::vector<std::pair<std::string, bool>> extensions;
-    std::set<ir::SamplerDim> samplersUsed;
-    NameSet names; // module scope
+    std::set<std::string> samplersUsed; // GLSL sampler type names printed
+    NameSet names;                      // module scope
 
     std::unordered_map<const ir::Instruction*, std::string> globalName;
     std::unordered_map<const ir::Function*, std::string> functionName;

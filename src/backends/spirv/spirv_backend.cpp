@@ -1,7 +1,8 @@
 // SPIR-V backend driver: canGenerate, generate (Raise + Emit), disassemble, validate.
 //
 // Design: generate() first runs WidenVaryings exactly as the GLSL backend does (COLOR/
-// TEXCOORD/FOG varyings become float4), so the SPIR-V and GLSL interfaces match. Then:
+// TEXCOORD/FOG varyings become float4), so the SPIR-V and GLSL interfaces match, and
+// ShadowSamplers (samplers read by shadow-compare lookups get Depth = 1 images). Then:
 //   - every non-sampler uniform becomes a member (Cg name, OpMemberName) of one std140
 //     block `cgc_Uniforms` (variable `cgc_uniforms`, Binding 0 of the stage's set:
 //     DescriptorSet 0 for vertex programs, 1 for fragment programs);
@@ -14,6 +15,7 @@
 // so generate() never produces a module that fails validation.
 #include "spirv_internal.h"
 
+#include "ir/passes/shadow_samplers.h"
 #include "ir/passes/widen_varyings.h"
 #include "profiles/semantics.h"
 
@@ -223,6 +225,21 @@ bool canGenerate(const Module& m, const Profile& profile, DiagnosticEngine& diag
         if (g->space() == AddressSpace::Input && g->interface().builtin == BuiltinVar::FrontFacing)
             frontFacing.insert(g);
     }
+    // Samplers read with and without a shadow comparison (ir/passes/shadow_samplers.h).
+    for (const passes::SamplerGroupReport& r : passes::analyzeShadowSamplers(m)) {
+        std::string name = r.name.empty() ? "a sampler" : "sampler '" + r.name + "'";
+        std::string cmp = builtinName(r.compare->builtin());
+        if (r.plain)
+            c.error("C3613", r.plain->loc(),
+                    name + " is read both with a shadow comparison (\"" + cmp + "\", line " +
+                        std::to_string(r.compare->loc().line) + ") and without one (\"" +
+                        builtinName(r.plain->builtin()) +
+                        "\"): one combined image sampler cannot be both; use two samplers");
+        else if (r.aggregate)
+            c.error("C3613", r.compare->loc(),
+                    "shadow comparison (\"" + cmp +
+                        "\") of a sampler in a struct or array is not supported");
+    }
     for (const Function* f : m.functions()) {
         c.type(f->returnType(), {});
         for (const Param* p : f->params()) c.type(p->type(), {});
@@ -238,6 +255,7 @@ SpirvOutput generate(Module& m, const Profile& profile) {
     wc.scalarFog = false;
     wc.replaced = &widened;
     passes::WidenVaryings(m, wc);
+    passes::ShadowSamplers(m);
 
     // ---- Emit
     SpirvOutput out;

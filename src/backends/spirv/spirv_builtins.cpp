@@ -14,10 +14,13 @@
 //   mul(A, B) -> OpMatrixTimesMatrix(b, a) (Cg RxC matrix = R columns of C-vectors)
 //   determinant/transpose -> Determinant/OpTranspose (transpose of Cg = transpose here)
 //   textures: tex* -> OpImageSample{,Proj}ImplicitLod (ExplicitLod Lod 0 in vertex
-//   programs); shadow-compare overloads drop the compare component (as GLSL);
+//   programs); shadow-compare overloads (their sampler's image has Depth = 1, see
+//   ir/passes/shadow_samplers.h) -> OpImageSample{,Proj}Dref{Implicit,Explicit}Lod with the
+//   compare value as Dref (tex1D: s.y, tex2D: s.z, texCUBE: s.w, tex1Dproj: s.y, q in s.z,
+//   tex2Dproj on a shadow sampler: s.z, q in s.w; tex*cmpbias/cmplod: Bias/Lod s.w), the
+//   float result smeared to float4;
 //   tex2Dproj(s, float4) moves q into the third component; texCUBEproj divides by w;
 //   tex*lod -> ExplicitLod Lod t.w; tex*bias -> Bias t.w; tex*(s, t, dx, dy) -> Grad
-//   (texCUBE(s, float4) and the other shadow forms drop the compare component);
 //   tex*fetch -> OpImage + OpImageFetch (Lod t.w); tex*size -> OpImageQuerySizeLod padded
 //   to int3 with zeros (capability ImageQuery)
 //   ddx/ddy/fwidth -> OpDPdx/OpDPdy/OpFwidth; clip(x) -> if (any(x < 0)) OpKill;
@@ -122,6 +125,32 @@ struct B {
         return op(spv::OpImageSampleImplicitLod, rt(),
                   {a(0), lanes(t, std::move(l)), spv::ImageOperandsBiasMask, lanes(t, {3})});
     }
+    // Shadow-compare lookups (the sampler's image has Depth = 1): coordinate lanes `l` of
+    // argument 1 (one lane: a scalar), the compare value in lane `ref`; the float result is
+    // smeared to float4. `extra`: Grad (dx, dy = arguments 2, 3), Lod or Bias (lane 3).
+    enum class Extra { None, Grad, Lod, Bias };
+    uint32_t dref(std::vector<uint32_t> l, uint32_t ref, bool proj, Extra extra = Extra::None) {
+        uint32_t t = a(1);
+        uint32_t coord = lanes(t, std::move(l));
+        uint32_t d = lanes(t, {ref});
+        std::vector<uint32_t> ops{a(0), coord, d};
+        bool explicitLod = extra == Extra::Grad || extra == Extra::Lod;
+        if (extra == Extra::Grad) ops.insert(ops.end(), {spv::ImageOperandsGradMask, a(2), a(3)});
+        if (extra == Extra::Lod) ops.insert(ops.end(), {spv::ImageOperandsLodMask, lanes(t, {3})});
+        if (extra == Extra::Bias)
+            ops.insert(ops.end(), {spv::ImageOperandsBiasMask, lanes(t, {3})});
+        if (extra == Extra::None && vertex()) {
+            ops.insert(ops.end(), {spv::ImageOperandsLodMask, w.constFloat(0)});
+            explicitLod = true;
+        }
+        spv::Op o = proj ? (explicitLod ? spv::OpImageSampleProjDrefExplicitLod
+                                        : spv::OpImageSampleProjDrefImplicitLod)
+                         : (explicitLod ? spv::OpImageSampleDrefExplicitLod
+                                        : spv::OpImageSampleDrefImplicitLod);
+        uint32_t r = op(o, w.floatType(), ops);
+        return op(spv::OpCompositeConstruct, rt(), {r, r, r, r});
+    }
+    bool shadow() const { return ty(0)->isShadowSampler(); }
     uint32_t sample(uint32_t coord, bool proj) {
         uint32_t s = a(0);
         uint32_t f4 = w.vectorType(w.floatType(), 4);
@@ -310,16 +339,22 @@ uint32_t lower(B& b) {
     case BuiltinFn::Refract:
         return b.all(GLSLstd450Refract);
     case BuiltinFn::Tex1D:
+        if (b.shadow() && in.overload() == 1) return b.dref({0}, 1, false);
+        if (b.shadow() && in.overload() == 3) return b.dref({0}, 1, false, B::Extra::Grad);
         if (in.overload() == 2) return b.grad({});
         if (in.overload() == 3) return b.grad({0});
         return b.sample(in.overload() == 1 ? b.lanes(b.a(1), {0}) : b.a(1), false);
     case BuiltinFn::Tex1DProj:
+        if (b.shadow() && in.overload() == 1) return b.dref({0, 2}, 1, true);
         return b.sample(in.overload() == 1 ? b.lanes(b.a(1), {0, 2}) : b.a(1), true);
     case BuiltinFn::Tex2D:
+        if (b.shadow() && in.overload() == 1) return b.dref({0, 1}, 2, false);
+        if (b.shadow() && in.overload() == 3) return b.dref({0, 1}, 2, false, B::Extra::Grad);
         if (in.overload() == 2) return b.grad({});
         if (in.overload() == 3) return b.grad({0, 1});
         return b.sample(in.overload() == 1 ? b.lanes(b.a(1), {0, 1}) : b.a(1), false);
     case BuiltinFn::Tex2DProj:
+        if (b.shadow()) return b.dref({0, 1, 3}, 2, true);
         return b.sample(in.overload() == 1 ? b.lanes(b.a(1), {0, 1, 3}) : b.a(1), true);
     case BuiltinFn::Tex2DLod:
         return b.lod({0, 1});
@@ -329,6 +364,14 @@ uint32_t lower(B& b) {
         return b.lod({0});
     case BuiltinFn::Tex1DBias:
         return b.bias({0});
+    case BuiltinFn::Tex1DCmpBias:
+        return b.dref({0}, 1, false, B::Extra::Bias);
+    case BuiltinFn::Tex1DCmpLod:
+        return b.dref({0}, 1, false, B::Extra::Lod);
+    case BuiltinFn::Tex2DCmpBias:
+        return b.dref({0, 1}, 2, false, B::Extra::Bias);
+    case BuiltinFn::Tex2DCmpLod:
+        return b.dref({0, 1}, 2, false, B::Extra::Lod);
     case BuiltinFn::Tex3DLod:
     case BuiltinFn::TexCUBELod:
         return b.lod({0, 1, 2});
@@ -352,6 +395,8 @@ uint32_t lower(B& b) {
         if (in.overload() == 1) return b.grad({});
         return b.sample(b.a(1), false);
     case BuiltinFn::TexCUBE:
+        if (b.shadow() && in.overload() == 1) return b.dref({0, 1, 2}, 3, false);
+        if (b.shadow() && in.overload() == 3) return b.dref({0, 1, 2}, 3, false, B::Extra::Grad);
         if (in.overload() == 1) return b.sample(b.lanes(b.a(1), {0, 1, 2}), false);
         if (in.overload() == 2) return b.grad({});
         if (in.overload() == 3) return b.grad({0, 1, 2});

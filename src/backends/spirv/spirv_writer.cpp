@@ -187,7 +187,8 @@ uint32_t ModuleWriter::type(const Type* t) {
         default:
             break;
         }
-        uint32_t image = cachedType(spv::OpTypeImage, {floatType(), uint32_t(dim), 0, 0, 0, 1,
+        uint32_t depth = t->isShadowSampler() ? 1 : 0;
+        uint32_t image = cachedType(spv::OpTypeImage, {floatType(), uint32_t(dim), depth, 0, 0, 1,
                                                        uint32_t(spv::ImageFormatUnknown)});
         r = cachedType(spv::OpTypeSampledImage, {image});
         break;

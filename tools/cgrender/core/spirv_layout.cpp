@@ -104,6 +104,10 @@ public:
                     s.dim = SamplerDim::Other;
                     break;
                 }
+                // OpTypeImage operands: sampled type, Dim, Depth, Arrayed, MS, Sampled, format.
+                s.depth = image.operands.size() > 2 && image.operands[2] == 1;
+                s.arrayed = image.operands.size() > 3 && image.operands[3] == 1;
+                s.multisampled = image.operands.size() > 4 && image.operands[4] == 1;
                 out.samplers.push_back(s);
             }
         }

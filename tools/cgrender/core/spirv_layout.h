@@ -43,6 +43,9 @@ struct SamplerBinding {
     std::string name; // emitted name of the sampler variable
     uint32_t set = 0, binding = 0;
     SamplerDim dim = SamplerDim::Dim2D;
+    bool depth = false;        // image Depth = 1: a depth-compare (shadow) lookup
+    bool arrayed = false;      // image Arrayed = 1 (sampler1DArray, sampler2DArray, ...)
+    bool multisampled = false; // image MS = 1
 };
 
 struct ModuleLayout {

@@ -389,6 +389,36 @@ std::optional<TextureData> makeTexture(const std::string& spec, std::string& err
         }
         return makeSolid(c);
     }
+    if (form == "faces" || form == "layers" || form == "layers1d") {
+        // 1x1 texels, one colour per cube face / array layer; nearest, clamp to edge.
+        size_t n = parts.size() - 1;
+        bool cube = form == "faces";
+        if (cube ? n != 6 : (n < 1 || n > 256)) {
+            error = "texture '" + std::string(form) + "': expected " +
+                    (cube ? "six colours (+X, -X, +Y, -Y, +Z, -Z)" : "1 to 256 colours") +
+                    " r,g,b,a separated by ':', got '" + spec + "'";
+            return std::nullopt;
+        }
+        TextureData t;
+        t.kind = cube               ? TextureKind::Cube
+                 : form == "layers" ? TextureKind::Tex2D
+                                    : TextureKind::Tex1D;
+        t.arrayed = !cube;
+        t.width = t.height = 1;
+        t.depth = int(n);
+        t.linearFilter = false;
+        t.clampToEdge = true;
+        for (size_t i = 1; i <= n; ++i) {
+            Rgba c;
+            if (!parseRgba(parts[i], c)) {
+                error = "texture '" + std::string(form) + "': colours must be r,g,b,a, got '" +
+                        std::string(parts[i]) + "'";
+                return std::nullopt;
+            }
+            t.texels.insert(t.texels.end(), {c.r, c.g, c.b, c.a});
+        }
+        return t;
+    }
     if (form == "envcube") {
         int n = 0;
         if (!parseSizeArg(parts, "envcube", kDefaultEnvSize, 1, kMaxEnvSize, n, error))
@@ -404,7 +434,8 @@ std::optional<TextureData> makeTexture(const std::string& spec, std::string& err
     error = "unknown texture '" + spec +
             "' (expected checker[:N[:r,g,b,a:r,g,b,a]], gradient, image:PATH, data:PATH, "
             "envcube[:N], "
-            "phantom[:N], solid:r,g,b,a or 1d-gradient)";
+            "phantom[:N], solid:r,g,b,a, faces:C:C:C:C:C:C, layers:C:..., layers1d:C:... or "
+            "1d-gradient)";
     return std::nullopt;
 }
 

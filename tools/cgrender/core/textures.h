@@ -18,7 +18,8 @@ enum class TextureKind { Tex1D, Tex2D, Tex3D, Cube };
 
 struct TextureData {
     TextureKind kind = TextureKind::Tex2D;
-    int width = 0, height = 1, depth = 1; // depth: 3D slices, or 6 for Cube
+    int width = 0, height = 1, depth = 1; // depth: 3D slices, 6 for Cube, or array layers
+    bool arrayed = false;                 // Tex1D / Tex2D array of `depth` layers
     std::vector<float> texels;            // width * height * depth * 4 floats
     bool linearFilter = true;             // false: nearest (e.g. checker for exact probes)
     bool clampToEdge = false;             // false: repeat
@@ -55,6 +56,12 @@ struct TextureData {
 //                                   then z slices, each from coordinate 0 up
 //   solid:r,g,b,a                   2D, 1x1 constant colour
 //   1d-gradient                     1D, 256 texels, r = g = b = u
+//   faces:C:C:C:C:C:C               Cube, 1x1 faces of the colours C = r,g,b,a in layer
+//                                   order +X, -X, +Y, -Y, +Z, -Z; nearest, clamp to edge
+//   layers:C[:C...]                 2D array, one 1x1 layer per colour (layer 0 first);
+//   layers1d:C[:C...]               1D array, likewise; both nearest, clamp to edge
+// A shadow-compare sampler (image Depth = 1) gets the texture's red channel as depths in
+// 0..1 (a D32_SFLOAT image; the renderer checks the range).
 // Filtering/wrapping: checker and solid nearest + repeat; image linear + repeat; data nearest +
 // clamp to edge; gradient, 1d-gradient, envcube and phantom linear + clamp to edge.
 // (Outputs of earlier passes, `pass:NAME`, are resolved by the renderer, not here.)
