@@ -489,6 +489,36 @@ R shadowBias(Call& c, const TexDim& d, Expr coord) {
     return smearShadow(c, c.fn(n, {c.arg(0), coord, c.lanes(1, "w")}));
 }
 
+// ---------------------------------------------------------------- arrays, buffers, MS
+// Array textures (1.30+; sampler2DArray also ES 3.00; samplerCubeArray 4.00): GLSL takes the
+// layer as the coordinate's last component, as Cg does, so most forms pass the coordinate
+// through. GLSL has no projective array lookups: the coordinates (and the compare value) are
+// divided by q, the layer is not.
+Expr div(Call& c, const char* lanes, const char* q) {
+    return binaryExpr(c.lanes(1, lanes), "/", c.lanes(1, q), kMultiplicative);
+}
+
+// A lookup that may compare: texture*(s, args...), smeared when the sampler is a shadow one.
+R maybeShadow(Call& c, const std::string& fn, const std::vector<Expr>& args) {
+    Expr r = c.fn(fn, args);
+    return isShadow(c) ? c.fn("vec4", {r}) : r;
+}
+
+// texelFetch(s, t.<lanes>, t.w) for arrays; size queries padded to ivec3.
+R arrayFetch(Call& c, const char* lanes) {
+    Expr t = c.cheap(1);
+    std::vector<int> l;
+    for (const char* p = lanes; *p; ++p) l.push_back(*p - 'x');
+    return c.fn("texelFetch", {c.arg(0), swizzled(t, l, 4), swizzled(t, {3}, 4)});
+}
+
+R paddedSize(Call& c, Expr size, int dims) {
+    if (dims == 3) return size;
+    std::vector<Expr> parts{size};
+    for (int i = dims; i < 3; ++i) parts.push_back(Expr("0", kPostfix, true));
+    return c.fn("ivec3", parts);
+}
+
 constexpr Lowering kLowerings[] = {
     {BuiltinFn::Abs, [](Call& c) -> R { return intAware(c, "abs"); }},
     {BuiltinFn::Acos, [](Call& c) -> R { return direct(c, "acos"); }},
@@ -727,6 +757,72 @@ constexpr Lowering kLowerings[] = {
     {BuiltinFn::Tex3DSize, [](Call& c) -> R { return sizeQuery(c, k3D); }},
     {BuiltinFn::TexCUBESize, [](Call& c) -> R { return sizeQuery(c, kCube); }},
     {BuiltinFn::TexRECTSize, [](Call& c) -> R { return sizeQuery(c, kRect); }},
+    {BuiltinFn::Tex1DArray,
+     [](Call& c) -> R {
+         if (c.overload() >= 2)
+             return maybeShadow(c, "textureGrad", {c.arg(0), c.arg(1), c.arg(2), c.arg(3)});
+         return maybeShadow(c, "texture", {c.arg(0), c.arg(1)});
+     }},
+    {BuiltinFn::Tex1DArrayProj,
+     [](Call& c) -> R {
+         if (c.overload() == 0)
+             return c.fn("texture", {c.arg(0), c.fn("vec2", {div(c, "x", "z"), c.lanes(1, "y")})});
+         return maybeShadow(
+             c, "texture",
+             {c.arg(0), c.fn("vec3", {div(c, "x", "w"), c.lanes(1, "y"), div(c, "z", "w")})});
+     }},
+    {BuiltinFn::Tex1DArrayLod,
+     [](Call& c) -> R { return c.fn("textureLod", {c.arg(0), c.lanes(1, "xy"), c.lanes(1, "w")}); }},
+    {BuiltinFn::Tex1DArrayBias,
+     [](Call& c) -> R { return c.fn("texture", {c.arg(0), c.lanes(1, "xy"), c.lanes(1, "w")}); }},
+    {BuiltinFn::Tex1DArrayCmpBias,
+     [](Call& c) -> R {
+         return maybeShadow(c, "texture", {c.arg(0), c.lanes(1, "xyz"), c.lanes(1, "w")});
+     }},
+    {BuiltinFn::Tex1DArrayCmpLod,
+     [](Call& c) -> R {
+         return maybeShadow(c, "textureLod", {c.arg(0), c.lanes(1, "xyz"), c.lanes(1, "w")});
+     }},
+    {BuiltinFn::Tex1DArrayFetch, [](Call& c) -> R { return arrayFetch(c, "xy"); }},
+    {BuiltinFn::Tex1DArraySize,
+     [](Call& c) -> R { return paddedSize(c, c.fn("textureSize", {c.arg(0), c.arg(1)}), 2); }},
+    {BuiltinFn::Tex2DArray,
+     [](Call& c) -> R {
+         if (c.overload() >= 2)
+             return maybeShadow(c, "textureGrad", {c.arg(0), c.arg(1), c.arg(2), c.arg(3)});
+         return maybeShadow(c, "texture", {c.arg(0), c.arg(1)});
+     }},
+    {BuiltinFn::Tex2DArrayProj,
+     [](Call& c) -> R {
+         return c.fn("texture", {c.arg(0), c.fn("vec3", {div(c, "xy", "w"), c.lanes(1, "z")})});
+     }},
+    {BuiltinFn::Tex2DArrayLod,
+     [](Call& c) -> R {
+         return c.fn("textureLod", {c.arg(0), c.lanes(1, "xyz"), c.lanes(1, "w")});
+     }},
+    {BuiltinFn::Tex2DArrayBias,
+     [](Call& c) -> R { return c.fn("texture", {c.arg(0), c.lanes(1, "xyz"), c.lanes(1, "w")}); }},
+    {BuiltinFn::Tex2DArrayFetch, [](Call& c) -> R { return arrayFetch(c, "xyz"); }},
+    {BuiltinFn::Tex2DArraySize,
+     [](Call& c) -> R { return paddedSize(c, c.fn("textureSize", {c.arg(0), c.arg(1)}), 3); }},
+    {BuiltinFn::TexCUBEArray,
+     [](Call& c) -> R {
+         if (c.overload() == 1) return c.all("textureGrad");
+         return c.all("texture");
+     }},
+    {BuiltinFn::TexCUBEArrayLod, [](Call& c) -> R { return c.all("textureLod"); }},
+    {BuiltinFn::TexCUBEArrayBias, [](Call& c) -> R { return c.all("texture"); }},
+    {BuiltinFn::TexCUBEArraySize,
+     [](Call& c) -> R { return paddedSize(c, c.fn("textureSize", {c.arg(0), c.arg(1)}), 3); }},
+    {BuiltinFn::TexBUF, [](Call& c) -> R { return c.all("texelFetch"); }},
+    {BuiltinFn::TexBUFSize,
+     [](Call& c) -> R { return paddedSize(c, c.fn("textureSize", {c.arg(0)}), 1); }},
+    {BuiltinFn::Tex2DMSFetch, [](Call& c) -> R { return c.all("texelFetch"); }},
+    {BuiltinFn::Tex2DMSSize,
+     [](Call& c) -> R { return paddedSize(c, c.fn("textureSize", {c.arg(0)}), 2); }},
+    {BuiltinFn::Tex2DMSArrayFetch, [](Call& c) -> R { return c.all("texelFetch"); }},
+    {BuiltinFn::Tex2DMSArraySize,
+     [](Call& c) -> R { return paddedSize(c, c.fn("textureSize", {c.arg(0)}), 3); }},
     {BuiltinFn::Ddx,
      [](Call& c) -> R {
          if (c.t.derivativesNeedExtension()) c.ctx.requireExtension("GL_OES_standard_derivatives");

@@ -12,6 +12,8 @@
 //   C3501  a type GLSL (or this version) cannot express: matrices with a dimension of 1,
 //          int/bool matrices, non-square matrices before 1.20 / ES 3.00, 1D and
 //          rectangle samplers on ES, untyped samplers, arrays of arrays before 4.30,
+//          array samplers before 1.30 / ES 3.00 (1D arrays: not ES; cube arrays: 4.00),
+//          samplerBUF before 1.40, sampler2DMS / sampler2DMSARRAY before 1.50,
 //          unsized arrays, strings
 //   C3503  discard in a vertex program
 //   C3504  integer bitwise / shift operators before GLSL 1.30 / ES 3.00
@@ -144,6 +146,34 @@ private:
             case SamplerDim::Rect:
                 if (!t_.samplerRect())
                     error("C3501", loc, "samplerRECT is not available in " + versionName());
+                break;
+            case SamplerDim::Dim1DArray:
+                if (!t_.desktopAtLeast(130))
+                    error("C3501", loc,
+                          "sampler1DARRAY needs GLSL 1.30 (not GLSL ES; target: " + versionName() +
+                              ")");
+                break;
+            case SamplerDim::Dim2DArray:
+                if (!t_.modern())
+                    error("C3501", loc,
+                          "sampler2DARRAY needs GLSL 1.30 or GLSL ES 3.00 (target: " +
+                              versionName() + ")");
+                break;
+            case SamplerDim::CubeArray:
+                if (!t_.desktopAtLeast(400))
+                    error("C3501", loc,
+                          "samplerCUBEARRAY needs GLSL 4.00 (target: " + versionName() + ")");
+                break;
+            case SamplerDim::Buffer:
+                if (!t_.desktopAtLeast(140))
+                    error("C3501", loc,
+                          "samplerBUF needs GLSL 1.40 (target: " + versionName() + ")");
+                break;
+            case SamplerDim::Dim2DMS:
+            case SamplerDim::Dim2DMSArray:
+                if (!t_.desktopAtLeast(150))
+                    error("C3501", loc,
+                          ty->str() + " needs GLSL 1.50 (target: " + versionName() + ")");
                 break;
             default:
                 break;

@@ -263,6 +263,24 @@ std::string EmitContext::typeName(const Type* t) {
             if (target.samplerRectNeedsExtension()) requireExtension("GL_ARB_texture_rectangle");
             n = "sampler2DRect";
             break;
+        case SamplerDim::Dim1DArray:
+            n = "sampler1DArray";
+            break;
+        case SamplerDim::Dim2DArray:
+            n = "sampler2DArray";
+            break;
+        case SamplerDim::CubeArray:
+            n = "samplerCubeArray";
+            break;
+        case SamplerDim::Buffer:
+            n = "samplerBuffer";
+            break;
+        case SamplerDim::Dim2DMS:
+            n = "sampler2DMS";
+            break;
+        case SamplerDim::Dim2DMSArray:
+            n = "sampler2DMSArray";
+            break;
         default:
             break;
         }

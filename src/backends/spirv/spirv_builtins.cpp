@@ -87,8 +87,32 @@ struct B {
         }
         return 0;
     }
-    // The image of sampler argument 0 (OpImage).
-    uint32_t image() { return op(spv::OpImage, imageType(), {a(0)}); }
+    // The image of sampler argument 0 (OpImage; a samplerBUF is an image already).
+    uint32_t image() {
+        if (ty(0)->samplerDim() == SamplerDim::Buffer) return a(0);
+        return op(spv::OpImage, imageType(), {a(0)});
+    }
+    // Lane i of argument 1 divided by lane q (projective array lookups).
+    uint32_t divLane(uint32_t t, uint32_t i, uint32_t q) {
+        return op(spv::OpFDiv, w.floatType(), {lanes(t, {i}), lanes(t, {q})});
+    }
+    // OpImageFetch with the Sample operand (2D multisample textures): coordinate a(1), a(2).
+    uint32_t fetchSample() {
+        return op(spv::OpImageFetch, rt(), {image(), a(1), spv::ImageOperandsSampleMask, a(2)});
+    }
+    // OpImageQuerySize (no level: buffers, multisample) padded to int3.
+    uint32_t sizeNoLod(int dims) {
+        w.capabilities.insert(spv::CapabilityImageQuery);
+        uint32_t it = dims == 1 ? w.intType() : w.vectorType(w.intType(), dims);
+        uint32_t q = op(spv::OpImageQuerySize, it, {image()});
+        return pad(q, dims);
+    }
+    uint32_t pad(uint32_t q, int dims) {
+        if (dims == 3) return q;
+        uint32_t zero = w.constInt(0);
+        if (dims == 1) return op(spv::OpCompositeConstruct, rt(), {q, zero, zero});
+        return op(spv::OpCompositeConstruct, rt(), {q, zero});
+    }
     // tex*fetch(s, int4 t): texel t (dims lanes), level t.w.
     uint32_t fetch(std::vector<uint32_t> l) {
         uint32_t img = image();
@@ -372,6 +396,80 @@ uint32_t lower(B& b) {
         return b.dref({0, 1}, 2, false, B::Extra::Bias);
     case BuiltinFn::Tex2DCmpLod:
         return b.dref({0, 1}, 2, false, B::Extra::Lod);
+    case BuiltinFn::Tex1DArray:
+        if (in.overload() == 1) return b.dref({0, 1}, 2, false);
+        if (in.overload() == 2) return b.grad({});
+        if (in.overload() == 3) return b.dref({0, 1}, 2, false, B::Extra::Grad);
+        return b.sample(b.a(1), false);
+    case BuiltinFn::Tex1DArrayProj: {
+        uint32_t t = b.a(1);
+        uint32_t f2 = w.vectorType(w.floatType(), 2);
+        if (in.overload() == 0)
+            return b.sample(
+                b.op(spv::OpCompositeConstruct, f2, {b.divLane(t, 0, 2), b.lanes(t, {1})}), false);
+        uint32_t coord = b.op(spv::OpCompositeConstruct, f2, {b.divLane(t, 0, 3), b.lanes(t, {1})});
+        uint32_t d = b.divLane(t, 2, 3);
+        bool explicitLod = b.vertex();
+        std::vector<uint32_t> ops{b.a(0), coord, d};
+        if (explicitLod) ops.insert(ops.end(), {spv::ImageOperandsLodMask, w.constFloat(0)});
+        uint32_t r = b.op(explicitLod ? spv::OpImageSampleDrefExplicitLod
+                                      : spv::OpImageSampleDrefImplicitLod,
+                          w.floatType(), ops);
+        return b.op(spv::OpCompositeConstruct, b.rt(), {r, r, r, r});
+    }
+    case BuiltinFn::Tex1DArrayLod:
+        return b.lod({0, 1});
+    case BuiltinFn::Tex1DArrayBias:
+        return b.bias({0, 1});
+    case BuiltinFn::Tex1DArrayCmpBias:
+        return b.dref({0, 1}, 2, false, B::Extra::Bias);
+    case BuiltinFn::Tex1DArrayCmpLod:
+        return b.dref({0, 1}, 2, false, B::Extra::Lod);
+    case BuiltinFn::Tex1DArrayFetch:
+        return b.fetch({0, 1});
+    case BuiltinFn::Tex1DArraySize:
+        return b.size(2);
+    case BuiltinFn::Tex2DArray:
+        if (in.overload() == 1) return b.dref({0, 1, 2}, 3, false);
+        if (in.overload() == 2) return b.grad({});
+        if (in.overload() == 3) return b.dref({0, 1, 2}, 3, false, B::Extra::Grad);
+        return b.sample(b.a(1), false);
+    case BuiltinFn::Tex2DArrayProj: {
+        uint32_t t = b.a(1);
+        uint32_t f3 = w.vectorType(w.floatType(), 3);
+        return b.sample(b.op(spv::OpCompositeConstruct, f3,
+                             {b.divLane(t, 0, 3), b.divLane(t, 1, 3), b.lanes(t, {2})}),
+                        false);
+    }
+    case BuiltinFn::Tex2DArrayLod:
+        return b.lod({0, 1, 2});
+    case BuiltinFn::Tex2DArrayBias:
+        return b.bias({0, 1, 2});
+    case BuiltinFn::Tex2DArrayFetch:
+        return b.fetch({0, 1, 2});
+    case BuiltinFn::Tex2DArraySize:
+    case BuiltinFn::TexCUBEArraySize:
+        return b.size(3);
+    case BuiltinFn::TexCUBEArray:
+        if (in.overload() == 1) return b.grad({});
+        return b.sample(b.a(1), false);
+    case BuiltinFn::TexCUBEArrayLod:
+        return b.op(spv::OpImageSampleExplicitLod, b.rt(),
+                    {b.a(0), b.a(1), spv::ImageOperandsLodMask, b.a(2)});
+    case BuiltinFn::TexCUBEArrayBias:
+        return b.op(spv::OpImageSampleImplicitLod, b.rt(),
+                    {b.a(0), b.a(1), spv::ImageOperandsBiasMask, b.a(2)});
+    case BuiltinFn::TexBUF:
+        return b.op(spv::OpImageFetch, b.rt(), {b.image(), b.a(1)});
+    case BuiltinFn::TexBUFSize:
+        return b.sizeNoLod(1);
+    case BuiltinFn::Tex2DMSFetch:
+    case BuiltinFn::Tex2DMSArrayFetch:
+        return b.fetchSample();
+    case BuiltinFn::Tex2DMSSize:
+        return b.sizeNoLod(2);
+    case BuiltinFn::Tex2DMSArraySize:
+        return b.sizeNoLod(3);
     case BuiltinFn::Tex3DLod:
     case BuiltinFn::TexCUBELod:
         return b.lod({0, 1, 2});

@@ -173,10 +173,24 @@ uint32_t ModuleWriter::type(const Type* t) {
     }
     case Type::Kind::Sampler: {
         spv::Dim dim = spv::Dim2D;
+        uint32_t arrayed = isArraySamplerDim(t->samplerDim()) ? 1 : 0, ms = 0;
         switch (t->samplerDim()) {
         case SamplerDim::Dim1D:
+        case SamplerDim::Dim1DArray:
             dim = spv::Dim1D;
             capabilities.insert(spv::CapabilitySampled1D);
+            break;
+        case SamplerDim::CubeArray:
+            dim = spv::DimCube;
+            capabilities.insert(spv::CapabilitySampledCubeArray);
+            break;
+        case SamplerDim::Buffer:
+            dim = spv::DimBuffer;
+            capabilities.insert(spv::CapabilitySampledBuffer);
+            break;
+        case SamplerDim::Dim2DMS:
+        case SamplerDim::Dim2DMSArray:
+            ms = 1;
             break;
         case SamplerDim::Dim3D:
             dim = spv::Dim3D;
@@ -188,9 +202,10 @@ uint32_t ModuleWriter::type(const Type* t) {
             break;
         }
         uint32_t depth = t->isShadowSampler() ? 1 : 0;
-        uint32_t image = cachedType(spv::OpTypeImage, {floatType(), uint32_t(dim), depth, 0, 0, 1,
-                                                       uint32_t(spv::ImageFormatUnknown)});
-        r = cachedType(spv::OpTypeSampledImage, {image});
+        uint32_t image = cachedType(spv::OpTypeImage, {floatType(), uint32_t(dim), depth, arrayed,
+                                                       ms, 1, uint32_t(spv::ImageFormatUnknown)});
+        // A samplerBUF is a uniform texel buffer: the image itself, read by OpImageFetch.
+        r = dim == spv::DimBuffer ? image : cachedType(spv::OpTypeSampledImage, {image});
         break;
     }
     case Type::Kind::Pointer:

@@ -15,7 +15,11 @@ SamplerUse builtinSamplerUse(BuiltinFn fn, int overload) {
         // overloads: (s, t) (s, t + compare) (s, t, dx, dy) (s, t + compare, dx, dy)
         return overload == 1 || overload == 3 ? SamplerUse::Compare : SamplerUse::Plain;
     case BuiltinFn::Tex1DProj:
+    case BuiltinFn::Tex1DArrayProj:
         return overload == 1 ? SamplerUse::Compare : SamplerUse::Plain;
+    case BuiltinFn::Tex1DArray:
+    case BuiltinFn::Tex2DArray:
+        return overload == 1 || overload == 3 ? SamplerUse::Compare : SamplerUse::Plain;
     case BuiltinFn::Tex2DProj:
     case BuiltinFn::TexRECTProj:
         return overload == 1 ? SamplerUse::Either : SamplerUse::Plain;
@@ -23,12 +27,17 @@ SamplerUse builtinSamplerUse(BuiltinFn fn, int overload) {
     case BuiltinFn::Tex1DCmpLod:
     case BuiltinFn::Tex2DCmpBias:
     case BuiltinFn::Tex2DCmpLod:
+    case BuiltinFn::Tex1DArrayCmpBias:
+    case BuiltinFn::Tex1DArrayCmpLod:
         return SamplerUse::Compare;
     case BuiltinFn::Tex1DSize:
     case BuiltinFn::Tex2DSize:
     case BuiltinFn::Tex3DSize:
     case BuiltinFn::TexCUBESize:
     case BuiltinFn::TexRECTSize:
+    case BuiltinFn::Tex1DArraySize:
+    case BuiltinFn::Tex2DArraySize:
+    case BuiltinFn::TexCUBEArraySize:
         return SamplerUse::Size;
     default:
         break;
