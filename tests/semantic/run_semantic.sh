@@ -21,6 +21,9 @@
 #   // probe: X,Y             the probed pixel (default 4,4)
 #   // render: no             compile and validate only (e.g. vertex inputs cgrender's meshes
 #                             lack, MRT outputs: cgrender writes COLOR0 only)
+#   // render: spirv          render through cgc's SPIR-V only (e.g. rectangle textures: cgc's
+#                             SPIR-V reads them as 2D images; GLSL's sampler2DRect has no Vulkan
+#                             equivalent)
 #   // refuse: TARGET CODE    as above; TARGET also glslv-110/330/300es, spirvv, spirvf
 # Programs with a main_v are also compiled for glslv 110/330/300es and spirvv, and every
 # program for spirvf (SPIR-V is validated inside cgc).
@@ -94,6 +97,7 @@ check() {
     fi
     for path in spirv glsl; do
         [ "$render" = no ] && break
+        [ "$render" = spirv ] && [ "$path" = glsl ] && continue
         out=$(timeout 60 "$CGRENDER" "${vsargs[@]}" --fs "$f:main_f" --path "$path" --size 8x8 \
               --format rgba32f --probe "$probe" "${setargs[@]}" 2>&1)
         rc=$?

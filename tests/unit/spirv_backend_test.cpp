@@ -394,7 +394,7 @@ TEST(SpirvBackend, MatrixLayoutOffsets) {
     expectContains(g.text, "OpMatrixTimesMatrix");
 }
 
-TEST(SpirvBackend, RejectsRectSamplers) {
+TEST(SpirvBackend, RectSamplersAreNormalised2DLookups) {
     auto m = std::make_unique<Module>(Stage::Fragment);
     Types t(*m);
     Builder b(*m);
@@ -402,8 +402,12 @@ TEST(SpirvBackend, RejectsRectSamplers) {
     FragShell sh = fragmentShell(*m, b);
     b.ret(b.builtin(BuiltinFn::TexRECT, 0, t.f4, {b.load(s), b.swizzle(sh.uv, {0, 1})}));
     Generated g = generateChecked(*m);
-    EXPECT_FALSE(g.ok);
-    expectContains(g.diagnostics, "C3601");
+    ASSERT_TRUE(g.ok) << g.diagnostics;
+    // docs/spirv.md: a 2D image; texel coordinates divided by the level-0 size.
+    expectContains(g.text, "OpTypeImage %float 2D 0 0 0 1 Unknown");
+    expectContains(g.text, "OpImageQuerySizeLod");
+    expectContains(g.text, "OpConvertSToF");
+    expectContains(g.text, "OpFDiv");
 }
 
 TEST(SpirvBackend, FragmentBuiltinVariables) {
@@ -643,11 +647,8 @@ TEST(SpirvBackend, EveryBuiltinOverloadValidates) {
                                      " N=" + std::to_string(n) +
                                      (stage == Stage::Vertex ? " vertex" : " fragment"));
                         BuiltinCase c = buildBuiltinCase(fn, int(o), n, stage, v);
-                        bool rect = fn == BuiltinFn::TexRECT || fn == BuiltinFn::TexRECTProj ||
-                                    fn == BuiltinFn::TexRECTLod || fn == BuiltinFn::TexRECTBias ||
-                                    fn == BuiltinFn::TexRECTFetch || fn == BuiltinFn::TexRECTSize;
                         bool oneByOne = fn == BuiltinFn::Determinant && o == 0;
-                        if (rect || oneByOne) {
+                        if (oneByOne) {
                             EXPECT_FALSE(c.ok);
                             ++refused;
                         } else {

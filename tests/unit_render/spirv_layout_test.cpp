@@ -143,5 +143,20 @@ TEST(SpirvLayout, ShadowSamplersAreDepthImages) {
     }
 }
 
+TEST(SpirvLayout, ArrayAndRectSamplers) {
+    // Arrayed = 1 for array samplers; a samplerRECT is a 2D image in cgc's SPIR-V.
+    ModuleLayout l = readModuleLayout(
+        compileSpirv("float4 main_f(float2 uv : TEXCOORD0, uniform sampler2DARRAY layers,"
+                     " uniform samplerRECT rect) : COLOR"
+                     " { return tex2DARRAY(layers, float3(uv, 1)) + texRECT(rect, uv * 64); }",
+                     "spirvf", "main_f"));
+    ASSERT_EQ(l.samplers.size(), 2u);
+    for (const SamplerBinding& s : l.samplers) {
+        EXPECT_EQ(s.dim, SamplerDim::Dim2D) << s.name;
+        EXPECT_EQ(s.arrayed, s.name == "layers") << s.name;
+        EXPECT_FALSE(s.depth);
+    }
+}
+
 } // namespace
 } // namespace cgrender

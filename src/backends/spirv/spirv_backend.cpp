@@ -69,8 +69,6 @@ public:
             }
             break;
         case Type::Kind::Sampler:
-            if (t->samplerDim() == SamplerDim::Rect)
-                error("C3601", loc, "samplerRECT is not supported yet");
             if (t->samplerDim() == SamplerDim::Generic)
                 error("C3601", loc, "generic sampler type is not supported");
             break;

@@ -24,7 +24,10 @@
 //   tex*fetch -> OpImage + OpImageFetch (Lod t.w); tex*size -> OpImageQuerySizeLod padded
 //   to int3 with zeros (capability ImageQuery)
 //   ddx/ddy/fwidth -> OpDPdx/OpDPdy/OpFwidth; clip(x) -> if (any(x < 0)) OpKill;
-//   debug -> nothing. RECT samplers and tex*RECT* are rejected by canGenerate (C3601).
+//   debug -> nothing. RECT samplers: 2D images read with normalised coordinates, texel
+//   coordinates (and explicit derivatives) divided by OpImageQuerySizeLod(image, 0);
+//   texRECTproj: Proj lookups of (xy / size, q); texRECTlod/bias: plain lookups (one level);
+//   texRECTfetch: OpImageFetch of the texel, Lod 0; texRECTsize: the level-0 size (docs/spirv.md).
 #include "spirv_internal.h"
 
 namespace cgc::spirv {
@@ -156,23 +159,43 @@ struct B {
     uint32_t dref(std::vector<uint32_t> l, uint32_t ref, bool proj, Extra extra = Extra::None) {
         uint32_t t = a(1);
         uint32_t coord = lanes(t, std::move(l));
-        uint32_t d = lanes(t, {ref});
+        std::vector<uint32_t> more;
+        if (extra == Extra::Grad) more = {spv::ImageOperandsGradMask, a(2), a(3)};
+        if (extra == Extra::Lod) more = {spv::ImageOperandsLodMask, lanes(t, {3})};
+        if (extra == Extra::Bias) more = {spv::ImageOperandsBiasMask, lanes(t, {3})};
+        return drefOp(coord, lanes(t, {ref}), proj, more);
+    }
+    // The Dref lookup itself: image operands `more` (none: implicit level, Lod 0 in vertex
+    // programs); Grad and Lod make it an explicit-level lookup.
+    uint32_t drefOp(uint32_t coord, uint32_t d, bool proj, std::vector<uint32_t> more) {
         std::vector<uint32_t> ops{a(0), coord, d};
-        bool explicitLod = extra == Extra::Grad || extra == Extra::Lod;
-        if (extra == Extra::Grad) ops.insert(ops.end(), {spv::ImageOperandsGradMask, a(2), a(3)});
-        if (extra == Extra::Lod) ops.insert(ops.end(), {spv::ImageOperandsLodMask, lanes(t, {3})});
-        if (extra == Extra::Bias)
-            ops.insert(ops.end(), {spv::ImageOperandsBiasMask, lanes(t, {3})});
-        if (extra == Extra::None && vertex()) {
-            ops.insert(ops.end(), {spv::ImageOperandsLodMask, w.constFloat(0)});
+        bool explicitLod = !more.empty() && more[0] != spv::ImageOperandsBiasMask;
+        if (more.empty() && vertex()) {
+            more = {spv::ImageOperandsLodMask, w.constFloat(0)};
             explicitLod = true;
         }
+        ops.insert(ops.end(), more.begin(), more.end());
         spv::Op o = proj ? (explicitLod ? spv::OpImageSampleProjDrefExplicitLod
                                         : spv::OpImageSampleProjDrefImplicitLod)
                          : (explicitLod ? spv::OpImageSampleDrefExplicitLod
                                         : spv::OpImageSampleDrefImplicitLod);
         uint32_t r = op(o, w.floatType(), ops);
         return op(spv::OpCompositeConstruct, rt(), {r, r, r, r});
+    }
+    // RECT textures: a 2D image read with normalised coordinates, the texel coordinates divided
+    // by the level-0 size (OpImageQuerySizeLod; docs/spirv.md).
+    uint32_t f2() { return w.vectorType(w.floatType(), 2); }
+    uint32_t rectSizeInt() {
+        w.capabilities.insert(spv::CapabilityImageQuery);
+        return op(spv::OpImageQuerySizeLod, w.vectorType(w.intType(), 2), {image(), w.constInt(0)});
+    }
+    uint32_t rectSize() { return op(spv::OpConvertSToF, f2(), {rectSizeInt()}); }
+    uint32_t rectNorm(uint32_t xy) { return op(spv::OpFDiv, f2(), {xy, rectSize()}); }
+    // vec3(s.xy / size, s.<q>) for the projective RECT forms.
+    uint32_t rectProjCoord(uint32_t q) {
+        uint32_t t = a(1);
+        uint32_t xy = rectNorm(lanes(t, {0, 1}));
+        return op(spv::OpCompositeConstruct, w.vectorType(w.floatType(), 3), {xy, lanes(t, {q})});
     }
     bool shadow() const { return ty(0)->isShadowSampler(); }
     uint32_t sample(uint32_t coord, bool proj) {
@@ -509,6 +532,35 @@ uint32_t lower(B& b) {
         return b.sample(
             b.op(spv::OpFDiv, f3, {xyz, b.op(spv::OpCompositeConstruct, f3, {q, q, q})}), false);
     }
+    case BuiltinFn::TexRECT: {
+        uint32_t xy = b.rectNorm(b.lanes(b.a(1), {0, 1}));
+        if (in.overload() >= 2) {
+            uint32_t size = b.rectSize();
+            std::vector<uint32_t> grad{spv::ImageOperandsGradMask,
+                                       b.op(spv::OpFDiv, b.f2(), {b.a(2), size}),
+                                       b.op(spv::OpFDiv, b.f2(), {b.a(3), size})};
+            if (b.shadow() && in.overload() == 3)
+                return b.drefOp(xy, b.lanes(b.a(1), {2}), false, grad);
+            std::vector<uint32_t> ops{b.a(0), xy};
+            ops.insert(ops.end(), grad.begin(), grad.end());
+            return b.op(spv::OpImageSampleExplicitLod, b.rt(), ops);
+        }
+        if (b.shadow() && in.overload() == 1) return b.drefOp(xy, b.lanes(b.a(1), {2}), false, {});
+        return b.sample(xy, false);
+    }
+    case BuiltinFn::TexRECTProj:
+        if (in.overload() == 0) return b.sample(b.rectProjCoord(2), true);
+        if (b.shadow()) return b.drefOp(b.rectProjCoord(3), b.lanes(b.a(1), {2}), true, {});
+        return b.sample(b.rectProjCoord(3), true);
+    case BuiltinFn::TexRECTLod: // one level: a plain lookup, as in GLSL
+    case BuiltinFn::TexRECTBias:
+        return b.sample(b.rectNorm(b.lanes(b.a(1), {0, 1})), false);
+    case BuiltinFn::TexRECTFetch: // texel coordinates as they are; no level (as GLSL)
+        return b.op(
+            spv::OpImageFetch, b.rt(),
+            {b.image(), b.intLanes(b.a(1), {0, 1}), spv::ImageOperandsLodMask, w.constInt(0)});
+    case BuiltinFn::TexRECTSize:
+        return b.pad(b.rectSizeInt(), 2);
     case BuiltinFn::Ddx:
         return b.op(spv::OpDPdx, b.rt(), {b.a(0)});
     case BuiltinFn::Ddy:
@@ -545,19 +597,6 @@ uint32_t emitBuiltin(FunctionEmitter& fe, const Instruction& inst) {
 
 bool builtinSupported(const Instruction& inst, Stage stage, std::string& why) {
     const BuiltinInfo& info = builtinInfo(inst.builtin());
-    switch (inst.builtin()) {
-    case BuiltinFn::TexRECT:
-    case BuiltinFn::TexRECTProj:
-    case BuiltinFn::TexRECTLod:
-    case BuiltinFn::TexRECTBias:
-    case BuiltinFn::TexRECTFetch:
-    case BuiltinFn::TexRECTSize:
-        why = std::string(info.name) + ": RECT textures are not supported for SPIR-V (Vulkan has "
-                                       "no rectangle textures)";
-        return false;
-    default:
-        break;
-    }
     if (info.stages == BuiltinStages::Fragment && stage != Stage::Fragment) {
         why = std::string(info.name) + " is only available in fragment programs";
         return false;
