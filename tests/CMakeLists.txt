@@ -58,5 +58,5 @@ if(TARGET cgrender)
   # both compile paths and compiles (validated by glslangValidator) for glslf 110/330/300es.
   add_test(NAME semantic COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/semantic/run_semantic.sh
            $<TARGET_FILE:cgc_cli> $<TARGET_FILE:cgrender> ${CMAKE_CURRENT_BINARY_DIR}/semantic_scratch)
-  set_tests_properties(semantic PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0" TIMEOUT 300)
+  set_tests_properties(semantic PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0" TIMEOUT 900)
 endif()

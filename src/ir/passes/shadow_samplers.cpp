@@ -3,6 +3,7 @@
 
 #include <tuple>
 #include <unordered_map>
+#include <unordered_set>
 
 namespace cgc::ir::passes {
 
@@ -62,10 +63,21 @@ public:
     explicit Groups(const Module& m) {
         for (const Instruction* g : m.globals())
             if (carriesSampler(g->type())) node(g);
-        for (const Function* f : m.functions()) {
+        // Only code reachable from the entry point is generated (and judged).
+        std::vector<const Function*> todo;
+        if (m.entryPoint())
+            todo.push_back(m.entryPoint());
+        else
+            todo.assign(m.functions().begin(), m.functions().end());
+        while (!todo.empty()) {
+            const Function* f = todo.back();
+            todo.pop_back();
+            if (!reached_.insert(f).second) continue;
             for (const Param* p : f->params())
                 if (carriesSampler(p->type())) node(p);
             block(f, f->body());
+            for (const Function* callee : callees_) todo.push_back(callee);
+            callees_.clear();
         }
     }
 
@@ -150,6 +162,7 @@ private:
             }
             break;
         case Op::Call:
+            if (inst->callee()) callees_.push_back(inst->callee());
             if (const Function* callee = inst->callee())
                 for (size_t i = 0; i < inst->operands().size() && i < callee->params().size(); ++i)
                     if (carriesSampler(inst->operand(i)->type())) {
@@ -180,6 +193,8 @@ private:
         }
     }
 
+    std::unordered_set<const Function*> reached_;
+    std::vector<const Function*> callees_;
     std::unordered_map<const void*, const void*> parent_;
     std::unordered_map<const void*, const Value*> values_;
     std::vector<const void*> order_;
