@@ -117,6 +117,30 @@ TEST(Textures, Solid) {
     expectRgba(texel(t, 0, 0), 0.25f, 0.5f, 0.75f, 0.125f);
 }
 
+// faces: a cube of 1x1 faces in layer order; layers / layers1d: array textures of 1x1 layers.
+TEST(Textures, FacesAndLayers) {
+    TextureData c = make("faces:0.1,0,0,1:0.2,0,0,1:0.3,0,0,1:0.4,0,0,1:0.5,0,0,1:0.6,0,0,1");
+    EXPECT_EQ(c.kind, TextureKind::Cube);
+    EXPECT_FALSE(c.arrayed);
+    EXPECT_EQ(c.width, 1);
+    EXPECT_EQ(c.depth, 6);
+    EXPECT_FALSE(c.linearFilter);
+    expectConsistent(c);
+    expectRgba(texel(c, 0, 0, 3), 0.4f, 0, 0, 1); // -Y
+    TextureData l = make("layers:1,0,0,1:0,1,0,1:0,0,1,1");
+    EXPECT_EQ(l.kind, TextureKind::Tex2D);
+    EXPECT_TRUE(l.arrayed);
+    EXPECT_EQ(l.depth, 3);
+    EXPECT_TRUE(l.clampToEdge);
+    expectConsistent(l);
+    expectRgba(texel(l, 0, 0, 1), 0, 1, 0, 1);
+    TextureData d = make("layers1d:0.25,0,0,1:0.75,0,0,1");
+    EXPECT_EQ(d.kind, TextureKind::Tex1D);
+    EXPECT_TRUE(d.arrayed);
+    EXPECT_EQ(d.depth, 2);
+    expectRgba(texel(d, 0, 0, 1), 0.75f, 0, 0, 1);
+}
+
 // --- envcube -------------------------------------------------------------------------------
 
 bool isSky(const float* p) {
@@ -493,6 +517,11 @@ TEST(Textures, BadSpecs) {
                          "envcube:-4",
                          "envcube:12x",
                          "envcube:8:9",
+                         "faces:1,0,0,1",
+                         "faces:1,0,0,1:1,0,0,1:1,0,0,1:1,0,0,1:1,0,0,1:1,0,0",
+                         "layers",
+                         "layers:1,0,0",
+                         "layers1d:x,0,0,1",
                          "phantom:0",
                          "phantom:100000",
                          "image:",
