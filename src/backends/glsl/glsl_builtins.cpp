@@ -65,9 +65,13 @@
 //   tex*size(s, lod)             -> textureSize(s, lod) padded to ivec3 with zeros; fetch and
 //                                   size need 1.30 / ES 3.00 (C3004), RECT ones 1.40
 //   shadow-compare overloads (tex1D(s, float2), tex1Dproj(s, float3), tex2D(s, float3),
-//   texCUBE(s, float4), texRECT(s, float3), and their explicit-derivative forms):
-//     the plain lookup with the compare coordinate dropped (canGenerate warns); a
-//     tex2Dproj(s, float4) is GLSL's projective lookup, which ignores z the same way.
+//   texCUBE(s, float4), texRECT(s, float3), their explicit-derivative forms, tex1D/2Dcmpbias,
+//   tex1D/2Dcmplod; tex2Dproj(s, float4) / texRECTproj(s, float4) when the sampler is a
+//   shadow sampler): passes/shadow_samplers.h makes the sampler sampler*Shadow, then
+//     texture / textureProj / textureGrad / textureLod (1.30+, ES 3.00), shadow1D/2D/2DRect
+//     (+Proj, Lod, GradARB) before, shadow2DEXT / shadow2DProjEXT on ES 1.00
+//     (GL_EXT_shadow_samplers); 1D coordinates become vec3(x, 0, compare); the result is
+//     smeared to vec4 (legacy: .r of the vec4 result). Cube shadows need 1.30 / ES 3.00.
 #include "glsl_builtins.h"
 
 #include <iterator>
@@ -613,6 +617,105 @@ R sizeQuery(Call& c, const TexDim& d) {
     return c.fn("ivec3", {size, Expr("0", kPostfix, true)});
 }
 
+// ---------------------------------------------------------------- shadow compare
+// A lookup of a depth-compare sampler (passes/shadow_samplers.h retyped it): GLSL's shadow
+// functions with the compare value where GLSL wants it (the third component for 1D and 2D,
+// the fourth for cube; 1D's second component is unused), the result smeared to float4
+// (1.30+ / ES: a float; 1.10/1.20: shadow*() return a vec4 whose contents depend on
+// DEPTH_TEXTURE_MODE, so only .r is read; docs/textures.md).
+bool isShadow(Call& c) {
+    return c.type(0)->isShadowSampler();
+}
+
+// Legacy names: shadow1D, shadow2D, shadow2DRect (+ suffix), ES 1.00: shadow2DEXT.
+std::string legacyShadow(const TexDim& d, const char* suffix = "") {
+    std::string dim = d.legacy;
+    return "shadow" + dim + suffix;
+}
+
+Expr smearShadow(Call& c, Expr r) {
+    if (c.t.legacy() && !c.t.es) r = swizzled(r, {0}, 4);
+    return c.fn("vec4", {r});
+}
+
+// (x, compare) of a 1D lookup as GLSL's vec3(x, 0, compare); `x`, `cmp`: lanes of arg 1.
+Expr shadow1DCoord(Call& c, const char* x, const char* cmp, const char* q = nullptr) {
+    std::vector<Expr> parts{c.lanes(1, x), c.lit(0.0), c.lanes(1, cmp)};
+    if (q) parts.push_back(c.lanes(1, q));
+    return c.fn(q ? "vec4" : "vec3", parts);
+}
+
+// texture(s, coord) / shadow*(s, coord) / shadow2DEXT(s, coord), projective or not.
+R shadowLookup(Call& c, const TexDim& d, Expr coord, bool proj) {
+    std::string n;
+    if (c.t.modern())
+        n = proj ? "textureProj" : "texture";
+    else if (c.t.es)
+        n = proj ? "shadow2DProjEXT" : "shadow2DEXT";
+    else
+        n = legacyShadow(d, proj ? "Proj" : "");
+    return smearShadow(c, c.fn(n, {c.arg(0), coord}));
+}
+
+// textureGrad / shadow*GradARB.
+R shadowGrad(Call& c, const TexDim& d, Expr coord) {
+    std::string n = "textureGrad";
+    if (!c.t.gradFns()) {
+        c.ctx.requireExtension("GL_ARB_shader_texture_lod");
+        n = legacyShadow(d, "GradARB");
+    }
+    return smearShadow(c, c.fn(n, {c.arg(0), coord, c.arg(2), c.arg(3)}));
+}
+
+// tex*cmplod: textureLod / shadow*Lod (fragment programs: GL_ARB_shader_texture_lod).
+R shadowLod(Call& c, const TexDim& d, Expr coord) {
+    std::string n = "textureLod";
+    if (c.t.legacy()) {
+        n = legacyShadow(d, "Lod");
+        if (c.t.fragment())
+            c.ctx.requireExtension("GL_ARB_shader_texture_lod");
+        else
+            c.ctx.enableExtension("GL_ARB_shader_texture_lod");
+    }
+    return smearShadow(c, c.fn(n, {c.arg(0), coord, c.lanes(1, "w")}));
+}
+
+// tex*cmpbias: texture(s, coord, bias) / shadow*(s, coord, bias).
+R shadowBias(Call& c, const TexDim& d, Expr coord) {
+    std::string n = c.t.modern() ? "texture" : legacyShadow(d);
+    return smearShadow(c, c.fn(n, {c.arg(0), coord, c.lanes(1, "w")}));
+}
+
+// ---------------------------------------------------------------- arrays, buffers, MS
+// Array textures (1.30+; sampler2DArray also ES 3.00; samplerCubeArray 4.00): GLSL takes the
+// layer as the coordinate's last component, as Cg does, so most forms pass the coordinate
+// through. GLSL has no projective array lookups: the coordinates (and the compare value) are
+// divided by q, the layer is not.
+Expr div(Call& c, const char* lanes, const char* q) {
+    return binaryExpr(c.lanes(1, lanes), "/", c.lanes(1, q), kMultiplicative);
+}
+
+// A lookup that may compare: texture*(s, args...), smeared when the sampler is a shadow one.
+R maybeShadow(Call& c, const std::string& fn, const std::vector<Expr>& args) {
+    Expr r = c.fn(fn, args);
+    return isShadow(c) ? c.fn("vec4", {r}) : r;
+}
+
+// texelFetch(s, t.<lanes>, t.w) for arrays; size queries padded to ivec3.
+R arrayFetch(Call& c, const char* lanes) {
+    Expr t = c.cheap(1);
+    std::vector<int> l;
+    for (const char* p = lanes; *p; ++p) l.push_back(*p - 'x');
+    return c.fn("texelFetch", {c.arg(0), swizzled(t, l, 4), swizzled(t, {3}, 4)});
+}
+
+R paddedSize(Call& c, Expr size, int dims) {
+    if (dims == 3) return size;
+    std::vector<Expr> parts{size};
+    for (int i = dims; i < 3; ++i) parts.push_back(Expr("0", kPostfix, true));
+    return c.fn("ivec3", parts);
+}
+
 constexpr Lowering kLowerings[] = {
     {BuiltinFn::Abs, [](Call& c) -> R { return intAware(c, "abs"); }},
     {BuiltinFn::Acos, [](Call& c) -> R { return direct(c, "acos"); }},
@@ -825,6 +928,10 @@ constexpr Lowering kLowerings[] = {
      }},
     {BuiltinFn::Tex1D,
      [](Call& c) -> R {
+         if (isShadow(c) && c.overload() == 1)
+             return shadowLookup(c, k1D, shadow1DCoord(c, "x", "y"), false);
+         if (isShadow(c) && c.overload() == 3)
+             return shadowGrad(c, k1D, shadow1DCoord(c, "x", "y"));
          if (c.overload() == 1)
              return c.fn(textureName(c, "texture1D"), {c.arg(0), c.lanes(1, "x")});
          if (c.overload() == 2) return gradLookup(c, k1D, nullptr);
@@ -833,12 +940,16 @@ constexpr Lowering kLowerings[] = {
      }},
     {BuiltinFn::Tex1DProj,
      [](Call& c) -> R {
+         if (isShadow(c) && c.overload() == 1)
+             return shadowLookup(c, k1D, shadow1DCoord(c, "x", "y", "z"), true);
          std::string n = textureName(c, "texture1DProj", "textureProj");
          if (c.overload() == 1) return c.fn(n, {c.arg(0), c.lanes(1, "xz")});
          return c.fn(n, {c.arg(0), c.arg(1)});
      }},
     {BuiltinFn::Tex2D,
      [](Call& c) -> R {
+         if (isShadow(c) && c.overload() == 1) return shadowLookup(c, k2D, c.arg(1), false);
+         if (isShadow(c) && c.overload() == 3) return shadowGrad(c, k2D, c.arg(1));
          if (c.overload() == 1)
              return c.fn(textureName(c, "texture2D"), {c.arg(0), c.lanes(1, "xy")});
          if (c.overload() == 2) return gradLookup(c, k2D, nullptr);
@@ -846,7 +957,10 @@ constexpr Lowering kLowerings[] = {
          return textureLookup(c, "texture2D");
      }},
     {BuiltinFn::Tex2DProj,
-     [](Call& c) -> R { return textureLookup(c, "texture2DProj", "textureProj"); }},
+     [](Call& c) -> R {
+         if (isShadow(c)) return shadowLookup(c, k2D, c.arg(1), true);
+         return textureLookup(c, "texture2DProj", "textureProj");
+     }},
     {BuiltinFn::Tex2DLod, [](Call& c) -> R { return lodLookup(c, k2D); }},
     {BuiltinFn::Tex2DBias, [](Call& c) -> R { return biasLookup(c, k2D); }},
     {BuiltinFn::Tex3D,
@@ -858,6 +972,8 @@ constexpr Lowering kLowerings[] = {
      [](Call& c) -> R { return textureLookup(c, "texture3DProj", "textureProj"); }},
     {BuiltinFn::TexCUBE,
      [](Call& c) -> R {
+         if (isShadow(c) && c.overload() == 1) return shadowLookup(c, kCube, c.arg(1), false);
+         if (isShadow(c) && c.overload() == 3) return shadowGrad(c, kCube, c.arg(1));
          if (c.overload() == 1)
              return c.fn(textureName(c, "textureCube"), {c.arg(0), c.lanes(1, "xyz")});
          if (c.overload() == 2) return gradLookup(c, kCube, nullptr);
@@ -871,6 +987,8 @@ constexpr Lowering kLowerings[] = {
      }},
     {BuiltinFn::TexRECT,
      [](Call& c) -> R {
+         if (isShadow(c) && c.overload() == 1) return shadowLookup(c, kRect, c.arg(1), false);
+         if (isShadow(c) && c.overload() == 3) return shadowGrad(c, kRect, c.arg(1));
          if (c.overload() == 1)
              return c.fn(textureName(c, "texture2DRect"), {c.arg(0), c.lanes(1, "xy")});
          if (c.overload() == 2) return gradLookup(c, kRect, nullptr);
@@ -878,7 +996,10 @@ constexpr Lowering kLowerings[] = {
          return textureLookup(c, "texture2DRect");
      }},
     {BuiltinFn::TexRECTProj,
-     [](Call& c) -> R { return textureLookup(c, "texture2DRectProj", "textureProj"); }},
+     [](Call& c) -> R {
+         if (isShadow(c)) return shadowLookup(c, kRect, c.arg(1), true);
+         return textureLookup(c, "texture2DRectProj", "textureProj");
+     }},
     {BuiltinFn::Tex1DLod, [](Call& c) -> R { return lodLookup(c, k1D); }},
     {BuiltinFn::Tex1DBias, [](Call& c) -> R { return biasLookup(c, k1D); }},
     {BuiltinFn::Tex3DLod, [](Call& c) -> R { return lodLookup(c, k3D); }},
@@ -887,6 +1008,12 @@ constexpr Lowering kLowerings[] = {
     {BuiltinFn::TexCUBEBias, [](Call& c) -> R { return biasLookup(c, kCube); }},
     {BuiltinFn::TexRECTLod, [](Call& c) -> R { return lodLookup(c, kRect); }},
     {BuiltinFn::TexRECTBias, [](Call& c) -> R { return biasLookup(c, kRect); }},
+    {BuiltinFn::Tex1DCmpBias,
+     [](Call& c) -> R { return shadowBias(c, k1D, shadow1DCoord(c, "x", "y")); }},
+    {BuiltinFn::Tex1DCmpLod,
+     [](Call& c) -> R { return shadowLod(c, k1D, shadow1DCoord(c, "x", "y")); }},
+    {BuiltinFn::Tex2DCmpBias, [](Call& c) -> R { return shadowBias(c, k2D, c.lanes(1, "xyz")); }},
+    {BuiltinFn::Tex2DCmpLod, [](Call& c) -> R { return shadowLod(c, k2D, c.lanes(1, "xyz")); }},
     {BuiltinFn::Tex1DFetch, [](Call& c) -> R { return fetchLookup(c, k1D); }},
     {BuiltinFn::Tex2DFetch, [](Call& c) -> R { return fetchLookup(c, k2D); }},
     {BuiltinFn::Tex3DFetch, [](Call& c) -> R { return fetchLookup(c, k3D); }},
@@ -896,6 +1023,72 @@ constexpr Lowering kLowerings[] = {
     {BuiltinFn::Tex3DSize, [](Call& c) -> R { return sizeQuery(c, k3D); }},
     {BuiltinFn::TexCUBESize, [](Call& c) -> R { return sizeQuery(c, kCube); }},
     {BuiltinFn::TexRECTSize, [](Call& c) -> R { return sizeQuery(c, kRect); }},
+    {BuiltinFn::Tex1DArray,
+     [](Call& c) -> R {
+         if (c.overload() >= 2)
+             return maybeShadow(c, "textureGrad", {c.arg(0), c.arg(1), c.arg(2), c.arg(3)});
+         return maybeShadow(c, "texture", {c.arg(0), c.arg(1)});
+     }},
+    {BuiltinFn::Tex1DArrayProj,
+     [](Call& c) -> R {
+         if (c.overload() == 0)
+             return c.fn("texture", {c.arg(0), c.fn("vec2", {div(c, "x", "z"), c.lanes(1, "y")})});
+         return maybeShadow(
+             c, "texture",
+             {c.arg(0), c.fn("vec3", {div(c, "x", "w"), c.lanes(1, "y"), div(c, "z", "w")})});
+     }},
+    {BuiltinFn::Tex1DArrayLod,
+     [](Call& c) -> R { return c.fn("textureLod", {c.arg(0), c.lanes(1, "xy"), c.lanes(1, "w")}); }},
+    {BuiltinFn::Tex1DArrayBias,
+     [](Call& c) -> R { return c.fn("texture", {c.arg(0), c.lanes(1, "xy"), c.lanes(1, "w")}); }},
+    {BuiltinFn::Tex1DArrayCmpBias,
+     [](Call& c) -> R {
+         return maybeShadow(c, "texture", {c.arg(0), c.lanes(1, "xyz"), c.lanes(1, "w")});
+     }},
+    {BuiltinFn::Tex1DArrayCmpLod,
+     [](Call& c) -> R {
+         return maybeShadow(c, "textureLod", {c.arg(0), c.lanes(1, "xyz"), c.lanes(1, "w")});
+     }},
+    {BuiltinFn::Tex1DArrayFetch, [](Call& c) -> R { return arrayFetch(c, "xy"); }},
+    {BuiltinFn::Tex1DArraySize,
+     [](Call& c) -> R { return paddedSize(c, c.fn("textureSize", {c.arg(0), c.arg(1)}), 2); }},
+    {BuiltinFn::Tex2DArray,
+     [](Call& c) -> R {
+         if (c.overload() >= 2)
+             return maybeShadow(c, "textureGrad", {c.arg(0), c.arg(1), c.arg(2), c.arg(3)});
+         return maybeShadow(c, "texture", {c.arg(0), c.arg(1)});
+     }},
+    {BuiltinFn::Tex2DArrayProj,
+     [](Call& c) -> R {
+         return c.fn("texture", {c.arg(0), c.fn("vec3", {div(c, "xy", "w"), c.lanes(1, "z")})});
+     }},
+    {BuiltinFn::Tex2DArrayLod,
+     [](Call& c) -> R {
+         return c.fn("textureLod", {c.arg(0), c.lanes(1, "xyz"), c.lanes(1, "w")});
+     }},
+    {BuiltinFn::Tex2DArrayBias,
+     [](Call& c) -> R { return c.fn("texture", {c.arg(0), c.lanes(1, "xyz"), c.lanes(1, "w")}); }},
+    {BuiltinFn::Tex2DArrayFetch, [](Call& c) -> R { return arrayFetch(c, "xyz"); }},
+    {BuiltinFn::Tex2DArraySize,
+     [](Call& c) -> R { return paddedSize(c, c.fn("textureSize", {c.arg(0), c.arg(1)}), 3); }},
+    {BuiltinFn::TexCUBEArray,
+     [](Call& c) -> R {
+         if (c.overload() == 1) return c.all("textureGrad");
+         return c.all("texture");
+     }},
+    {BuiltinFn::TexCUBEArrayLod, [](Call& c) -> R { return c.all("textureLod"); }},
+    {BuiltinFn::TexCUBEArrayBias, [](Call& c) -> R { return c.all("texture"); }},
+    {BuiltinFn::TexCUBEArraySize,
+     [](Call& c) -> R { return paddedSize(c, c.fn("textureSize", {c.arg(0), c.arg(1)}), 3); }},
+    {BuiltinFn::TexBUF, [](Call& c) -> R { return c.all("texelFetch"); }},
+    {BuiltinFn::TexBUFSize,
+     [](Call& c) -> R { return paddedSize(c, c.fn("textureSize", {c.arg(0)}), 1); }},
+    {BuiltinFn::Tex2DMSFetch, [](Call& c) -> R { return c.all("texelFetch"); }},
+    {BuiltinFn::Tex2DMSSize,
+     [](Call& c) -> R { return paddedSize(c, c.fn("textureSize", {c.arg(0)}), 2); }},
+    {BuiltinFn::Tex2DMSArrayFetch, [](Call& c) -> R { return c.all("texelFetch"); }},
+    {BuiltinFn::Tex2DMSArraySize,
+     [](Call& c) -> R { return paddedSize(c, c.fn("textureSize", {c.arg(0)}), 3); }},
     {BuiltinFn::Ddx,
      [](Call& c) -> R {
          if (c.t.derivativesNeedExtension()) c.ctx.requireExtension("GL_OES_standard_derivatives");
@@ -994,21 +1187,7 @@ std::optional<Expr> lowerBuiltin(FunctionPrinter& fp, const Instruction& inst) {
     return r;
 }
 
-bool builtinDropsShadowCompare(const Instruction& inst) {
-    switch (inst.builtin()) {
-    case BuiltinFn::Tex1D:
-    case BuiltinFn::Tex2D:
-    case BuiltinFn::TexCUBE:
-    case BuiltinFn::TexRECT:
-        return inst.overload() == 1 || inst.overload() == 3;
-    case BuiltinFn::Tex1DProj:
-        return inst.overload() == 1;
-    default:
-        return false;
-    }
-}
-
-std::string builtinUnsupported(const Target& t, const Instruction& inst) {
+std::string builtinUnsupported(const Target& t, const Instruction& inst, bool shadow) {
     const BuiltinInfo& info = builtinInfo(inst.builtin());
     if (info.stages == BuiltinStages::Fragment && t.vertex)
         return "it is only available in fragment programs";
@@ -1042,6 +1221,17 @@ std::string builtinUnsupported(const Target& t, const Instruction& inst) {
         break;
     default:
         break;
+    }
+    if (shadow) {
+        BuiltinFn fn = inst.builtin();
+        bool cube = fn == BuiltinFn::TexCUBE;
+        if (cube && t.legacy())
+            return "shadow-compare lookups of cube textures need GLSL 1.30 or GLSL ES 3.00";
+        bool plain2D =
+            (fn == BuiltinFn::Tex2D && inst.operands().size() == 2) || fn == BuiltinFn::Tex2DProj;
+        if (t.es && t.legacy() && !plain2D)
+            return "GLSL ES 1.00 (GL_EXT_shadow_samplers) has only shadow2DEXT and "
+                   "shadow2DProjEXT; this shadow-compare form needs GLSL ES 3.00";
     }
     bool fetchOrSize = false;
     switch (inst.builtin()) {

@@ -14,10 +14,13 @@
 //   mul(A, B) -> OpMatrixTimesMatrix(b, a) (Cg RxC matrix = R columns of C-vectors)
 //   determinant/transpose -> Determinant/OpTranspose (transpose of Cg = transpose here)
 //   textures: tex* -> OpImageSample{,Proj}ImplicitLod (ExplicitLod Lod 0 in vertex
-//   programs); shadow-compare overloads drop the compare component (as GLSL);
+//   programs); shadow-compare overloads (their sampler's image has Depth = 1, see
+//   ir/passes/shadow_samplers.h) -> OpImageSample{,Proj}Dref{Implicit,Explicit}Lod with the
+//   compare value as Dref (tex1D: s.y, tex2D: s.z, texCUBE: s.w, tex1Dproj: s.y, q in s.z,
+//   tex2Dproj on a shadow sampler: s.z, q in s.w; tex*cmpbias/cmplod: Bias/Lod s.w), the
+//   float result smeared to float4;
 //   tex2Dproj(s, float4) moves q into the third component; texCUBEproj divides by w;
 //   tex*lod -> ExplicitLod Lod t.w; tex*bias -> Bias t.w; tex*(s, t, dx, dy) -> Grad
-//   (texCUBE(s, float4) and the other shadow forms drop the compare component);
 //   tex*fetch -> OpImage + OpImageFetch (Lod t.w); tex*size -> OpImageQuerySizeLod padded
 //   to int3 with zeros (capability ImageQuery)
 //   ddx/ddy/fwidth -> OpDPdx/OpDPdy/OpFwidth; clip(x) -> if (any(x < 0)) OpKill;
@@ -26,8 +29,11 @@
 //   intBitsToFloat -> OpBitcast, floatToIntBits -> IsNan ? 0x7fc00000 : OpBitcast; inverse ->
 //   adjugate / determinant (cofactors by Laplace expansion, as GLSL's cg_inverse);
 //   pack_2half/unpack_2half -> PackHalf2x16/UnpackHalf2x16 + OpBitcast; the other pack/unpack
-//   functions: Appendix B's formulas (RoundEven), fields packed x lowest. RECT samplers and
-//   tex*RECT* are rejected by canGenerate (C3601).
+//   functions: Appendix B's formulas (RoundEven), fields packed x lowest.
+//   RECT samplers: 2D images read with normalised coordinates, texel
+//   coordinates (and explicit derivatives) divided by OpImageQuerySizeLod(image, 0);
+//   texRECTproj: Proj lookups of (xy / size, q); texRECTlod/bias: plain lookups (one level);
+//   texRECTfetch: OpImageFetch of the texel, Lod 0; texRECTsize: the level-0 size (docs/spirv.md).
 #include "spirv_internal.h"
 
 namespace cgc::spirv {
@@ -90,8 +96,32 @@ struct B {
         }
         return 0;
     }
-    // The image of sampler argument 0 (OpImage).
-    uint32_t image() { return op(spv::OpImage, imageType(), {a(0)}); }
+    // The image of sampler argument 0 (OpImage; a samplerBUF is an image already).
+    uint32_t image() {
+        if (ty(0)->samplerDim() == SamplerDim::Buffer) return a(0);
+        return op(spv::OpImage, imageType(), {a(0)});
+    }
+    // Lane i of argument 1 divided by lane q (projective array lookups).
+    uint32_t divLane(uint32_t t, uint32_t i, uint32_t q) {
+        return op(spv::OpFDiv, w.floatType(), {lanes(t, {i}), lanes(t, {q})});
+    }
+    // OpImageFetch with the Sample operand (2D multisample textures): coordinate a(1), a(2).
+    uint32_t fetchSample() {
+        return op(spv::OpImageFetch, rt(), {image(), a(1), spv::ImageOperandsSampleMask, a(2)});
+    }
+    // OpImageQuerySize (no level: buffers, multisample) padded to int3.
+    uint32_t sizeNoLod(int dims) {
+        w.capabilities.insert(spv::CapabilityImageQuery);
+        uint32_t it = dims == 1 ? w.intType() : w.vectorType(w.intType(), dims);
+        uint32_t q = op(spv::OpImageQuerySize, it, {image()});
+        return pad(q, dims);
+    }
+    uint32_t pad(uint32_t q, int dims) {
+        if (dims == 3) return q;
+        uint32_t zero = w.constInt(0);
+        if (dims == 1) return op(spv::OpCompositeConstruct, rt(), {q, zero, zero});
+        return op(spv::OpCompositeConstruct, rt(), {q, zero});
+    }
     // tex*fetch(s, int4 t): texel t (dims lanes), level t.w.
     uint32_t fetch(std::vector<uint32_t> l) {
         uint32_t img = image();
@@ -220,6 +250,52 @@ struct B {
         if (sub != 0) x = op(spv::OpFSub, fv, {x, splatF(sub)});
         return op(spv::OpFDiv, fv, {x, splatF(div)});
     }
+    // Shadow-compare lookups (the sampler's image has Depth = 1): coordinate lanes `l` of
+    // argument 1 (one lane: a scalar), the compare value in lane `ref`; the float result is
+    // smeared to float4. `extra`: Grad (dx, dy = arguments 2, 3), Lod or Bias (lane 3).
+    enum class Extra { None, Grad, Lod, Bias };
+    uint32_t dref(std::vector<uint32_t> l, uint32_t ref, bool proj, Extra extra = Extra::None) {
+        uint32_t t = a(1);
+        uint32_t coord = lanes(t, std::move(l));
+        std::vector<uint32_t> more;
+        if (extra == Extra::Grad) more = {spv::ImageOperandsGradMask, a(2), a(3)};
+        if (extra == Extra::Lod) more = {spv::ImageOperandsLodMask, lanes(t, {3})};
+        if (extra == Extra::Bias) more = {spv::ImageOperandsBiasMask, lanes(t, {3})};
+        return drefOp(coord, lanes(t, {ref}), proj, more);
+    }
+    // The Dref lookup itself: image operands `more` (none: implicit level, Lod 0 in vertex
+    // programs); Grad and Lod make it an explicit-level lookup.
+    uint32_t drefOp(uint32_t coord, uint32_t d, bool proj, std::vector<uint32_t> more) {
+        std::vector<uint32_t> ops{a(0), coord, d};
+        bool explicitLod = !more.empty() && more[0] != spv::ImageOperandsBiasMask;
+        if (more.empty() && vertex()) {
+            more = {spv::ImageOperandsLodMask, w.constFloat(0)};
+            explicitLod = true;
+        }
+        ops.insert(ops.end(), more.begin(), more.end());
+        spv::Op o = proj ? (explicitLod ? spv::OpImageSampleProjDrefExplicitLod
+                                        : spv::OpImageSampleProjDrefImplicitLod)
+                         : (explicitLod ? spv::OpImageSampleDrefExplicitLod
+                                        : spv::OpImageSampleDrefImplicitLod);
+        uint32_t r = op(o, w.floatType(), ops);
+        return op(spv::OpCompositeConstruct, rt(), {r, r, r, r});
+    }
+    // RECT textures: a 2D image read with normalised coordinates, the texel coordinates divided
+    // by the level-0 size (OpImageQuerySizeLod; docs/spirv.md).
+    uint32_t f2() { return w.vectorType(w.floatType(), 2); }
+    uint32_t rectSizeInt() {
+        w.capabilities.insert(spv::CapabilityImageQuery);
+        return op(spv::OpImageQuerySizeLod, w.vectorType(w.intType(), 2), {image(), w.constInt(0)});
+    }
+    uint32_t rectSize() { return op(spv::OpConvertSToF, f2(), {rectSizeInt()}); }
+    uint32_t rectNorm(uint32_t xy) { return op(spv::OpFDiv, f2(), {xy, rectSize()}); }
+    // vec3(s.xy / size, s.<q>) for the projective RECT forms.
+    uint32_t rectProjCoord(uint32_t q) {
+        uint32_t t = a(1);
+        uint32_t xy = rectNorm(lanes(t, {0, 1}));
+        return op(spv::OpCompositeConstruct, w.vectorType(w.floatType(), 3), {xy, lanes(t, {q})});
+    }
+    bool shadow() const { return ty(0)->isShadowSampler(); }
     uint32_t sample(uint32_t coord, bool proj) {
         uint32_t s = a(0);
         uint32_t f4 = w.vectorType(w.floatType(), 4);
@@ -453,16 +529,22 @@ uint32_t lower(B& b) {
     case BuiltinFn::Unpack4Ubyte:
         return b.unpack(4, 0, 255);
     case BuiltinFn::Tex1D:
+        if (b.shadow() && in.overload() == 1) return b.dref({0}, 1, false);
+        if (b.shadow() && in.overload() == 3) return b.dref({0}, 1, false, B::Extra::Grad);
         if (in.overload() == 2) return b.grad({});
         if (in.overload() == 3) return b.grad({0});
         return b.sample(in.overload() == 1 ? b.lanes(b.a(1), {0}) : b.a(1), false);
     case BuiltinFn::Tex1DProj:
+        if (b.shadow() && in.overload() == 1) return b.dref({0, 2}, 1, true);
         return b.sample(in.overload() == 1 ? b.lanes(b.a(1), {0, 2}) : b.a(1), true);
     case BuiltinFn::Tex2D:
+        if (b.shadow() && in.overload() == 1) return b.dref({0, 1}, 2, false);
+        if (b.shadow() && in.overload() == 3) return b.dref({0, 1}, 2, false, B::Extra::Grad);
         if (in.overload() == 2) return b.grad({});
         if (in.overload() == 3) return b.grad({0, 1});
         return b.sample(in.overload() == 1 ? b.lanes(b.a(1), {0, 1}) : b.a(1), false);
     case BuiltinFn::Tex2DProj:
+        if (b.shadow()) return b.dref({0, 1, 3}, 2, true);
         return b.sample(in.overload() == 1 ? b.lanes(b.a(1), {0, 1, 3}) : b.a(1), true);
     case BuiltinFn::Tex2DLod:
         return b.lod({0, 1});
@@ -472,6 +554,88 @@ uint32_t lower(B& b) {
         return b.lod({0});
     case BuiltinFn::Tex1DBias:
         return b.bias({0});
+    case BuiltinFn::Tex1DCmpBias:
+        return b.dref({0}, 1, false, B::Extra::Bias);
+    case BuiltinFn::Tex1DCmpLod:
+        return b.dref({0}, 1, false, B::Extra::Lod);
+    case BuiltinFn::Tex2DCmpBias:
+        return b.dref({0, 1}, 2, false, B::Extra::Bias);
+    case BuiltinFn::Tex2DCmpLod:
+        return b.dref({0, 1}, 2, false, B::Extra::Lod);
+    case BuiltinFn::Tex1DArray:
+        if (in.overload() == 1) return b.dref({0, 1}, 2, false);
+        if (in.overload() == 2) return b.grad({});
+        if (in.overload() == 3) return b.dref({0, 1}, 2, false, B::Extra::Grad);
+        return b.sample(b.a(1), false);
+    case BuiltinFn::Tex1DArrayProj: {
+        uint32_t t = b.a(1);
+        uint32_t f2 = w.vectorType(w.floatType(), 2);
+        if (in.overload() == 0)
+            return b.sample(
+                b.op(spv::OpCompositeConstruct, f2, {b.divLane(t, 0, 2), b.lanes(t, {1})}), false);
+        uint32_t coord = b.op(spv::OpCompositeConstruct, f2, {b.divLane(t, 0, 3), b.lanes(t, {1})});
+        uint32_t d = b.divLane(t, 2, 3);
+        bool explicitLod = b.vertex();
+        std::vector<uint32_t> ops{b.a(0), coord, d};
+        if (explicitLod) ops.insert(ops.end(), {spv::ImageOperandsLodMask, w.constFloat(0)});
+        uint32_t r = b.op(explicitLod ? spv::OpImageSampleDrefExplicitLod
+                                      : spv::OpImageSampleDrefImplicitLod,
+                          w.floatType(), ops);
+        return b.op(spv::OpCompositeConstruct, b.rt(), {r, r, r, r});
+    }
+    case BuiltinFn::Tex1DArrayLod:
+        return b.lod({0, 1});
+    case BuiltinFn::Tex1DArrayBias:
+        return b.bias({0, 1});
+    case BuiltinFn::Tex1DArrayCmpBias:
+        return b.dref({0, 1}, 2, false, B::Extra::Bias);
+    case BuiltinFn::Tex1DArrayCmpLod:
+        return b.dref({0, 1}, 2, false, B::Extra::Lod);
+    case BuiltinFn::Tex1DArrayFetch:
+        return b.fetch({0, 1});
+    case BuiltinFn::Tex1DArraySize:
+        return b.size(2);
+    case BuiltinFn::Tex2DArray:
+        if (in.overload() == 1) return b.dref({0, 1, 2}, 3, false);
+        if (in.overload() == 2) return b.grad({});
+        if (in.overload() == 3) return b.dref({0, 1, 2}, 3, false, B::Extra::Grad);
+        return b.sample(b.a(1), false);
+    case BuiltinFn::Tex2DArrayProj: {
+        uint32_t t = b.a(1);
+        uint32_t f3 = w.vectorType(w.floatType(), 3);
+        return b.sample(b.op(spv::OpCompositeConstruct, f3,
+                             {b.divLane(t, 0, 3), b.divLane(t, 1, 3), b.lanes(t, {2})}),
+                        false);
+    }
+    case BuiltinFn::Tex2DArrayLod:
+        return b.lod({0, 1, 2});
+    case BuiltinFn::Tex2DArrayBias:
+        return b.bias({0, 1, 2});
+    case BuiltinFn::Tex2DArrayFetch:
+        return b.fetch({0, 1, 2});
+    case BuiltinFn::Tex2DArraySize:
+    case BuiltinFn::TexCUBEArraySize:
+        return b.size(3);
+    case BuiltinFn::TexCUBEArray:
+        if (in.overload() == 1) return b.grad({});
+        return b.sample(b.a(1), false);
+    case BuiltinFn::TexCUBEArrayLod:
+        return b.op(spv::OpImageSampleExplicitLod, b.rt(),
+                    {b.a(0), b.a(1), spv::ImageOperandsLodMask, b.a(2)});
+    case BuiltinFn::TexCUBEArrayBias:
+        return b.op(spv::OpImageSampleImplicitLod, b.rt(),
+                    {b.a(0), b.a(1), spv::ImageOperandsBiasMask, b.a(2)});
+    case BuiltinFn::TexBUF:
+        return b.op(spv::OpImageFetch, b.rt(), {b.image(), b.a(1)});
+    case BuiltinFn::TexBUFSize:
+        return b.sizeNoLod(1);
+    case BuiltinFn::Tex2DMSFetch:
+    case BuiltinFn::Tex2DMSArrayFetch:
+        return b.fetchSample();
+    case BuiltinFn::Tex2DMSSize:
+        return b.sizeNoLod(2);
+    case BuiltinFn::Tex2DMSArraySize:
+        return b.sizeNoLod(3);
     case BuiltinFn::Tex3DLod:
     case BuiltinFn::TexCUBELod:
         return b.lod({0, 1, 2});
@@ -495,6 +659,8 @@ uint32_t lower(B& b) {
         if (in.overload() == 1) return b.grad({});
         return b.sample(b.a(1), false);
     case BuiltinFn::TexCUBE:
+        if (b.shadow() && in.overload() == 1) return b.dref({0, 1, 2}, 3, false);
+        if (b.shadow() && in.overload() == 3) return b.dref({0, 1, 2}, 3, false, B::Extra::Grad);
         if (in.overload() == 1) return b.sample(b.lanes(b.a(1), {0, 1, 2}), false);
         if (in.overload() == 2) return b.grad({});
         if (in.overload() == 3) return b.grad({0, 1, 2});
@@ -509,6 +675,35 @@ uint32_t lower(B& b) {
         return b.sample(
             b.op(spv::OpFDiv, f3, {xyz, b.op(spv::OpCompositeConstruct, f3, {q, q, q})}), false);
     }
+    case BuiltinFn::TexRECT: {
+        uint32_t xy = b.rectNorm(b.lanes(b.a(1), {0, 1}));
+        if (in.overload() >= 2) {
+            uint32_t size = b.rectSize();
+            std::vector<uint32_t> grad{spv::ImageOperandsGradMask,
+                                       b.op(spv::OpFDiv, b.f2(), {b.a(2), size}),
+                                       b.op(spv::OpFDiv, b.f2(), {b.a(3), size})};
+            if (b.shadow() && in.overload() == 3)
+                return b.drefOp(xy, b.lanes(b.a(1), {2}), false, grad);
+            std::vector<uint32_t> ops{b.a(0), xy};
+            ops.insert(ops.end(), grad.begin(), grad.end());
+            return b.op(spv::OpImageSampleExplicitLod, b.rt(), ops);
+        }
+        if (b.shadow() && in.overload() == 1) return b.drefOp(xy, b.lanes(b.a(1), {2}), false, {});
+        return b.sample(xy, false);
+    }
+    case BuiltinFn::TexRECTProj:
+        if (in.overload() == 0) return b.sample(b.rectProjCoord(2), true);
+        if (b.shadow()) return b.drefOp(b.rectProjCoord(3), b.lanes(b.a(1), {2}), true, {});
+        return b.sample(b.rectProjCoord(3), true);
+    case BuiltinFn::TexRECTLod: // one level: a plain lookup, as in GLSL
+    case BuiltinFn::TexRECTBias:
+        return b.sample(b.rectNorm(b.lanes(b.a(1), {0, 1})), false);
+    case BuiltinFn::TexRECTFetch: // texel coordinates as they are; no level (as GLSL)
+        return b.op(
+            spv::OpImageFetch, b.rt(),
+            {b.image(), b.intLanes(b.a(1), {0, 1}), spv::ImageOperandsLodMask, w.constInt(0)});
+    case BuiltinFn::TexRECTSize:
+        return b.pad(b.rectSizeInt(), 2);
     case BuiltinFn::Ddx:
         return b.op(spv::OpDPdx, b.rt(), {b.a(0)});
     case BuiltinFn::Ddy:
@@ -545,19 +740,6 @@ uint32_t emitBuiltin(FunctionEmitter& fe, const Instruction& inst) {
 
 bool builtinSupported(const Instruction& inst, Stage stage, std::string& why) {
     const BuiltinInfo& info = builtinInfo(inst.builtin());
-    switch (inst.builtin()) {
-    case BuiltinFn::TexRECT:
-    case BuiltinFn::TexRECTProj:
-    case BuiltinFn::TexRECTLod:
-    case BuiltinFn::TexRECTBias:
-    case BuiltinFn::TexRECTFetch:
-    case BuiltinFn::TexRECTSize:
-        why = std::string(info.name) + ": RECT textures are not supported for SPIR-V (Vulkan has "
-                                       "no rectangle textures)";
-        return false;
-    default:
-        break;
-    }
     if (info.stages == BuiltinStages::Fragment && stage != Stage::Fragment) {
         why = std::string(info.name) + " is only available in fragment programs";
         return false;
