@@ -384,6 +384,9 @@ private:
     std::vector<TypedefDecl*> parseTypedef(bool allowList);
     void parseDeclSpecifiers(Qualifiers& q, bool& packed);
     TypeSpec parseTypeSpecifier();
+    void parseStructDefinition(TypeSpec& ts, const std::string& name, SourceLoc nameLoc,
+                               bool isInterface);
+    void parseConstantBuffer(const Qualifiers& q);
     void parseStructSpecifier(TypeSpec& ts);
     void parseStructMember(StructDecl* s);
     FunctionDecl* parseFunctionRest(const Qualifiers& q, const TypeSpec& ret, StructDecl* owner);
@@ -522,6 +525,11 @@ void Parser::parseExternalDeclaration() {
     Qualifiers q;
     bool packed = false;
     parseDeclSpecifiers(q, packed);
+    if (q.isUniform && isNameToken(peek()) && !isUserType(peek().text) &&
+        peek(1).is(TokenKind::LBrace)) {
+        parseConstantBuffer(q);
+        return;
+    }
     if (isNameToken(peek()) && !isUserType(peek().text)) {
         // A word that is not a type. Before a type it is a profile name (`vs_2_0 float f()`);
         // otherwise the type is missing (`main_v(...)`), reported as cgc does, at the next token.
@@ -553,6 +561,22 @@ void Parser::parseExternalDeclaration() {
         tu_->decls.push_back(std::move(t));
         return;
     }
+    TopLevel t = topLevel(TopLevel::Kind::Variables);
+    parseInitDeclarators(q, ts, VarDecl::Scope::Global, t.vars);
+    expect(TokenKind::Semicolon);
+    tu_->decls.push_back(std::move(t));
+}
+
+// constant-buffer := 'uniform' identifier '{' struct-member* '}' init-declarator-list ';'
+//   (Cg_language "Constant Buffers": `uniform PerFrame { float4x4 vp; } frame : BUFFER[0];`)
+// The block is a struct type named by its identifier and each object a uniform of that type, so
+// members are read as `frame.vp` and reflected as struct members; the BUFFER[N] binding is
+// kept as the object's register binding.
+void Parser::parseConstantBuffer(const Qualifiers& q) {
+    const Token& name = next();
+    TypeSpec ts;
+    ts.loc = name.userLoc();
+    parseStructDefinition(ts, name.text, name.userLoc(), false);
     TopLevel t = topLevel(TopLevel::Kind::Variables);
     parseInitDeclarators(q, ts, VarDecl::Scope::Global, t.vars);
     expect(TokenKind::Semicolon);
@@ -665,6 +689,12 @@ void Parser::parseStructSpecifier(TypeSpec& ts) {
             return;
         }
     }
+    parseStructDefinition(ts, name, nameLoc, isInterface);
+}
+
+// The part of a struct-specifier from the optional interface list to the closing brace.
+void Parser::parseStructDefinition(TypeSpec& ts, const std::string& name, SourceLoc nameLoc,
+                                   bool isInterface) {
     StructDecl* s = make<StructDecl>(nameLoc);
     s->name = name;
     s->isInterface = isInterface;
@@ -843,6 +873,17 @@ void Parser::parseBinding(VarDecl* v) {
     v->semantic = sem.text;
     v->semanticLoc = sem.userLoc();
     next();
+    // Constant-buffer placement (gp4 profiles): `: BUFFER[N]`, `: BUFFER[N][OFFSET]`, kept as
+    // written in the semantic.
+    if (sem.text == "BUFFER")
+        for (int i = 0; i < 2 && at(TokenKind::LBracket); ++i) {
+            next();
+            const Token& n = peek();
+            if (!n.is(TokenKind::IntLiteral)) unexpected(n);
+            v->semantic += "[" + n.text + "]";
+            next();
+            expect(TokenKind::RBracket);
+        }
     if (at(TokenKind::Colon) && peek(1).isIdent("register")) {
         next();
         parseRegister(v);
