@@ -44,51 +44,18 @@ struct View {
 
 class Flattener {
 public:
-    explicit Flattener(Module& m) : m_(m), T_(m.types()), b_(nullptr) {}
+    explicit Flattener(Module& m)
+        : m_(m), T_(m.types()), b_(nullptr),
+          flat_(m, [this](const Type* t, TypeRewriter& flat) -> const Type* {
+              if (!isArrayOfArrays(t)) return nullptr;
+              long long n = flattenedLength(t);
+              if (n <= 0 || n > INT_MAX) return t; // refused by canGenerate
+              return T_.array(flat(innermost(t)), static_cast<int>(n));
+          }) {}
 
     // The flattened form of an old type (t itself when it holds no array of arrays).
-    const Type* flat(const Type* t) {
-        if (!t) return t;
-        auto it = cache_.find(t);
-        if (it != cache_.end()) return it->second;
-        const Type* r = t;
-        switch (t->kind()) {
-        case Type::Kind::Pointer:
-            if (const Type* e = flat(t->element()); e != t->element())
-                r = T_.pointer(e, t->addressSpace());
-            break;
-        case Type::Kind::Array:
-            if (isArrayOfArrays(t)) {
-                long long n = flattenedLength(t);
-                if (n > 0 && n <= INT_MAX) r = T_.array(flat(innermost(t)), static_cast<int>(n));
-            } else if (const Type* e = flat(t->element()); e != t->element()) {
-                r = T_.array(e, t->arrayLength());
-            }
-            break;
-        case Type::Kind::Struct: {
-            std::vector<StructMember> members = t->members();
-            bool changed = false;
-            for (StructMember& mem : members) {
-                const Type* f = flat(mem.type);
-                changed = changed || f != mem.type;
-                mem.type = f;
-            }
-            if (changed) {
-                Type* s = T_.createStruct(t->structName());
-                T_.setStructMembers(s, std::move(members));
-                m_.addStruct(s);
-                r = s;
-            }
-            break;
-        }
-        default:
-            break;
-        }
-        cache_[t] = r;
-        return r;
-    }
-
-    bool changes(const Type* t) { return flat(t) != t; }
+    const Type* flat(const Type* t) { return flat_(t); }
+    bool changes(const Type* t) { return flat_.changes(t); }
 
     bool needed() {
         for (const Instruction* g : m_.globals())
@@ -421,7 +388,7 @@ private:
     Module& m_;
     TypeTable& T_;
     Builder* b_;
-    std::unordered_map<const Type*, const Type*> cache_;
+    TypeRewriter flat_;
     std::unordered_map<const Value*, View> views_;
     // New array values built from known elements (constructors), so that a flat
     // constructor of rows takes the rows' elements instead of indexing them.

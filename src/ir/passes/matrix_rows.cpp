@@ -15,50 +15,14 @@ namespace {
 
 class RowArrays {
 public:
-    explicit RowArrays(Module& m) : m_(m), T_(m.types()) {}
+    explicit RowArrays(Module& m)
+        : m_(m), T_(m.types()), rowTypes_(m, [this](const Type* t, TypeRewriter&) -> const Type* {
+              return isRowArrayMatrix(t) ? T_.array(rowType(t), t->rows()) : nullptr;
+          }) {}
 
     // The new form of an old type (t itself when it holds no replaced matrix).
-    const Type* rows(const Type* t) {
-        if (!t) return t;
-        auto it = cache_.find(t);
-        if (it != cache_.end()) return it->second;
-        const Type* r = t;
-        switch (t->kind()) {
-        case Type::Kind::Matrix:
-            if (isRowArrayMatrix(t)) r = T_.array(rowType(t), t->rows());
-            break;
-        case Type::Kind::Pointer:
-            if (const Type* e = rows(t->element()); e != t->element())
-                r = T_.pointer(e, t->addressSpace());
-            break;
-        case Type::Kind::Array:
-            if (const Type* e = rows(t->element()); e != t->element())
-                r = T_.array(e, t->arrayLength());
-            break;
-        case Type::Kind::Struct: {
-            std::vector<StructMember> members = t->members();
-            bool changed = false;
-            for (StructMember& mem : members) {
-                const Type* n = rows(mem.type);
-                changed = changed || n != mem.type;
-                mem.type = n;
-            }
-            if (changed) {
-                Type* s = T_.createStruct(t->structName());
-                T_.setStructMembers(s, std::move(members));
-                m_.addStruct(s);
-                r = s;
-            }
-            break;
-        }
-        default:
-            break;
-        }
-        cache_[t] = r;
-        return r;
-    }
-
-    bool changes(const Type* t) { return rows(t) != t; }
+    const Type* rows(const Type* t) { return rowTypes_(t); }
+    bool changes(const Type* t) { return rowTypes_.changes(t); }
 
     bool run(const MatricesAsRowArraysConfig& config) {
         if (!needed()) return false;
@@ -332,7 +296,7 @@ private:
     Module& m_;
     TypeTable& T_;
     Builder* b_ = nullptr;
-    std::unordered_map<const Type*, const Type*> cache_;
+    TypeRewriter rowTypes_;
     // Old values of replaced types whose rows this pass computed (see "rows").
     std::unordered_map<const Value*, std::vector<Value*>> rows_;
 };

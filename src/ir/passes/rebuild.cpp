@@ -6,6 +6,46 @@
 
 namespace cgc::ir::passes {
 
+const Type* TypeRewriter::operator()(const Type* t) {
+    if (!t) return t;
+    if (auto it = cache_.find(t); it != cache_.end()) return it->second;
+    TypeTable& T = m_.types();
+    const Type* r = leaf_(t, *this);
+    if (!r) {
+        r = t;
+        switch (t->kind()) {
+        case Type::Kind::Pointer:
+            if (const Type* e = (*this)(t->element()); e != t->element())
+                r = T.pointer(e, t->addressSpace());
+            break;
+        case Type::Kind::Array:
+            if (const Type* e = (*this)(t->element()); e != t->element())
+                r = T.array(e, t->arrayLength());
+            break;
+        case Type::Kind::Struct: {
+            std::vector<StructMember> members = t->members();
+            bool changed = false;
+            for (StructMember& mem : members) {
+                const Type* n = (*this)(mem.type);
+                changed = changed || n != mem.type;
+                mem.type = n;
+            }
+            if (changed) {
+                Type* s = T.createStruct(t->structName());
+                T.setStructMembers(s, std::move(members));
+                m_.addStruct(s);
+                r = s;
+            }
+            break;
+        }
+        default:
+            break;
+        }
+    }
+    cache_[t] = r;
+    return r;
+}
+
 Value* ModuleRebuilder::lookup(Value* old) const {
     if (!old) return nullptr;
     auto it = values_.find(old);

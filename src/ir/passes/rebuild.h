@@ -34,6 +34,24 @@ namespace cgc::ir::passes {
 // replace globals, so that a caller can keep its own handles meaningful).
 using GlobalReplacements = std::map<const Instruction*, Instruction*>;
 
+// Rewrites types structurally for a pass that changes one kind of type everywhere: `leaf` gives
+// the replacement of a type the pass handles itself (it may call the rewriter back for parts),
+// or nullptr; then pointers, arrays and structs are rebuilt around rewritten parts (a struct
+// whose members change is recreated under its name and added to the module) and any other
+// type stays. Results are cached, so equal old types get one new type.
+class TypeRewriter {
+public:
+    using Leaf = std::function<const Type*(const Type*, TypeRewriter&)>;
+    TypeRewriter(Module& m, Leaf leaf) : m_(m), leaf_(std::move(leaf)) {}
+    const Type* operator()(const Type* t);
+    bool changes(const Type* t) { return (*this)(t) != t; }
+
+private:
+    Module& m_;
+    Leaf leaf_;
+    std::unordered_map<const Type*, const Type*> cache_;
+};
+
 class ModuleRebuilder {
 public:
     explicit ModuleRebuilder(Module& m) : m_(m), b_(m) {}
