@@ -35,6 +35,12 @@ std::string doublingMacros(int n) {
     return s;
 }
 
+// One sampler read with a shadow comparison (line 2) and without one (line 3).
+const char* const kMixedCompare =
+    "float4 main_f(float2 uv : TEXCOORD0, uniform sampler2D sm) : COLOR {\n"
+    "  float4 lit = tex2D(sm, float3(uv, 0.5));\n"
+    "  return lit * tex2D(sm, uv); }\n";
+
 #define F "float4 main_f() : COLOR { return 1; }\n"
 #define V "float4 main_v(float4 p : POSITION) : POSITION { return p; }\n"
 
@@ -133,6 +139,13 @@ const Case kCases[] = {
      4, "s)"},
     {"C1110", "glslf", "main_f", "",
      "float f(float x) {\n  x = 1; }\nfloat4 main_f() : COLOR { return f(1); }\n", 1, "f("},
+    {"C1064", "glslf", "main_f", "",
+     "float4 main_f() : COLOR {\n  packed float a[5]; return 1; }\n", 2, "5]"},
+    {"C1072", "glslf", "main_f", "",
+     "interface I { float f(); };\nfloat4 main_f() : COLOR {\n  I x;\n  return x.f(); }\n", 4,
+     "x.f()"},
+    {"C3509", "glslf", "main_f", "", kMixedCompare, 3, "uv)"},
+    {"C3613", "spirvf", "main_f", "", kMixedCompare, 3, "uv)"},
     {"C1115", "glslf", "main_f", "", "float4 main_f() : COLOR {\n  return float4(1, 2); }\n", 2,
      "float4(1"},
     {"C1200", "glslf", "main_f", "",
@@ -169,13 +182,10 @@ const Case kCases[] = {
      2, nullptr},
     {"C3506", "glslf", "main_f", "version=100",
      "void main_f(out float4 a : COLOR0, out float4 b : COLOR1) { a = 1; b = 2; }\n", 0, nullptr},
-    {"C3508", "glslf", "main_f", "",
-     "sampler2D s;\nfloat4 main_f(float3 t : TEXCOORD0) : COLOR {\n  return tex2D(s, t); }\n", 3,
-     nullptr},
     // SPIR-V target limits (docs/spirv.md)
     {"C3601", "spirvf", "main_f", "",
-     "samplerRECT s;\nfloat4 main_f(float2 t : TEXCOORD0) : COLOR { return texRECT(s, t); }\n", 1,
-     nullptr},
+     "sampler s;\nfloat4 f(sampler x) { return 1; }\nfloat4 main_f() : COLOR { return f(s); }\n", 1,
+     "s;"},
     {"C3602", "spirvf", "main_f", "",
      "uniform float1x4 m;\nfloat4 main_f() : COLOR { return m[0]; }\n", 1, nullptr},
     {"C3603", "spirvf", "main_f", "",
@@ -273,7 +283,8 @@ std::set<std::string> documentedCodes(const std::string& doc) {
     static const std::regex row(R"(^\| (C\d{4}) \|)");
     std::smatch m;
     for (std::string line; std::getline(in, line);)
-        if (std::regex_search(line, m, row)) codes.insert(m[1]);
+        if (std::regex_search(line, m, row) && line.find("retired") == std::string::npos)
+            codes.insert(m[1]);
     return codes;
 }
 
