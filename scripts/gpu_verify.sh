@@ -100,7 +100,13 @@ compare)
         done
     done
     echo "scenes: $pass passed, $fail failed"
-    echo "== conformance (on the GPU)"; tail -3 "$W/conformance/log.txt"
+    echo "== conformance (on the GPU)"; grep -E "over the bound|PASSED|FAILED  \]" "$W/conformance/log.txt"
+    LAVAPIPE_REPORT=${LAVAPIPE_REPORT:-$ROOT/build-test-release/tests/stdlib_conformance/report.md}
+    if [ -f "$LAVAPIPE_REPORT" ]; then
+        python3 "$ROOT/scripts/lib/compare_conformance.py" lavapipe "$LAVAPIPE_REPORT" gpu \
+            "$W/conformance/report.md" >"$W/conformance/compare.md"
+        echo "worst errors that differ from lavapipe's: $W/conformance/compare.md"
+    fi
     echo "== semantic (on the GPU)"; grep -E '^not ok|passed' "$W/semantic/log.txt" | tail -20
     echo "== frame times (on the GPU)"; cat "$W/frames.txt"
     [ $fail -eq 0 ]
