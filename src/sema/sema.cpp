@@ -6,6 +6,7 @@
 #include "profiles/semantics.h"
 
 #include <algorithm>
+#include <cctype>
 #include <functional>
 
 namespace cgc {
@@ -597,7 +598,7 @@ void Checker::resolveEntryInterfaces(FunctionDecl* entry) {
 void Checker::checkEntrySemantics(FunctionDecl* entry) {
     bool vertex = profile_.stage == TargetStage::Vertex;
     bool hasPosition = false;
-    std::set<std::string> seenIn, seenOut;
+    std::map<std::string, std::string> seenIn, seenOut; // semantic -> what holds it
 
     // Visits every binding of a value with type `t` and semantic `sem`; struct members
     // carry their own semantics.
@@ -630,10 +631,51 @@ void Checker::checkEntrySemantics(FunctionDecl* entry) {
                                "semantic \"" + sem + "\" has no index; TEXCOORD0 assumed");
                 c = "TEXCOORD0";
             }
+            // A matrix or array occupies consecutive semantics (NVIDIA's cgc): a float3x3
+            // at TEXCOORD1 uses TEXCOORD1..3 (one row each), a float4[2] at TEXCOORD4 uses
+            // TEXCOORD4..5 (docs/semantics.md).
+            std::function<int(const ir::Type*)> slotCount = [&](const ir::Type* ty) -> int {
+                if (ty->isMatrix()) return ty->rows();
+                if (ty->isArray()) return std::max(0, ty->arrayLength()) * slotCount(ty->element());
+                return 1;
+            };
+            size_t digits = c.size();
+            while (digits > 0 && std::isdigit(static_cast<unsigned char>(c[digits - 1]))) --digits;
+            int slots = slotCount(t);
+            bool consecutive =
+                slots > 1 && digits > 0 && digits < c.size() && c.size() - digits <= 3;
+            std::vector<std::string> sems{c};
+            if (consecutive)
+                for (int i = 1; i < slots && i < 64; ++i)
+                    sems.push_back(c.substr(0, digits) +
+                                   std::to_string(std::stoi(c.substr(digits)) + i));
+            std::string range = consecutive ? " (" + what + " of type " + t->str() + " at " + c +
+                                                  " occupies " + c + ".." + sems.back() + ")"
+                                            : "";
             auto& seen = output ? seenOut : seenIn;
-            if (!seen.insert(c).second)
-                diags_.error("C6016", loc, "semantic \"" + c + "\" bound more than once");
-            bool known;
+            for (const std::string& one : sems) {
+                auto [it, fresh] = seen.emplace(one, range);
+                if (!fresh)
+                    diags_.error("C6016", loc,
+                                 "semantic \"" + one + "\" bound more than once" +
+                                     (range.empty() ? it->second : range));
+            }
+            bool known = true;
+            for (size_t i = 1; i < sems.size() && known; ++i) {
+                const std::string& one = sems[i];
+                if (vertex && !output)
+                    known = vertexInputSemantic(one).has_value();
+                else if (!vertex && output)
+                    known = fragmentOutputSemantic(one).has_value();
+                else
+                    known = varyingSemantic(one).has_value() && (vertex || !isBackColor(one));
+                if (!known)
+                    diags_.error("C6015", loc,
+                                 "semantic \"" + one + "\" is not valid for " +
+                                     std::string(output ? "an output" : "an input") +
+                                     " of profile " + profile_.name + range);
+            }
+            if (!known) return;
             if (vertex && !output)
                 known = vertexInputSemantic(c).has_value();
             else if (vertex)

@@ -1,6 +1,13 @@
 // GLSL backend driver: Raise (IR passes) then Print (see glsl_backend.h).
 //
 // Design: generate() first runs the IR passes that shape the module for GLSL:
+//   -. before GLSL 1.20 / ES 3.00, ReturnThroughOutParam (ir/passes/return_out_param.h):
+//      a function returning a struct that holds an array returns it through an `out`
+//      parameter instead;
+//   -. with the fixed-function interface (GLSL 1.10/1.20), SplitInterfaceSlots
+//      (ir/passes/split_interface.h): a matrix or array varying/attribute becomes one
+//      variable per row/element on consecutive semantics (float3x3 at TEXCOORD1 is
+//      gl_TexCoord[1..3]);
 //   0. before GLSL 1.20 / ES 3.00, MatricesAsRowArrays (ir/passes/matrix_rows.h):
 //      non-square matrices become arrays of their rows (float4x3 is vec3[4]); then, before
 //      GLSL 4.30, FlattenArrays (ir/passes/flatten_arrays.h): arrays of arrays become
@@ -35,8 +42,10 @@
 #include "glsl_printer.h"
 #include "ir/passes/flatten_arrays.h"
 #include "ir/passes/matrix_rows.h"
+#include "ir/passes/return_out_param.h"
 #include "ir/passes/retype_interface.h"
 #include "ir/passes/shadow_samplers.h"
+#include "ir/passes/split_interface.h"
 #include "ir/passes/widen_varyings.h"
 
 #include <functional>
@@ -115,7 +124,19 @@ GlslOutput generate(Module& m, const Profile& profile) {
 
     // ---- Raise
     passes::GlobalReplacements flattened, widened, retyped;
-    passes::GlobalReplacements rowArrays;
+    passes::GlobalReplacements rowArrays, split;
+    if (!t.arrayReturn()) {
+        // Structs holding an array (canGenerate refuses returning arrays themselves).
+        passes::ReturnThroughOutParamConfig rc;
+        rc.rewrite = [](const Type* rt) { return rt->isStruct() && passes::holdsArray(rt); };
+        passes::ReturnThroughOutParam(m, rc);
+    }
+    if (t.fixedFunctionInterface()) {
+        passes::SplitInterfaceConfig sc;
+        sc.select = [&](const Instruction* g) { return splitsIntoFixedSlots(m, t, g); };
+        sc.replaced = &split;
+        passes::SplitInterfaceSlots(m, sc);
+    }
     if (!t.nonSquareMatrices()) {
         passes::MatricesAsRowArraysConfig mc;
         mc.replaced = &rowArrays;
@@ -244,6 +265,12 @@ GlslOutput generate(Module& m, const Profile& profile) {
     }
     for (const auto& [old, now] : retyped) result.globalNames[old] = ctx.globalName[now];
     for (const auto& [old, mid] : widened) {
+        auto it = retyped.find(mid);
+        result.globalNames[old] = ctx.globalName[it == retyped.end() ? mid : it->second];
+    }
+    for (const auto& [old, first] : split) { // the first slot's name
+        auto w = widened.find(first);
+        const Instruction* mid = w == widened.end() ? first : w->second;
         auto it = retyped.find(mid);
         result.globalNames[old] = ctx.globalName[it == retyped.end() ? mid : it->second];
     }

@@ -11,7 +11,8 @@
 //   C3500  the module's stage does not match the profile, or it has no entry point
 //   C3501  a type GLSL (or this version) cannot express: matrices with a dimension of 1,
 //          int/bool matrices, non-square matrices as stage inputs/outputs before 1.20
-//          (elsewhere they are arrays of rows there), 1D and
+//          (elsewhere they are arrays of rows there) unless the fixed-function interface
+//          passes them one row per built-in (glsl_interface.h), 1D and
 //          rectangle samplers on ES, untyped samplers, unsized arrays, strings; before
 //          4.30, arrays of arrays of more than 65536 elements (smaller ones are flattened)
 //          and arrays of arrays as stage inputs/outputs; array samplers before 1.30 /
@@ -31,6 +32,7 @@
 // GL_ARB_shader_texture_lod / GL_EXT_shader_texture_lod.
 #include "glsl_backend.h"
 #include "glsl_builtins.h"
+#include "glsl_interface.h"
 #include "glsl_target.h"
 #include "ir/passes/flatten_arrays.h"
 #include "ir/passes/matrix_rows.h"
@@ -256,14 +258,17 @@ private:
         const Type* ty = g->type()->element();
         const Type* e = ty;
         while (e->isArray()) e = e->element();
-        if (containsRowArray(ty))
+        // One built-in per row/element (GLSL 1.10/1.20 gl_TexCoord[n], ...): no row arrays
+        // or arrays of arrays remain at the interface.
+        bool split = splitsIntoFixedSlots(m_, t_, g);
+        if (containsRowArray(ty) && !split)
             error("C3501", loc,
                   "stage " + std::string(s == AddressSpace::Input ? "input" : "output") + " '" +
                       g->name() + "' of non-square matrix type " + ty->str() +
                       " needs GLSL 1.20 (target: " + versionName() +
                       ", where such matrices are arrays of rows, which cannot be attributes "
                       "or varyings)");
-        if (ty->isArray() && ty->element()->isArray() && !t_.arraysOfArrays())
+        if (ty->isArray() && ty->element()->isArray() && !t_.arraysOfArrays() && !split)
             error("C3501", loc,
                   "stage " + std::string(s == AddressSpace::Input ? "input" : "output") + " '" +
                       g->name() + "' is an array of arrays (" + ty->str() +

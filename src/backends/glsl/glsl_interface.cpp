@@ -1,6 +1,7 @@
 // Stage-interface naming and declarations (see glsl_interface.h, docs/semantics.md).
 #include "glsl_interface.h"
 
+#include "ir/passes/split_interface.h"
 #include "profiles/semantics.h"
 
 #include <algorithm>
@@ -96,6 +97,26 @@ std::string normalizedSemantic(const std::string& semantic) {
     if (semantic == "COLOR") return "COLOR0";
     if (semantic == "TEXCOORD") return "TEXCOORD0";
     return semantic;
+}
+
+bool splitsIntoFixedSlots(const Module& m, const Target& t, const Instruction* g) {
+    if (!t.fixedFunctionInterface() || !g->type()->isPointer()) return false;
+    const InterfaceInfo& info = g->interface();
+    const Type* ty = g->type()->element();
+    if (info.builtin != BuiltinVar::None || (!ty->isMatrix() && !ty->isArray())) return false;
+    int n = passes::interfaceSlotCount(ty);
+    if (n < 2) return false;
+    bool vertexInput =
+        m.stage() == Stage::Vertex && g->type()->addressSpace() == AddressSpace::Input;
+    bool varying = isVaryingVar(m, g);
+    if (!vertexInput && !varying) return false;
+    for (int i = 0; i < n; ++i) {
+        std::string sem = passes::offsetSemantic(normalizedSemantic(info.semantic), i);
+        if (sem.empty()) return false;
+        if (vertexInput ? !fixedAttribute(sem) : !fixedVarying(sem, m.stage() == Stage::Vertex))
+            return false;
+    }
+    return true;
 }
 
 std::vector<passes::InterfaceRetype> interfaceRetypes(Module& m, const Target& t) {

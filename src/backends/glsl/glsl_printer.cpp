@@ -16,7 +16,7 @@
 //     of components of one vector is a swizzle (`vec3(m[0].y, m[0].z, m[0].w)` ->
 //     `m[0].yzw`, Cg's matrix swizzles); conversions of constants are constants;
 //   - arrays before 1.20 / ES 3.00 (no array constructors or assignment) are written
-//     element by element.
+//     element by element, structs holding an array member by member.
 #include "glsl_printer.h"
 
 #include "glsl_builtins.h"
@@ -150,7 +150,7 @@ Expr FunctionPrinter::materialize(const Value* v, const Expr& e, const Type* t) 
     std::string name = tempName(v);
     Stmt s;
     s.kind = Stmt::Kind::Decl;
-    if (t->isArray() && !ctx_.target.arrayAssignment()) {
+    if (copiedPiecewise(t)) {
         s.lines.push_back(ctx_.declare(t, name) + ";");
         emit(std::move(s));
         if (e.elements)
@@ -504,7 +504,7 @@ void FunctionPrinter::visitVar(const Instruction* inst) {
     std::string head = ctx_.declare(t, name);
     if (!inst->operands().empty()) {
         Expr init = value(inst->operand(0));
-        if (t->isArray() && !ctx_.target.arrayAssignment()) {
+        if (copiedPiecewise(t)) {
             s.lines.push_back(head + ";");
             emit(std::move(s));
             if (init.elements)
@@ -533,11 +533,31 @@ void FunctionPrinter::visitLoad(const Instruction* inst) {
     define(inst, std::move(e));
 }
 
+bool FunctionPrinter::copiedPiecewise(const Type* t) const {
+    if (ctx_.target.arrayAssignment()) return false;
+    if (t->isArray()) return true;
+    if (t->isStruct())
+        for (const StructMember& m : t->members())
+            if (copiedPiecewise(m.type)) return true;
+    return false;
+}
+
 void FunctionPrinter::copyArray(const std::string& dst, const std::string& src, const Type* t) {
+    if (t->isStruct()) { // a struct holding an array: member by member
+        for (size_t i = 0; i < t->members().size(); ++i) {
+            const std::string& name = ctx_.memberName(t, i);
+            const Type* mt = t->members()[i].type;
+            if (copiedPiecewise(mt))
+                copyArray(dst + "." + name, src + "." + name, mt);
+            else
+                statement(dst + "." + name + " = " + src + "." + name);
+        }
+        return;
+    }
     for (int i = 0; i < t->arrayLength(); ++i) {
         std::string d = dst + "[" + std::to_string(i) + "]";
         std::string s = src + "[" + std::to_string(i) + "]";
-        if (t->element()->isArray())
+        if (copiedPiecewise(t->element()))
             copyArray(d, s, t->element());
         else
             statement(d + " = " + s);
@@ -565,7 +585,7 @@ void FunctionPrinter::visitStore(const Instruction* inst) {
     flushIf([&](const Expr& e) {
         return contains(e.reads, root) || contains(e.writes, root) || (e.call && global);
     });
-    if (t->isArray() && !ctx_.target.arrayAssignment()) {
+    if (copiedPiecewise(t)) {
         if (v.elements)
             assignElements(p.text, v);
         else

@@ -127,6 +127,9 @@ private:
 
     std::string tempName(const ir::Value* v);
     // Element-wise copy `dst = src` for arrays where GLSL can't assign them.
+    // Arrays, and structs holding one, before 1.20 / ES 3.00 (no array assignment there).
+    bool copiedPiecewise(const ir::Type* t) const;
+    // dst = src element by element (arrays) or member by member (structs holding arrays).
     void copyArray(const std::string& dst, const std::string& src, const ir::Type* t);
     // `dst[i] = e_i;` for an array constructor printed element by element.
     void assignElements(const std::string& dst, const Expr& e);

@@ -26,7 +26,9 @@ void ModuleRebuilder::run() {
             params.emplace_back(newType(f->params()[i]->type()), f->paramDirection(i));
             names.push_back(f->params()[i]->name());
         }
-        Function* nf = m_.createFunction(f->name(), newType(f->returnType()), params, names);
+        const Type* ret = newType(f->returnType());
+        if (signature) signature(f, ret, params, names);
+        Function* nf = m_.createFunction(f->name(), ret, params, names);
         functions_[f] = nf;
         for (size_t i = 0; i < f->params().size(); ++i) map(f->params()[i], nf->params()[i]);
     }

@@ -11,6 +11,7 @@
 //     true when it handled the instruction (false: copied as is);
 //   - `functionStart` runs at the start of each new body, `functionEnd` at its end when
 //     the body does not already end with a terminator;
+//   - `signature` (optional) may change a copy's return type and append parameters;
 //   - `retype` (optional) gives the type the copy uses for each old type: parameter and
 //     return types, the result types of copied instructions, and undefs used as operands
 //     (a pass that changes a type everywhere, e.g. FlattenArrays).
@@ -26,7 +27,10 @@
 
 #include <functional>
 #include <map>
+#include <string>
 #include <unordered_map>
+#include <utility>
+#include <vector>
 
 namespace cgc::ir::passes {
 
@@ -42,6 +46,12 @@ public:
     std::function<void(Function* oldF, ModuleRebuilder& r)> functionStart;
     std::function<void(Function* oldF, ModuleRebuilder& r)> functionEnd;
     std::function<const Type*(const Type*)> retype;
+    // Optional: changes the copy's signature (after `retype`); the old parameters keep
+    // mapping to the first new ones, so a hook may only append parameters.
+    std::function<void(Function* oldF, const Type*& returnType,
+                       std::vector<std::pair<const Type*, ParamDirection>>& params,
+                       std::vector<std::string>& names)>
+        signature;
 
     // Rebuilds every function of the module; call once.
     void run();
@@ -51,6 +61,11 @@ public:
     // The function being copied (old handle) and its copy.
     Function* oldFunction() const { return oldF_; }
     Function* newFunction() const { return newF_; }
+    // The copy of an old function (null for one that is not being copied).
+    Function* copyOf(const Function* old) const {
+        auto it = functions_.find(old);
+        return it == functions_.end() ? nullptr : it->second;
+    }
 
     void map(const Value* old, Value* now) { values_[old] = now; }
     // The copy of `old`, or `old` itself when it was never mapped (an undef of a type that
