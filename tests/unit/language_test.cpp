@@ -135,8 +135,13 @@ TEST(Language, NonSquareMatricesAtGlsl110) {
                      "float4 main() : COLOR {\n return f(0)[0].xyxy; }",
                      "version=120"),
               "");
+    // A non-square stage input at 1.10 is read one row per gl_TexCoord[n] (consecutive
+    // semantics, docs/semantics.md); GLSL ES 1.00 has no such built-ins: C3501.
     EXPECT_EQ(errors("float4 main(float2x3 m : TEXCOORD0) : COLOR {\n return m[0].xyzx; }",
                      "version=110"),
+              "");
+    EXPECT_EQ(errors("float4 main(float2x3 m : TEXCOORD0) : COLOR {\n return m[0].xyzx; }",
+                     "version=100es"),
               "C3501:1");
 }
 
