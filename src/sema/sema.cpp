@@ -634,14 +634,17 @@ void Checker::checkEntrySemantics(FunctionDecl* entry) {
             // A matrix or array occupies consecutive semantics (NVIDIA's cgc): a float3x3
             // at TEXCOORD1 uses TEXCOORD1..3 (one row each), a float4[2] at TEXCOORD4 uses
             // TEXCOORD4..5 (docs/semantics.md).
-            std::function<int(const ir::Type*)> slotCount = [&](const ir::Type* ty) -> int {
+            std::function<long long(const ir::Type*)> slotCount =
+                [&](const ir::Type* ty) -> long long {
                 if (ty->isMatrix()) return ty->rows();
-                if (ty->isArray()) return std::max(0, ty->arrayLength()) * slotCount(ty->element());
+                if (ty->isArray())
+                    return std::min<long long>(1 << 20, std::max(0, ty->arrayLength()) *
+                                                            slotCount(ty->element()));
                 return 1;
             };
             size_t digits = c.size();
             while (digits > 0 && std::isdigit(static_cast<unsigned char>(c[digits - 1]))) --digits;
-            int slots = slotCount(t);
+            long long slots = slotCount(t);
             bool consecutive =
                 slots > 1 && digits > 0 && digits < c.size() && c.size() - digits <= 3;
             std::vector<std::string> sems{c};

@@ -217,4 +217,27 @@ TEST(InterfaceSlots, OverlappingSemanticsAreRejected) {
     expectContains(in.diagnosticText, "C6016");
 }
 
+TEST(InterfaceSlots, ArrayColorOutputIsOneDrawBufferPerElement) {
+    // out float4 c[2] : COLOR0 occupies COLOR0..1: gl_FragData[0..1] at 1.10/1.20, one
+    // output array at locations 0..1 elsewhere.
+    const char* src = "void ps(float4 a : TEXCOORD0, out float4 c[2] : COLOR0) {\n"
+                      "  c[0] = a; c[1] = a * 2; }\n";
+    for (const std::string& v : kVersions) {
+        cgc::CompileResult r = compile(src, "glslf", "ps", v);
+        ASSERT_TRUE(r.success) << v << "\n" << r.diagnosticText;
+        EXPECT_TRUE(cgc::test::compileGlsl(cgc::test::GlslStage::Fragment, r.output).ok)
+            << v << "\n"
+            << r.output;
+        if (v == "version=110" || v == "version=120") {
+            expectContains(r.output, "gl_FragData[0] = ");
+            expectContains(r.output, "gl_FragData[1] = ");
+            expectMissing(r.output, "gl_FragColor");
+        }
+    }
+    cgc::CompileResult clash = compile("void ps(float4 a : TEXCOORD0, out float4 c[2] : COLOR0,\n"
+                                       "  out float4 d : COLOR1) { c[0] = a; c[1] = a; d = a; }\n",
+                                       "glslf", "ps", "version=110");
+    EXPECT_EQ(errors(clash), "C6016:2") << clash.diagnosticText;
+}
+
 } // namespace

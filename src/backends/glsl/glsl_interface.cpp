@@ -109,12 +109,16 @@ bool splitsIntoFixedSlots(const Module& m, const Target& t, const Instruction* g
     bool vertexInput =
         m.stage() == Stage::Vertex && g->type()->addressSpace() == AddressSpace::Input;
     bool varying = isVaryingVar(m, g);
-    if (!vertexInput && !varying) return false;
+    bool fragmentOutput =
+        m.stage() == Stage::Fragment && g->type()->addressSpace() == AddressSpace::Output;
+    if (!vertexInput && !varying && !fragmentOutput) return false;
     for (int i = 0; i < n; ++i) {
         std::string sem = passes::offsetSemantic(normalizedSemantic(info.semantic), i);
         if (sem.empty()) return false;
-        if (vertexInput ? !fixedAttribute(sem) : !fixedVarying(sem, m.stage() == Stage::Vertex))
-            return false;
+        bool fixed = vertexInput ? fixedAttribute(sem).has_value()
+                     : varying   ? fixedVarying(sem, m.stage() == Stage::Vertex).has_value()
+                                 : colorIndex(sem) >= 0 && colorIndex(sem) <= 7; // gl_FragData[n]
+        if (!fixed) return false;
     }
     return true;
 }

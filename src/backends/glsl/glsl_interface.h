@@ -41,8 +41,8 @@ std::string normalizedSemantic(const std::string& semantic);
 // True if stage variable g is a matrix or array that the fixed-function interface (GLSL
 // 1.10/1.20 without userTexCoord) passes as one built-in per slot: every consecutive
 // semantic it occupies (TEXCOORD1..3 for a float3x3 at TEXCOORD1) names a built-in
-// (gl_TexCoord[n], gl_MultiTexCoordn, ...). The GLSL backend splits those
-// (ir/passes/split_interface.h) before any other pass.
+// (gl_TexCoord[n], gl_MultiTexCoordn, gl_FragData[n] for COLORn outputs, ...). The GLSL backend
+// splits those (ir/passes/split_interface.h) before any other pass.
 bool splitsIntoFixedSlots(const ir::Module& m, const Target& t, const ir::Instruction* g);
 
 } // namespace cgc::glsl

@@ -1,6 +1,7 @@
 // SplitInterfaceSlots (see split_interface.h).
 #include "split_interface.h"
 
+#include <algorithm>
 #include <cctype>
 #include <unordered_map>
 #include <vector>
@@ -52,7 +53,10 @@ Value* slotPointer(Builder& b, Value* base, const Slot& s) {
 int interfaceSlotCount(const Type* t) {
     if (t->isScalar() || t->isVector()) return 1;
     if (t->isMatrix()) return t->rows();
-    if (t->isArray()) return t->arrayLength() * interfaceSlotCount(t->element());
+    if (t->isArray()) // capped: no target has that many slots
+        return static_cast<int>(
+            std::min<long long>(1 << 20, static_cast<long long>(std::max(0, t->arrayLength())) *
+                                             interfaceSlotCount(t->element())));
     return 0;
 }
 
