@@ -652,9 +652,11 @@ void Checker::checkEntrySemantics(FunctionDecl* entry) {
                 for (int i = 1; i < slots && i < 64; ++i)
                     sems.push_back(c.substr(0, digits) +
                                    std::to_string(std::stoi(c.substr(digits)) + i));
-            std::string range = consecutive ? " (" + what + " of type " + t->str() + " at " + c +
-                                                  " occupies " + c + ".." + sems.back() + ")"
-                                            : "";
+            std::string range =
+                consecutive ? " (" + what + " of type " + t->str() + " at " + c + " occupies " + c +
+                                  ".." + c.substr(0, digits) +
+                                  std::to_string(std::stoi(c.substr(digits)) + slots - 1) + ")"
+                            : "";
             auto& seen = output ? seenOut : seenIn;
             for (const std::string& one : sems) {
                 auto [it, fresh] = seen.emplace(one, range);

@@ -130,10 +130,14 @@ TEST(InterfaceSlots, OtherTargetsUseTheSameConsecutiveLocations) {
     auto link = cgc::test::linkGlsl(vs.output, fs.output);
     EXPECT_TRUE(link.ok) << link.log;
     // SPIR-V takes its locations from the same table.
-    cgc::CompileResult sv = compile(kPair, "spirvv", "vs", "");
-    cgc::CompileResult sf = compile(kPair, "spirvf", "ps", "");
-    EXPECT_TRUE(sv.success) << sv.diagnosticText;
-    EXPECT_TRUE(sf.success) << sf.diagnosticText;
+    cgc::CompileResult sv = compile(kPair, "spirvv", "vs", "text");
+    cgc::CompileResult sf = compile(kPair, "spirvf", "ps", "text");
+    ASSERT_TRUE(sv.success) << sv.diagnosticText;
+    ASSERT_TRUE(sf.success) << sf.diagnosticText;
+    for (const char* l : {"Location 3\n", "Location 6\n", "Location 8\n", "Location 12\n"})
+        expectContains(sv.output, l);
+    for (const char* l : {"Location 3\n", "Location 6\n", "Location 8\n"})
+        expectContains(sf.output, l);
 }
 
 TEST(InterfaceSlots, FixedFunctionRowsMeetSeparateVaryings) {

@@ -105,7 +105,7 @@ bool splitsIntoFixedSlots(const Module& m, const Target& t, const Instruction* g
     const Type* ty = g->type()->element();
     if (info.builtin != BuiltinVar::None || (!ty->isMatrix() && !ty->isArray())) return false;
     int n = passes::interfaceSlotCount(ty);
-    if (n < 2) return false;
+    if (n < 2 || passes::offsetSemantic(info.semantic, 0).empty()) return false; // the pass's rule
     bool vertexInput =
         m.stage() == Stage::Vertex && g->type()->addressSpace() == AddressSpace::Input;
     bool varying = isVaryingVar(m, g);
