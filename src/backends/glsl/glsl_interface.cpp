@@ -1,6 +1,7 @@
 // Stage-interface naming and declarations (see glsl_interface.h, docs/semantics.md).
 #include "glsl_interface.h"
 
+#include "ir/passes/split_interface.h"
 #include "profiles/semantics.h"
 
 #include <algorithm>
@@ -96,6 +97,30 @@ std::string normalizedSemantic(const std::string& semantic) {
     if (semantic == "COLOR") return "COLOR0";
     if (semantic == "TEXCOORD") return "TEXCOORD0";
     return semantic;
+}
+
+bool splitsIntoFixedSlots(const Module& m, const Target& t, const Instruction* g) {
+    if (!t.fixedFunctionInterface() || !g->type()->isPointer()) return false;
+    const InterfaceInfo& info = g->interface();
+    const Type* ty = g->type()->element();
+    if (info.builtin != BuiltinVar::None || (!ty->isMatrix() && !ty->isArray())) return false;
+    int n = passes::interfaceSlotCount(ty);
+    if (n < 2 || passes::offsetSemantic(info.semantic, 0).empty()) return false; // the pass's rule
+    bool vertexInput =
+        m.stage() == Stage::Vertex && g->type()->addressSpace() == AddressSpace::Input;
+    bool varying = isVaryingVar(m, g);
+    bool fragmentOutput =
+        m.stage() == Stage::Fragment && g->type()->addressSpace() == AddressSpace::Output;
+    if (!vertexInput && !varying && !fragmentOutput) return false;
+    for (int i = 0; i < n; ++i) {
+        std::string sem = passes::offsetSemantic(normalizedSemantic(info.semantic), i);
+        if (sem.empty()) return false;
+        bool fixed = vertexInput ? fixedAttribute(sem).has_value()
+                     : varying   ? fixedVarying(sem, m.stage() == Stage::Vertex).has_value()
+                                 : colorIndex(sem) >= 0 && colorIndex(sem) <= 7; // gl_FragData[n]
+        if (!fixed) return false;
+    }
+    return true;
 }
 
 std::vector<passes::InterfaceRetype> interfaceRetypes(Module& m, const Target& t) {
