@@ -181,14 +181,11 @@ const Case kCases[] = {
     {"C3603", "spirvf", "main_f", "",
      "uniform bool b;\nfloat4 main_f() : COLOR { return b ? 1 : 0; }\n", 1, nullptr},
     {"C3604", "spirvf", "main_f", "",
-     "sampler2D s[2];\nfloat4 main_f(float2 t : TEXCOORD0) : COLOR { return tex2D(s[1], t); }\n", 1,
-     nullptr},
+     "struct S { sampler2D m; };\nuniform S u;\n"
+     "float4 main_f(float2 t : TEXCOORD0) : COLOR { return tex2D(u.m, t); }\n",
+     2, nullptr},
     {"C3605", "spirvf", "main_f", "", "float4 main_f(bool b : TEXCOORD0) : COLOR { return b; }\n",
      1, nullptr},
-    {"C3609", "spirvf", "main_f", "version=1.0",
-     "struct S { float a; };\nfloat4 main_f(float x : TEXCOORD0) : COLOR { S p, q; p.a = 1;\n"
-     "  q.a = 2; S r = x > 0 ? p : q; return r.a; }\n",
-     3, nullptr},
 };
 
 #undef F

@@ -462,12 +462,74 @@ TEST(SpirvBackend, RejectsWhatItCannotExpress) {
         auto m = std::make_unique<Module>(Stage::Fragment);
         Types t(*m);
         Builder b(*m);
-        uniform(*m, "layers", t.T.array(t.T.sampler(SamplerDim::Dim2D), 2));
+        Type* st = t.T.createStruct("WithSampler");
+        t.T.setStructMembers(st, {{"map", t.T.sampler(SamplerDim::Dim2D), ""}});
+        m->addStruct(st);
+        uniform(*m, "mat", st);
         FragShell sh = fragmentShell(*m, b);
         b.ret(sh.uv);
         Generated g = generateChecked(*m);
         EXPECT_FALSE(g.ok);
         expectContains(g.diagnostics, "C3604");
+    }
+    {
+        // An array of samplers used as a whole value (here: copied into a local) cannot be
+        // expressed: it is one UniformConstant variable, only indexed.
+        auto m = std::make_unique<Module>(Stage::Fragment);
+        Types t(*m);
+        Builder b(*m);
+        const Type* arr = t.T.array(t.T.sampler(SamplerDim::Dim2D), 2);
+        Instruction* layers = uniform(*m, "layers", arr);
+        FragShell sh = fragmentShell(*m, b);
+        Instruction* copy = b.var("copy", arr, b.load(layers));
+        Value* s = b.access(b.load(copy), {b.constInt(0)}, t.T.sampler(SamplerDim::Dim2D));
+        b.ret(b.builtin(BuiltinFn::Tex2D, 0, t.f4, {s, b.swizzle(sh.uv, {0, 1})}));
+        Generated g = generateChecked(*m);
+        EXPECT_FALSE(g.ok);
+        expectContains(g.diagnostics, "C3604");
+        expectContains(g.diagnostics, "can only be indexed");
+    }
+}
+
+// `uniform sampler2D layers[3]`: one UniformConstant OpTypeArray variable (one binding),
+// elements read by an access chain + load, with a constant or a dynamic index, whether the
+// IR indexes the variable (a pointer) or a load of it (a value).
+TEST(SpirvBackend, ArraysOfSamplers) {
+    for (uint32_t v : kVersions) {
+        auto m = std::make_unique<Module>(Stage::Fragment);
+        Types t(*m);
+        Builder b(*m);
+        const Type* s2 = t.T.sampler(SamplerDim::Dim2D);
+        Instruction* layers = uniform(*m, "layers", t.T.array(s2, 3));
+        Instruction* one = uniform(*m, "one", s2);
+        Instruction* which = uniform(*m, "which", t.i);
+        FragShell sh = fragmentShell(*m, b);
+        Value* uv = b.swizzle(sh.uv, {0, 1});
+        Value* p0 = b.access(layers, {b.constInt(0)}, s2);
+        Value* a = b.builtin(BuiltinFn::Tex2D, 0, t.f4, {b.load(p0), uv});
+        Value* e2 = b.access(b.load(layers), {b.constInt(2)}, s2);
+        Value* c = b.builtin(BuiltinFn::Tex2D, 0, t.f4, {e2, uv});
+        Value* ed = b.access(b.load(layers), {b.load(which)}, s2);
+        Value* d = b.builtin(BuiltinFn::Tex2D, 0, t.f4, {ed, uv});
+        Value* o = b.builtin(BuiltinFn::Tex2D, 0, t.f4, {b.load(one), uv});
+        b.ret(b.binary(BinaryOp::Add, t.f4, b.binary(BinaryOp::Add, t.f4, a, c),
+                       b.binary(BinaryOp::Add, t.f4, d, o)));
+        Generated g = generateChecked(*m, v);
+        ASSERT_TRUE(g.ok) << g.diagnostics;
+        expectContains(g.text, "OpTypeArray %");
+        expectContains(g.text, "%layers = OpVariable %_ptr_UniformConstant__arr_");
+        expectContains(g.text, "OpDecorate %layers Binding 1");
+        expectContains(g.text, "OpDecorate %one Binding 2");
+        expectContains(g.text, "OpAccessChain %_ptr_UniformConstant_");
+        expectNotContains(g.text, "OpLoad %_arr_");
+        const spirv::SpirvOutput& out = g.output;
+        bool found = false;
+        for (const auto& [var, info] : out.uniforms)
+            if (info.name == "layers") {
+                found = true;
+                EXPECT_EQ(info.binding, 1);
+            }
+        EXPECT_TRUE(found);
     }
 }
 
@@ -532,6 +594,44 @@ TEST(SpirvBackend, ValueOperations) {
         expectContains(g.text, "OpCompositeInsert");
         expectContains(g.text, "OpConvertUToF");
         expectContains(g.text, "OpFUnordNotEqual");
+    }
+}
+
+// ?: on a struct or an array: before SPIR-V 1.4 (no composite OpSelect) a selection
+// stores either side into a Function temporary read after the merge; 1.4+ use OpSelect.
+TEST(SpirvBackend, SelectOnStructsAndArrays) {
+    for (uint32_t v : kVersions) {
+        auto m = std::make_unique<Module>(Stage::Fragment);
+        Types t(*m);
+        Builder b(*m);
+        Type* mat = t.T.createStruct("Material");
+        t.T.setStructMembers(mat, {{"albedo", t.f4, ""}, {"gloss", t.f, ""}});
+        m->addStruct(mat);
+        const Type* arr = t.T.array(t.f, 2);
+        FragShell sh = fragmentShell(*m, b);
+        Value* x = b.access(sh.uv, {b.constInt(0)}, t.f);
+        Value* c = b.binary(BinaryOp::Less, t.b, x, b.constFloat(0.5));
+        Value* p = b.construct(mat, {b.splat(t.f4, b.constFloat(1)), b.constFloat(2)});
+        Value* q = b.construct(mat, {sh.uv, x});
+        Value* s = b.select(c, p, q);
+        Value* a = b.select(c, b.construct(arr, {x, b.constFloat(3)}),
+                            b.construct(arr, {b.constFloat(4), x}));
+        Value* sum = b.binary(BinaryOp::Add, t.f, b.access(s, {b.constInt(1)}, t.f),
+                              b.access(a, {b.constInt(1)}, t.f));
+        b.ret(
+            b.binary(BinaryOp::Mul, t.f4, b.access(s, {b.constInt(0)}, t.f4), b.splat(t.f4, sum)));
+        Generated g = generateChecked(*m, v);
+        ASSERT_TRUE(g.ok) << g.diagnostics;
+        if (v < 0x00010400) {
+            expectContains(g.text, "OpSelectionMerge");
+            expectContains(g.text, "OpBranchConditional");
+            expectContains(g.text, "_ptr_Function_Material");
+            expectNotContains(g.text, "OpSelect %Material");
+            expectNotContains(g.text, "OpSelect %_arr_");
+        } else {
+            expectContains(g.text, "OpSelect %Material");
+            expectNotContains(g.text, "OpSelectionMerge");
+        }
     }
 }
 

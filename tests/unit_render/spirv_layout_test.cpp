@@ -158,5 +158,20 @@ TEST(SpirvLayout, ArrayAndRectSamplers) {
     }
 }
 
+TEST(SpirvLayout, SamplerArraysAreOneBindingWithACount) {
+    // `sampler2D layers[3]` is one combined-image-sampler binding of 3 descriptors.
+    ModuleLayout l = readModuleLayout(
+        compileSpirv("float4 main_f(float2 uv : TEXCOORD0, uniform sampler2D layers[3],"
+                     " uniform sampler2D one) : COLOR"
+                     " { return tex2D(layers[0], uv) + tex2D(layers[2], uv) + tex2D(one, uv); }",
+                     "spirvf", "main_f"));
+    ASSERT_EQ(l.samplers.size(), 2u);
+    for (const SamplerBinding& s : l.samplers) {
+        EXPECT_EQ(s.dim, SamplerDim::Dim2D) << s.name;
+        EXPECT_EQ(s.count, s.name == "layers" ? 3u : 1u) << s.name;
+        EXPECT_EQ(s.isArray, s.name == "layers") << s.name;
+    }
+}
+
 } // namespace
 } // namespace cgrender

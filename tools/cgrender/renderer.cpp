@@ -346,20 +346,31 @@ private:
     }
 
     // The texture spec bound to a sampler: the pass's binding, else the scene's, else the
-    // default for its type (with a warning).
+    // default for its type (with a warning). Element k of an array of samplers takes the
+    // texture named `NAME[k]`, else the one named `NAME` (every element the same).
     std::string textureSpecFor(const Pass& pass, const CompiledStage& stage,
-                               const SamplerBinding& s, std::set<std::string>& matched) {
+                               const SamplerBinding& s, uint32_t element,
+                               std::set<std::string>& matched) {
         std::string cgName = s.name;
         for (const auto& r : stage.reflection.samplers)
             if (r.glslName == s.name) cgName = r.cgName;
-        for (const auto* list : {&pass.textures, &scene_.textures})
-            for (const TextureBinding& b : *list)
-                if (b.sampler == cgName || b.sampler == s.name) {
-                    matched.insert(b.sampler);
-                    return b.spec;
-                }
+        std::vector<std::string> names;
+        if (s.isArray) {
+            std::string k = "[" + std::to_string(element) + "]";
+            names = {cgName + k, s.name + k};
+        }
+        names.push_back(cgName);
+        names.push_back(s.name);
+        for (const std::string& n : names)
+            for (const auto* list : {&pass.textures, &scene_.textures})
+                for (const TextureBinding& b : *list)
+                    if (b.sampler == n) {
+                        matched.insert(b.sampler);
+                        return b.spec;
+                    }
         TextureKind k = kindOf(s.dim);
-        warn("sampler '" + cgName + "' has no texture; using " + defaultTextureSpec(k));
+        std::string shown = s.isArray ? cgName + "[" + std::to_string(element) + "]" : cgName;
+        warn("sampler '" + shown + "' has no texture; using " + defaultTextureSpec(k));
         return defaultTextureSpec(k);
     }
 
@@ -375,17 +386,19 @@ private:
 
         // Textures first: uploading submits work of its own.
         std::set<std::string> matched;
-        std::map<std::pair<uint32_t, uint32_t>, BoundTexture> bound;
+        std::map<std::pair<uint32_t, uint32_t>, std::vector<BoundTexture>> bound;
         for (const CompiledStage* st : {&vs, &fs})
-            for (const SamplerBinding& s : st->layout.samplers) {
-                BoundTexture t = texture(textureSpecFor(pass, *st, s, matched), s.depth);
-                if (t.kind != kindOf(s.dim) || t.arrayed != s.arrayed)
-                    throw std::runtime_error("pass " + pass.name + ": sampler '" + s.name +
-                                             "' is " + kindName(kindOf(s.dim)) +
-                                             (s.arrayed ? " array" : "") + " but its texture is " +
-                                             kindName(t.kind) + (t.arrayed ? " array" : ""));
-                bound[{s.set, s.binding}] = t;
-            }
+            for (const SamplerBinding& s : st->layout.samplers)
+                for (uint32_t e = 0; e < s.count; ++e) {
+                    BoundTexture t = texture(textureSpecFor(pass, *st, s, e, matched), s.depth);
+                    if (t.kind != kindOf(s.dim) || t.arrayed != s.arrayed)
+                        throw std::runtime_error("pass " + pass.name + ": sampler '" + s.name +
+                                                 "' is " + kindName(kindOf(s.dim)) +
+                                                 (s.arrayed ? " array" : "") +
+                                                 " but its texture is " + kindName(t.kind) +
+                                                 (t.arrayed ? " array" : ""));
+                    bound[{s.set, s.binding}].push_back(t);
+                }
         for (const TextureBinding& b : pass.textures)
             if (!matched.count(b.sampler))
                 warn("texture for '" + b.sampler + "' in pass " + pass.name +
@@ -405,7 +418,7 @@ private:
                     {b.binding, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, flag, nullptr});
             for (const SamplerBinding& s : stages[i]->layout.samplers)
                 bindings.push_back(
-                    {s.binding, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, flag, nullptr});
+                    {s.binding, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, s.count, flag, nullptr});
             VkDescriptorSetLayoutCreateInfo li{};
             li.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO;
             li.bindingCount = uint32_t(bindings.size());
@@ -424,8 +437,12 @@ private:
 
         // One descriptor set per stage per draw.
         uint32_t draws = uint32_t(pass.draws.size());
-        VkDescriptorPoolSize sizes[2] = {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 2 * draws},
-                                         {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 32 * draws}};
+        uint32_t samplerDescriptors = 32;
+        for (const CompiledStage* st : stages)
+            for (const SamplerBinding& s : st->layout.samplers) samplerDescriptors += s.count;
+        VkDescriptorPoolSize sizes[2] = {
+            {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 2 * draws},
+            {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, samplerDescriptors * draws}};
         VkDescriptorPoolCreateInfo pci{};
         pci.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO;
         pci.maxSets = 2 * draws;
@@ -498,11 +515,16 @@ private:
                         &bufferInfos.back();
                 }
                 for (const SamplerBinding& s : stages[i]->layout.samplers) {
-                    const BoundTexture& tex = bound.at({s.set, s.binding});
-                    imageInfos.push_back(
-                        {tex.sampler, tex.view, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL});
-                    write(s.binding, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER).pImageInfo =
-                        &imageInfos.back();
+                    const std::vector<BoundTexture>& texs = bound.at({s.set, s.binding});
+                    for (uint32_t e = 0; e < s.count; ++e) {
+                        const BoundTexture& tex = texs.at(e);
+                        imageInfos.push_back(
+                            {tex.sampler, tex.view, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL});
+                        VkWriteDescriptorSet& w =
+                            write(s.binding, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER);
+                        w.dstArrayElement = e;
+                        w.pImageInfo = &imageInfos.back();
+                    }
                 }
                 if (!writes.empty())
                     vkUpdateDescriptorSets(vk_.device(), uint32_t(writes.size()), writes.data(), 0,

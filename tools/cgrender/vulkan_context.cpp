@@ -89,6 +89,13 @@ VulkanContext::VulkanContext(const std::string& wanted) {
     dci.sType = VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO;
     dci.queueCreateInfoCount = 1;
     dci.pQueueCreateInfos = &qci;
+    // Arrays of samplers indexed by a non-constant (dynamically uniform) index, e.g. cgc's
+    // SPIR-V for `tex2D(layers[i], uv)` (docs/spirv.md): enabled where the device has it.
+    VkPhysicalDeviceFeatures supported{}, enabled{};
+    vkGetPhysicalDeviceFeatures(phys_, &supported);
+    enabled.shaderSampledImageArrayDynamicIndexing =
+        supported.shaderSampledImageArrayDynamicIndexing;
+    dci.pEnabledFeatures = &enabled;
     CGR_VK(vkCreateDevice(phys_, &dci, nullptr, &device_));
     vkGetDeviceQueue(device_, queueFamily_, 0, &queue_);
 

@@ -8,7 +8,8 @@
 //   - comparisons of vectors are lessThan / greaterThan / equal / ...; && and || on bool
 //     vectors are cg_and / cg_or (componentwise); ! on a bool vector is not();
 //   - Select with a bool condition is `c ? a : b`; with a bool vector, mix(b, a, c) for
-//     float vectors at 1.30+ / ES 3.00 (any type at 4.50), else cg_select;
+//     float vectors at 1.30+ / ES 3.00 (any type at 4.50), else cg_select; an array
+//     Select at 1.10 / ES 1.00 (no array-valued ?:) is one `c ? a[i] : b[i]` per element;
 //   - `x = x op y` prints `x op= y`, and `i = i + 1` on an int `i++`;
 //   - a Store right after the uninitialised declaration of its variable becomes the
 //     initializer (`vec3 N = ...;`);
@@ -1052,6 +1053,25 @@ Expr FunctionPrinter::selectExpr(const Instruction* inst) {
             c = evaluated(c, ct);
             a = evaluated(a, t);
             b = evaluated(b, t);
+        }
+        if (t->isArray() && !ctx_.target.arrayAssignment()) {
+            // GLSL 1.10 / ES 1.00 have no array-valued ?:: one ?: per element, assigned
+            // element by element into the variable that receives it.
+            c = cheap(c, ct);
+            a = cheap(a, t);
+            b = cheap(b, t);
+            Expr e;
+            e.absorb(c);
+            e.absorb(a);
+            e.absorb(b);
+            e.elements = std::make_shared<std::vector<Expr>>();
+            for (int i = 0; i < t->arrayLength(); ++i) {
+                std::string k = "[" + std::to_string(i) + "]";
+                Expr x(operand(c, kPostfix) + " ? " + a.text + k + " : " + b.text + k, kTernary);
+                x.absorb(e);
+                e.elements->push_back(std::move(x));
+            }
+            return e;
         }
         Expr r;
         r.text = operand(c, kPostfix) + " ? " + operand(a, kLogOr) + " : " + operand(b, kLogOr);

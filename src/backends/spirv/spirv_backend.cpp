@@ -57,8 +57,8 @@ public:
             break;
         case Type::Kind::Array:
             if (t->arrayLength() <= 0) error("C3606", loc, "unsized array " + t->str());
-            if (t->element()->isSampler())
-                error("C3604", loc, "arrays of samplers are not supported");
+            if (t->element()->isArray() && isSamplerArray(t->element()))
+                error("C3604", loc, "arrays of arrays of samplers are not supported");
             type(t->element(), loc);
             break;
         case Type::Kind::Struct:
@@ -96,6 +96,7 @@ public:
     void global(const Instruction* g) {
         const Type* t = g->type()->element();
         type(t, g->loc());
+        if (isSamplerArray(t) && g->space() != AddressSpace::Uniform) samplerArrayUse(g->loc());
         switch (g->space()) {
         case AddressSpace::Uniform:
             if (containsBool(t))
@@ -152,8 +153,36 @@ public:
         if (interfaceLocation(m, g) < 0) want(false, "at a known location");
     }
 
+    // An array of samplers is one UniformConstant variable: it can only be indexed
+    // (`layers[i]`, an access chain), never copied, passed, returned or stored as a whole.
+    void samplerArrayUse(SourceLoc loc) {
+        error("C3604", loc,
+              "an array of samplers can only be indexed (NAME[i] in a texture lookup); it "
+              "cannot be copied, passed to a function, returned or declared outside the "
+              "uniforms");
+    }
+
+    static bool isUniformGlobal(const Value* v) {
+        return v->valueKind() == Value::Kind::Instruction &&
+               static_cast<const Instruction*>(v)->op() == Op::Var &&
+               v->type()->addressSpace() == AddressSpace::Uniform;
+    }
+
     void instruction(const Instruction* i, const std::set<const Value*>& frontFacing) {
         type(i->type(), i->loc());
+        // The whole-array value may only come from loading the uniform, and only be indexed.
+        if (isSamplerArray(i->type()) && !(i->op() == Op::Load && isUniformGlobal(i->operand(0))))
+            samplerArrayUse(i->loc());
+        if (i->type()->isPointer() && isSamplerArray(i->type()->element()) && i->op() != Op::Access)
+            samplerArrayUse(i->loc());
+        for (size_t k = 0; k < i->operands().size(); ++k) {
+            const Value* v = i->operand(k);
+            const Type* vt = v->type();
+            bool arr = isSamplerArray(vt) || (vt->isPointer() && isSamplerArray(vt->element()));
+            bool indexed =
+                k == 0 && (i->op() == Op::Access || (i->op() == Op::Load && vt->isPointer()));
+            if (arr && !indexed) samplerArrayUse(i->loc());
+        }
         for (const Value* v : i->operands()) {
             type(v->type(), i->loc());
             if (frontFacing.count(v) && i->op() != Op::Load)
@@ -165,8 +194,6 @@ public:
             std::string why;
             if (!builtinSupported(*i, m.stage(), why)) error("C3611", i->loc(), why);
         }
-        if (i->op() == Op::Select && !i->type()->isNumeric() && p.spirvVersion < 0x00010400)
-            error("C3609", i->loc(), "?: on " + i->type()->str() + " needs SPIR-V 1.4");
         if (i->op() == Op::Call && i->callee()->isEntryPoint())
             error("C3612", i->loc(), "the entry point cannot be called");
         for (const Block* b : i->blocks())
@@ -241,6 +268,12 @@ bool canGenerate(const Module& m, const Profile& profile, DiagnosticEngine& diag
     for (const Function* f : m.functions()) {
         c.type(f->returnType(), {});
         for (const Param* p : f->params()) c.type(p->type(), {});
+        auto samplerArray = [](const Type* t) {
+            return isSamplerArray(t) || (t->isPointer() && isSamplerArray(t->element()));
+        };
+        bool arrayParam = samplerArray(f->returnType());
+        for (const Param* p : f->params()) arrayParam = arrayParam || samplerArray(p->type());
+        if (arrayParam) c.samplerArrayUse({});
         for (const Instruction* i : f->body()->instructions()) c.instruction(i, frontFacing);
     }
     return c.ok;
@@ -274,7 +307,7 @@ SpirvOutput generate(Module& m, const Profile& profile) {
     std::vector<const Instruction*> samplers;
     for (const Instruction* g : m.globals()) {
         if (g->space() != AddressSpace::Uniform) continue;
-        if (g->type()->element()->isSampler())
+        if (isSamplerLike(g->type()->element()))
             samplers.push_back(g);
         else
             blockMembers.push_back(g);

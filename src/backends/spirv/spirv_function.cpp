@@ -10,6 +10,8 @@
 //           %body: ...; OpBranch %continue   %continue: <continuing>; OpBranch %header
 //   Break/Continue -> OpBranch to the innermost loop's merge / continue target,
 //   Return -> OpReturn(Value), Discard -> OpKill.
+//   Select of a struct/array before SPIR-V 1.4 (no composite OpSelect) -> the If shape,
+//   storing either (already evaluated) side into a Function temporary loaded at the merge.
 // After a terminator the rest of the IR block is dead and dropped; a merge block that
 // nothing reaches still gets code and a terminator, so every block is well formed. A
 // function whose end is reachable returns (an OpUndef for non-void functions).
@@ -160,6 +162,16 @@ uint32_t constIndex(const Value* v) {
 uint32_t FunctionEmitter::emitAccess(const Instruction& inst) {
     const Value* base = inst.operand(0);
     std::vector<const Value*> idx(inst.operands().begin() + 1, inst.operands().end());
+    if (isSamplerArray(base->type()) && base->valueKind() == Value::Kind::Instruction) {
+        // An element of a loaded array of samplers (the load itself was not emitted):
+        // an access chain into the UniformConstant variable and a load of the element.
+        std::vector<uint32_t> ops{pointer(static_cast<const Instruction*>(base)->operand(0))};
+        for (const Value* i : idx) ops.push_back(value(i));
+        uint32_t elem = w.type(inst.type());
+        uint32_t p =
+            op(spv::OpAccessChain, w.pointerType(spv::StorageClassUniformConstant, elem), ops);
+        return op(spv::OpLoad, elem, {p});
+    }
     if (base->type()->isPointer()) {
         std::vector<uint32_t> ops;
         bool flattened = false;
@@ -331,6 +343,8 @@ void FunctionEmitter::emitInstruction(const Instruction& inst) {
             r = t->isBoolean()
                     ? b
                     : op(spv::OpSelect, w.type(t), {b, w.splatConst(t, 1), w.splatConst(t, -1)});
+        } else if (isSamplerArray(t)) {
+            return; // only indexed (canGenerate): emitAccess reads the element it names
         } else {
             r = op(spv::OpLoad, w.type(t), {pointer(p)});
         }
@@ -454,7 +468,23 @@ void FunctionEmitter::emitInstruction(const Instruction& inst) {
         const Type* ct = inst.operand(0)->type();
         uint32_t c = value(inst.operand(0));
         uint32_t a = value(inst.operand(1)), b = value(inst.operand(2));
-        if (t->isMatrix()) {
+        if (!t->isNumeric() && w.version < 0x00010400) {
+            // OpSelect on structs/arrays needs SPIR-V 1.4: both sides are already
+            // evaluated (Cg's ?: evaluates both), so a selection stores one into a
+            // temporary that is read after the merge.
+            uint32_t tmp = tempVar(w.type(t));
+            uint32_t thenL = label(), elseL = label(), merge = label();
+            opVoid(spv::OpSelectionMerge, {merge, 0});
+            opVoid(spv::OpBranchConditional, {c, thenL, elseL});
+            startBlock(thenL);
+            opVoid(spv::OpStore, {tmp, a});
+            opVoid(spv::OpBranch, {merge});
+            startBlock(elseL);
+            opVoid(spv::OpStore, {tmp, b});
+            opVoid(spv::OpBranch, {merge});
+            startBlock(merge);
+            r = op(spv::OpLoad, w.type(t), {tmp});
+        } else if (t->isMatrix()) {
             uint32_t cc = splat(w.module.types().vector(ScalarKind::Bool, t->cols()), c);
             uint32_t colType = w.vectorType(w.floatType(), t->cols());
             std::vector<uint32_t> cols;

@@ -107,6 +107,15 @@ private:
     uint32_t cachedConst(spv::Op op, uint32_t type, std::vector<uint32_t> operands);
 };
 
+// A sampler, or an array of samplers (`sampler2D layers[2]`: one UniformConstant variable of
+// an OpTypeArray of the sampled-image type, one binding with a descriptor per element).
+inline bool isSamplerArray(const ir::Type* t) {
+    return t->isArray() && t->element()->isSampler();
+}
+inline bool isSamplerLike(const ir::Type* t) {
+    return t->isSampler() || isSamplerArray(t);
+}
+
 class FunctionEmitter;
 
 // Emits one IR function into w.functions.

@@ -119,8 +119,8 @@ spv::StorageClass ModuleWriter::storageClass(const Type* p) const {
     case AddressSpace::Private:
         return spv::StorageClassPrivate;
     case AddressSpace::Uniform:
-        return p->element()->isSampler() ? spv::StorageClassUniformConstant
-                                         : spv::StorageClassUniform;
+        return isSamplerLike(p->element()) ? spv::StorageClassUniformConstant
+                                           : spv::StorageClassUniform;
     case AddressSpace::Input:
         return spv::StorageClassInput;
     case AddressSpace::Output:

@@ -77,7 +77,17 @@ public:
                 out.blocks.push_back(std::move(block));
             } else if (storage == spv::StorageClassUniformConstant) {
                 uint32_t t = pointee;
-                while (type(t).op == spv::OpTypeArray) t = type(t).operands.at(0);
+                uint32_t count = 1;
+                bool isArray = false;
+                while (type(t).op == spv::OpTypeArray) {
+                    auto c = constants_.find(type(t).operands.at(1));
+                    if (c == constants_.end() || c->second == 0 || c->second > 4096 / count)
+                        throw std::runtime_error(
+                            "sampler array length is not a constant in 1..4096");
+                    count *= c->second;
+                    isArray = true;
+                    t = type(t).operands.at(0);
+                }
                 const TypeInfo& ti = type(t);
                 if (ti.op != spv::OpTypeSampledImage) continue;
                 // glslang leaves a sampler the program never reads at binding 0, the uniform
@@ -88,6 +98,8 @@ public:
                 s.name = name(var);
                 s.set = set;
                 s.binding = binding;
+                s.count = count;
+                s.isArray = isArray;
                 switch (spv::Dim(image.operands.at(1))) {
                 case spv::Dim1D:
                     s.dim = SamplerDim::Dim1D;

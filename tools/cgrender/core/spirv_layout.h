@@ -46,6 +46,10 @@ struct SamplerBinding {
     bool depth = false;        // image Depth = 1: a depth-compare (shadow) lookup
     bool arrayed = false;      // image Arrayed = 1 (sampler1DArray, sampler2DArray, ...)
     bool multisampled = false; // image MS = 1
+    // Descriptors in the binding: 1 for a sampler, the length for an array of samplers
+    // (`sampler2D layers[2]`: element k is array element k of the binding).
+    uint32_t count = 1;
+    bool isArray = false; // declared as an array (count may still be 1)
 };
 
 struct ModuleLayout {
