@@ -167,14 +167,20 @@ const Case kCases[] = {
      "typedef float F2[2];\nF2 f() { F2 a; a[0] = 1; a[1] = 2; return a; }\n"
      "float4 main_f() : COLOR { return f()[0]; }\n",
      2, nullptr},
+    {"C1064", "glslf", "main_f", "",
+     "float4 main_f() : COLOR {\n  packed float a[5];\n  a[0] = 1; return a[0]; }\n", 2, nullptr},
+    {"C1072", "glslf", "main_f", "",
+     "interface I { float f(); };\nfloat4 main_f() : COLOR {\n  I x;\n  return x.f(); }\n", 4,
+     nullptr},
     {"C3506", "glslf", "main_f", "version=100",
      "void main_f(out float4 a : COLOR0, out float4 b : COLOR1) { a = 1; b = 2; }\n", 0, nullptr},
-    {"C3508", "glslf", "main_f", "",
-     "sampler2D s;\nfloat4 main_f(float3 t : TEXCOORD0) : COLOR {\n  return tex2D(s, t); }\n", 3,
-     nullptr},
+    {"C3509", "glslf", "main_f", "",
+     "sampler2D s;\nfloat4 main_f(float3 t : TEXCOORD0) : COLOR {\n"
+     "  float4 c = tex2D(s, t);\n  return c + tex2D(s, t.xy); }\n",
+     4, nullptr},
     // SPIR-V target limits (docs/spirv.md)
     {"C3601", "spirvf", "main_f", "",
-     "samplerRECT s;\nfloat4 main_f(float2 t : TEXCOORD0) : COLOR { return texRECT(s, t); }\n", 1,
+     "float4 main_f(float2 t : TEXCOORD0,\n  uniform sampler u) : COLOR { return t.xyxy; }\n", 2,
      nullptr},
     {"C3602", "spirvf", "main_f", "",
      "uniform float1x4 m;\nfloat4 main_f() : COLOR { return m[0]; }\n", 1, nullptr},
@@ -184,6 +190,10 @@ const Case kCases[] = {
      "struct S { sampler2D m; };\nuniform S u;\n"
      "float4 main_f(float2 t : TEXCOORD0) : COLOR { return tex2D(u.m, t); }\n",
      2, nullptr},
+    {"C3613", "spirvf", "main_f", "",
+     "sampler2D s;\nfloat4 main_f(float3 t : TEXCOORD0) : COLOR {\n"
+     "  float4 c = tex2D(s, t);\n  return c + tex2D(s, t.xy); }\n",
+     4, nullptr},
     {"C3605", "spirvf", "main_f", "", "float4 main_f(bool b : TEXCOORD0) : COLOR { return b; }\n",
      1, nullptr},
 };
@@ -194,6 +204,7 @@ const Case kCases[] = {
 // Checks a backend makes again although an earlier phase reports the same problem first, so
 // no Cg source reaches them; they guard modules built through the IR API. Each says which.
 const std::map<std::string, std::string> kBackstops = {
+    {"C3508", "retired (documented as such): shadow comparisons are performed now"},
     {"C3600", "no entry point or an unsupported SPIR-V version; the profile options refuse "
               "versions first (C0002) and sema the entry (C1041, C6015)"},
     {"C3500", "the GLSL backend's stage check; sema reports the stage's semantics first (C6015)"},
