@@ -187,9 +187,9 @@ const Case kCases[] = {
     {"C3603", "spirvf", "main_f", "",
      "uniform bool b;\nfloat4 main_f() : COLOR { return b ? 1 : 0; }\n", 1, nullptr},
     {"C3604", "spirvf", "main_f", "",
-     "struct S { sampler2D m; };\nuniform S u;\n"
-     "float4 main_f(float2 t : TEXCOORD0) : COLOR { return tex2D(u.m, t); }\n",
-     2, nullptr},
+     "sampler2D s[2][2];\n"
+     "float4 main_f(float2 t : TEXCOORD0) : COLOR { return tex2D(s[1][0], t); }\n",
+     1, nullptr},
     {"C3613", "spirvf", "main_f", "",
      "sampler2D s;\nfloat4 main_f(float3 t : TEXCOORD0) : COLOR {\n"
      "  float4 c = tex2D(s, t);\n  return c + tex2D(s, t.xy); }\n",

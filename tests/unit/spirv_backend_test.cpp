@@ -465,12 +465,16 @@ TEST(SpirvBackend, RejectsWhatItCannotExpress) {
         Type* st = t.T.createStruct("WithSampler");
         t.T.setStructMembers(st, {{"map", t.T.sampler(SamplerDim::Dim2D), ""}});
         m->addStruct(st);
-        uniform(*m, "mat", st);
+        Instruction* mat = uniform(*m, "mat", st);
         FragShell sh = fragmentShell(*m, b);
+        // A struct with a sampler member copied as a whole: its sampler is a variable of its
+        // own in SPIR-V, so only member access is supported.
+        b.var("copy", st, b.load(mat));
         b.ret(sh.uv);
         Generated g = generateChecked(*m);
         EXPECT_FALSE(g.ok);
         expectContains(g.diagnostics, "C3604");
+        expectContains(g.diagnostics, "member by member");
     }
     {
         // An array of samplers used as a whole value (here: copied into a local) cannot be
@@ -530,6 +534,63 @@ TEST(SpirvBackend, ArraysOfSamplers) {
                 EXPECT_EQ(info.binding, 1);
             }
         EXPECT_TRUE(found);
+    }
+}
+
+// Sampler members of a uniform struct (also nested, also arrays of samplers): each is a
+// UniformConstant variable named like the GLSL member (`mat.albedo`); the struct in the
+// uniform block keeps its other members, with SPIR-V member indices that skip the samplers.
+TEST(SpirvBackend, SamplerMembersOfUniformStructs) {
+    for (uint32_t v : kVersions) {
+        auto m = std::make_unique<Module>(Stage::Fragment);
+        Types t(*m);
+        Builder b(*m);
+        const Type* s2 = t.T.sampler(SamplerDim::Dim2D);
+        Type* detail = t.T.createStruct("Detail");
+        t.T.setStructMembers(detail, {{"map", s2, ""}, {"bias", t.f, ""}});
+        m->addStruct(detail);
+        Type* mat = t.T.createStruct("Material");
+        t.T.setStructMembers(mat, {{"albedo", s2, ""},
+                                   {"scale", t.f4, ""},
+                                   {"inner", detail, ""},
+                                   {"layers", t.T.array(s2, 2), ""}});
+        m->addStruct(mat);
+        Type* only = t.T.createStruct("OnlySamplers");
+        t.T.setStructMembers(only, {{"tex", s2, ""}});
+        m->addStruct(only);
+        Instruction* u = uniform(*m, "mat", mat);
+        Instruction* o = uniform(*m, "o", only);
+        FragShell sh = fragmentShell(*m, b);
+        Value* uv = b.swizzle(sh.uv, {0, 1});
+        Value* a =
+            b.builtin(BuiltinFn::Tex2D, 0, t.f4, {b.load(b.access(u, {b.constInt(0)}, s2)), uv});
+        Value* innerP = b.access(u, {b.constInt(2)}, detail);
+        Value* d = b.builtin(BuiltinFn::Tex2D, 0, t.f4,
+                             {b.load(b.access(innerP, {b.constInt(0)}, s2)), uv});
+        Value* bias = b.load(b.access(innerP, {b.constInt(1)}, t.f));
+        Value* l = b.builtin(BuiltinFn::Tex2D, 0, t.f4,
+                             {b.load(b.access(u, {b.constInt(3), b.constInt(1)}, s2)), uv});
+        Value* x =
+            b.builtin(BuiltinFn::Tex2D, 0, t.f4, {b.load(b.access(o, {b.constInt(0)}, s2)), uv});
+        Value* scale = b.load(b.access(u, {b.constInt(1)}, t.f4));
+        Value* sum = b.binary(BinaryOp::Add, t.f4, b.binary(BinaryOp::Add, t.f4, a, d),
+                              b.binary(BinaryOp::Add, t.f4, l, x));
+        b.ret(b.binary(BinaryOp::Add, t.f4, b.binary(BinaryOp::Mul, t.f4, sum, scale),
+                       b.splat(t.f4, bias)));
+        Generated g = generateChecked(*m, v);
+        ASSERT_TRUE(g.ok) << g.diagnostics;
+        expectContains(g.text, "OpName %mat_albedo \"mat.albedo\"");
+        expectContains(g.text, "OpName %mat_inner_map \"mat.inner.map\"");
+        expectContains(g.text, "OpName %mat_layers \"mat.layers\"");
+        expectContains(g.text, "OpName %o_tex \"o.tex\"");
+        expectContains(g.text, "OpMemberName %Material 0 \"scale\"");
+        expectContains(g.text, "OpMemberName %Material 1 \"inner\"");
+        expectContains(g.text, "OpMemberName %Detail 0 \"bias\"");
+        expectContains(g.text, "OpMemberDecorate %Material 1 Offset 16");
+        // Only `mat` has data members: the block has one member.
+        expectNotContains(g.text, "OpMemberDecorate %cgc_Uniforms 1 ");
+        expectContains(g.text, "OpDecorate %mat_albedo Binding 1");
+        expectContains(g.text, "OpDecorate %o_tex Binding 4");
     }
 }
 

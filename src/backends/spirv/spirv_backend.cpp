@@ -57,16 +57,16 @@ public:
             break;
         case Type::Kind::Array:
             if (t->arrayLength() <= 0) error("C3606", loc, "unsized array " + t->str());
+            if (ModuleWriter::hasSamplerMember(t->element()))
+                error("C3604", loc,
+                      "arrays of structs with sampler members (" + t->str() +
+                          ") are not supported");
             if (t->element()->isArray() && isSamplerArray(t->element()))
                 error("C3604", loc, "arrays of arrays of samplers are not supported");
             type(t->element(), loc);
             break;
         case Type::Kind::Struct:
-            for (const StructMember& mem : t->members()) {
-                if (mem.type->isSampler())
-                    error("C3604", loc, "sampler member in struct " + t->structName());
-                type(mem.type, loc);
-            }
+            for (const StructMember& mem : t->members()) type(mem.type, loc);
             break;
         case Type::Kind::Sampler:
             if (t->samplerDim() == SamplerDim::Generic)
@@ -97,6 +97,8 @@ public:
         const Type* t = g->type()->element();
         type(t, g->loc());
         if (isSamplerArray(t) && g->space() != AddressSpace::Uniform) samplerArrayUse(g->loc());
+        if (ModuleWriter::hasSamplerMember(t) && g->space() != AddressSpace::Uniform)
+            samplerStructUse(g->loc(), t);
         switch (g->space()) {
         case AddressSpace::Uniform:
             if (containsBool(t))
@@ -162,6 +164,15 @@ public:
               "uniforms");
     }
 
+    // A uniform struct with sampler members is split (each sampler member a variable of its
+    // own): it can only be accessed member by member, never used as a whole value.
+    void samplerStructUse(SourceLoc loc, const Type* t) {
+        error("C3604", loc,
+              "struct " + t->str() +
+                  " has sampler members: it can only be used member by member (u.member), not "
+                  "copied, passed to a function, returned or declared outside the uniforms");
+    }
+
     static bool isUniformGlobal(const Value* v) {
         return v->valueKind() == Value::Kind::Instruction &&
                static_cast<const Instruction*>(v)->op() == Op::Var &&
@@ -175,8 +186,20 @@ public:
             samplerArrayUse(i->loc());
         if (i->type()->isPointer() && isSamplerArray(i->type()->element()) && i->op() != Op::Access)
             samplerArrayUse(i->loc());
+        {
+            const Type* rt = i->type();
+            if (ModuleWriter::hasSamplerMember(rt))
+                samplerStructUse(i->loc(), rt); // a whole struct value
+            else if (rt->isPointer() && ModuleWriter::hasSamplerMember(rt->element()) &&
+                     (i->op() != Op::Access || rt->addressSpace() != AddressSpace::Uniform))
+                samplerStructUse(i->loc(), rt->element());
+        }
         for (size_t k = 0; k < i->operands().size(); ++k) {
             const Value* v = i->operand(k);
+            const Type* st = v->type()->isPointer() ? v->type()->element() : v->type();
+            if (ModuleWriter::hasSamplerMember(st) &&
+                !(k == 0 && i->op() == Op::Access && v->type()->isPointer()))
+                samplerStructUse(i->loc(), st);
             const Type* vt = v->type();
             bool arr = isSamplerArray(vt) || (vt->isPointer() && isSamplerArray(vt->element()));
             bool indexed =
@@ -268,13 +291,25 @@ bool canGenerate(const Module& m, const Profile& profile, DiagnosticEngine& diag
     for (const Function* f : m.functions()) {
         c.type(f->returnType(), {});
         for (const Param* p : f->params()) c.type(p->type(), {});
-        auto samplerArray = [](const Type* t) {
-            return isSamplerArray(t) || (t->isPointer() && isSamplerArray(t->element()));
-        };
-        bool arrayParam = samplerArray(f->returnType());
-        for (const Param* p : f->params()) arrayParam = arrayParam || samplerArray(p->type());
-        if (arrayParam) c.samplerArrayUse({});
         for (const Instruction* i : f->body()->instructions()) c.instruction(i, frontFacing);
+    }
+    // Parameters or results that are arrays of samplers or structs with sampler members: the
+    // calls are reported above (with their lines); a function no call reaches is reported
+    // here, at its first instruction.
+    auto samplerAggregate = [](const Type* t) {
+        if (t->isPointer()) t = t->element();
+        return isSamplerArray(t) || ModuleWriter::hasSamplerMember(t);
+    };
+    for (const Function* f : m.functions()) {
+        if (!c.ok) break;
+        bool bad = samplerAggregate(f->returnType());
+        for (const Param* p : f->params()) bad = bad || samplerAggregate(p->type());
+        const auto& body = f->body()->instructions();
+        if (bad)
+            c.error("C3604", body.empty() ? SourceLoc{} : body.front()->loc(),
+                    "function '" + f->name() +
+                        "' takes or returns an array of samplers or a struct with sampler "
+                        "members (only indexing and member access are supported)");
     }
     return c.ok;
 }
@@ -305,12 +340,44 @@ SpirvOutput generate(Module& m, const Profile& profile) {
     // Uniform block members.
     std::vector<const Instruction*> blockMembers;
     std::vector<const Instruction*> samplers;
+    // Sampler members of uniform structs (any struct depth): variables of their own, named
+    // like the GLSL member (`u.tex`), after the other samplers.
+    struct MemberSampler {
+        const Instruction* g;
+        std::vector<int> path;
+        const Type* type;
+        std::string name;
+    };
+    std::vector<MemberSampler> memberSamplers;
+    std::function<void(const Instruction*, const Type*, std::vector<int>, const std::string&)>
+        collect = [&](const Instruction* g, const Type* t, std::vector<int> path,
+                      const std::string& name) {
+            for (size_t i = 0; i < t->members().size(); ++i) {
+                const StructMember& mem = t->members()[i];
+                std::vector<int> p = path;
+                p.push_back(int(i));
+                if (isSamplerLike(mem.type))
+                    memberSamplers.push_back({g, p, mem.type, name + "." + mem.name});
+                else if (mem.type->isStruct())
+                    collect(g, mem.type, p, name + "." + mem.name);
+            }
+        };
     for (const Instruction* g : m.globals()) {
         if (g->space() != AddressSpace::Uniform) continue;
-        if (isSamplerLike(g->type()->element()))
+        const Type* t = g->type()->element();
+        if (isSamplerLike(t)) {
             samplers.push_back(g);
-        else
-            blockMembers.push_back(g);
+            continue;
+        }
+        if (ModuleWriter::hasSamplerMember(t)) {
+            const std::string& cg = g->uniform().cgName;
+            collect(g, t, {}, cg.empty() ? g->name() : cg);
+            if (!ModuleWriter::hasDataMember(t)) {
+                out.uniforms[g] = {cg.empty() ? g->name() : cg, int(descriptorSet), 0, -1};
+                continue;
+            }
+        }
+        blockMembers.push_back(g);
     }
     if (!blockMembers.empty()) {
         std::vector<uint32_t> memberTypes;
@@ -364,6 +431,20 @@ SpirvOutput generate(Module& m, const Profile& profile) {
         allGlobals.push_back(var);
         const std::string& cg = g->uniform().cgName;
         out.uniforms[g] = {cg.empty() ? g->name() : cg, int(descriptorSet), binding, -1};
+    }
+
+    for (const MemberSampler& ms : memberSamplers) {
+        while (used.count(nextBinding)) ++nextBinding;
+        int binding = nextBinding++;
+        uint32_t var = w.id();
+        emitOp(w.globals, spv::OpVariable,
+               {w.pointerType(spv::StorageClassUniformConstant, w.type(ms.type)), var,
+                spv::StorageClassUniformConstant});
+        w.name(var, ms.name);
+        w.decorate(var, spv::DecorationDescriptorSet, {descriptorSet});
+        w.decorate(var, spv::DecorationBinding, {uint32_t(binding)});
+        w.memberSamplers[{ms.g, ms.path}] = var;
+        allGlobals.push_back(var);
     }
 
     // Stage interface and statics.

@@ -173,6 +173,40 @@ uint32_t FunctionEmitter::emitAccess(const Instruction& inst) {
         return op(spv::OpLoad, elem, {p});
     }
     if (base->type()->isPointer()) {
+        // Into a uniform struct with sampler members (SPIR-V member indices skip them; a
+        // sampler member is its own variable, ModuleWriter::memberSamplers).
+        const Instruction* root = nullptr;
+        std::vector<int> path;
+        if (auto rt = roots_.find(base); rt != roots_.end()) {
+            root = rt->second.first;
+            path = rt->second.second;
+        } else if (base->valueKind() == Value::Kind::Instruction &&
+                   ModuleWriter::hasSamplerMember(base->type()->element())) {
+            root = static_cast<const Instruction*>(base);
+        }
+        std::vector<uint32_t> mapped;
+        const Type* cur = base->type()->element();
+        for (size_t k = 0; k < idx.size(); ++k) {
+            if (cur->isStruct()) {
+                int mi = int(constIndex(idx[k]));
+                const Type* mt = cur->members().at(size_t(mi)).type;
+                path.push_back(mi);
+                if (root && isSamplerLike(mt)) {
+                    uint32_t var = w.memberSamplers.at({root, path});
+                    if (k + 1 == idx.size()) return var;
+                    std::vector<uint32_t> ops{var};
+                    for (size_t j = k + 1; j < idx.size(); ++j) ops.push_back(value(idx[j]));
+                    return op(spv::OpAccessChain, w.type(inst.type()), ops);
+                }
+                mapped.push_back(w.constInt(w.memberIndex(cur, mi)));
+                cur = mt;
+            } else {
+                path.push_back(-1);
+                mapped.push_back(value(idx[k]));
+                cur = cur->isArray() ? cur->element() : cur;
+            }
+        }
+        if (root && ModuleWriter::hasSamplerMember(cur)) roots_[&inst] = {root, path};
         std::vector<uint32_t> ops;
         bool flattened = false;
         if (base->valueKind() == Value::Kind::Instruction) {
@@ -183,7 +217,7 @@ uint32_t FunctionEmitter::emitAccess(const Instruction& inst) {
             }
         }
         if (!flattened) ops = {pointer(base)};
-        for (const Value* i : idx) ops.push_back(value(i));
+        ops.insert(ops.end(), mapped.begin(), mapped.end());
         return op(spv::OpAccessChain, w.type(inst.type()), ops);
     }
     bool allConst = true;

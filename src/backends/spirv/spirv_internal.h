@@ -32,6 +32,15 @@ void emitOp(Words& out, spv::Op op, const std::vector<uint32_t>& operands);
 // Literal string operand words (nul-terminated, padded).
 void appendString(std::vector<uint32_t>& operands, const std::string& s);
 
+// A sampler, or an array of samplers (`sampler2D layers[2]`: one UniformConstant variable of
+// an OpTypeArray of the sampled-image type, one binding with a descriptor per element).
+inline bool isSamplerArray(const ir::Type* t) {
+    return t->isArray() && t->element()->isSampler();
+}
+inline bool isSamplerLike(const ir::Type* t) {
+    return t->isSampler() || isSamplerArray(t);
+}
+
 struct Layout {
     uint32_t size = 0, align = 0;
 };
@@ -82,6 +91,15 @@ public:
     uint32_t splatConst(const ir::Type* t, double v);
     uint32_t undef(const ir::Type* t);
 
+    // SPIR-V member index of IR struct member `member` (-1: a sampler member, which is a
+    // variable of its own); whether a struct has sampler members (at any struct depth) and
+    // whether it has anything besides them.
+    int memberIndex(const ir::Type* st, int member);
+    static bool hasSamplerMember(const ir::Type* t);
+    static bool hasDataMember(const ir::Type* t);
+    // Sampler members of uniform structs: (uniform var, IR member index path) -> variable.
+    std::map<std::pair<const ir::Instruction*, std::vector<int>>, uint32_t> memberSamplers;
+
     // std140 layout of an IR type (decorates arrays and structs with strides/offsets).
     Layout layout(const ir::Type* t);
     // Decorates `member` of struct `structId` for a member of IR type t at offset.
@@ -101,20 +119,12 @@ private:
     std::map<std::vector<uint32_t>, uint32_t> typeCache_, constCache_;
     std::map<const ir::Type*, uint32_t> undefs_;
     std::map<const ir::Type*, Layout> layouts_;
+    std::map<const ir::Type*, std::vector<int>> memberIndex_;
     std::set<uint32_t> strided_;
     std::set<uint32_t> relaxed_;
     uint32_t cachedType(spv::Op op, std::vector<uint32_t> operands);
     uint32_t cachedConst(spv::Op op, uint32_t type, std::vector<uint32_t> operands);
 };
-
-// A sampler, or an array of samplers (`sampler2D layers[2]`: one UniformConstant variable of
-// an OpTypeArray of the sampled-image type, one binding with a descriptor per element).
-inline bool isSamplerArray(const ir::Type* t) {
-    return t->isArray() && t->element()->isSampler();
-}
-inline bool isSamplerLike(const ir::Type* t) {
-    return t->isSampler() || isSamplerArray(t);
-}
 
 class FunctionEmitter;
 
@@ -158,6 +168,9 @@ private:
     };
     std::vector<LoopTargets> loops_;
     std::map<const ir::Value*, uint32_t> ids_;
+    // Pointers into a uniform struct with sampler members: the uniform and the IR member
+    // index path so far (to find a sampler member's variable from a chained access).
+    std::map<const ir::Value*, std::pair<const ir::Instruction*, std::vector<int>>> roots_;
     void emitBlock(const ir::Block* b);
     static const ir::Instruction* loopExit(const ir::Block* continuing);
     void emitInstruction(const ir::Instruction& inst);

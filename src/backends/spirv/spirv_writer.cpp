@@ -163,12 +163,22 @@ uint32_t ModuleWriter::type(const Type* t) {
         r = cachedType(spv::OpTypeArray, {type(t->element()), constUInt(t->arrayLength())});
         break;
     case Type::Kind::Struct: {
+        // Sampler members are not part of the SPIR-V struct: each becomes a UniformConstant
+        // variable of its own (spirv_backend.cpp); the other members keep their order.
         std::vector<uint32_t> members;
-        for (const StructMember& m : t->members()) members.push_back(type(m.type));
+        std::vector<int>& map = memberIndex_[t];
+        for (const StructMember& m : t->members()) {
+            if (isSamplerLike(m.type)) {
+                map.push_back(-1);
+                continue;
+            }
+            map.push_back(int(members.size()));
+            members.push_back(type(m.type));
+        }
         r = structType(members);
         name(r, t->structName());
         for (size_t i = 0; i < t->members().size(); ++i)
-            memberName(r, uint32_t(i), t->members()[i].name);
+            if (map[i] >= 0) memberName(r, uint32_t(map[i]), t->members()[i].name);
         break;
     }
     case Type::Kind::Sampler: {
@@ -304,6 +314,25 @@ uint32_t ModuleWriter::undef(const Type* t) {
     return r;
 }
 
+int ModuleWriter::memberIndex(const Type* st, int member) {
+    type(st);
+    return memberIndex_.at(st).at(size_t(member));
+}
+
+bool ModuleWriter::hasSamplerMember(const Type* t) {
+    if (!t->isStruct()) return false;
+    for (const StructMember& m : t->members())
+        if (isSamplerLike(m.type) || hasSamplerMember(m.type)) return true;
+    return false;
+}
+
+bool ModuleWriter::hasDataMember(const Type* t) {
+    if (!t->isStruct()) return !isSamplerLike(t);
+    for (const StructMember& m : t->members())
+        if (hasDataMember(m.type)) return true;
+    return false;
+}
+
 static uint32_t roundUp(uint32_t v, uint32_t a) {
     return (v + a - 1) / a * a;
 }
@@ -338,9 +367,11 @@ Layout ModuleWriter::layout(const Type* t) {
         uint32_t off = 0, align = 16;
         for (size_t i = 0; i < t->members().size(); ++i) {
             const Type* mt = t->members()[i].type;
+            int mi = memberIndex(t, int(i));
+            if (mi < 0) continue;
             Layout ml = layout(mt);
             off = roundUp(off, ml.align);
-            if (first) decorateMember(ty, uint32_t(i), mt, off);
+            if (first) decorateMember(ty, uint32_t(mi), mt, off);
             off += ml.size;
             align = std::max(align, ml.align);
         }
