@@ -180,6 +180,11 @@ const Case kCases[] = {
      "typedef float F2[2];\nF2 f() { F2 a; a[0] = 1; a[1] = 2; return a; }\n"
      "float4 main_f() : COLOR { return f()[0]; }\n",
      2, nullptr},
+    {"C1064", "glslf", "main_f", "",
+     "float4 main_f() : COLOR {\n  packed float a[5];\n  a[0] = 1; return a[0]; }\n", 2, nullptr},
+    {"C1072", "glslf", "main_f", "",
+     "interface I { float f(); };\nfloat4 main_f() : COLOR {\n  I x;\n  return x.f(); }\n", 4,
+     nullptr},
     {"C3506", "glslf", "main_f", "version=100",
      "void main_f(out float4 a : COLOR0, out float4 b : COLOR1) { a = 1; b = 2; }\n", 0, nullptr},
     // SPIR-V target limits (docs/spirv.md)
@@ -191,14 +196,15 @@ const Case kCases[] = {
     {"C3603", "spirvf", "main_f", "",
      "uniform bool b;\nfloat4 main_f() : COLOR { return b ? 1 : 0; }\n", 1, nullptr},
     {"C3604", "spirvf", "main_f", "",
-     "sampler2D s[2];\nfloat4 main_f(float2 t : TEXCOORD0) : COLOR { return tex2D(s[1], t); }\n", 1,
-     nullptr},
+     "sampler2D s[2][2];\n"
+     "float4 main_f(float2 t : TEXCOORD0) : COLOR { return tex2D(s[1][0], t); }\n",
+     1, nullptr},
+    {"C3613", "spirvf", "main_f", "",
+     "sampler2D s;\nfloat4 main_f(float3 t : TEXCOORD0) : COLOR {\n"
+     "  float4 c = tex2D(s, t);\n  return c + tex2D(s, t.xy); }\n",
+     4, nullptr},
     {"C3605", "spirvf", "main_f", "", "float4 main_f(bool b : TEXCOORD0) : COLOR { return b; }\n",
      1, nullptr},
-    {"C3609", "spirvf", "main_f", "version=1.0",
-     "struct S { float a; };\nfloat4 main_f(float x : TEXCOORD0) : COLOR { S p, q; p.a = 1;\n"
-     "  q.a = 2; S r = x > 0 ? p : q; return r.a; }\n",
-     3, nullptr},
 };
 
 #undef F

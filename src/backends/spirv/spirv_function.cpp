@@ -10,6 +10,8 @@
 //           %body: ...; OpBranch %continue   %continue: <continuing>; OpBranch %header
 //   Break/Continue -> OpBranch to the innermost loop's merge / continue target,
 //   Return -> OpReturn(Value), Discard -> OpKill.
+//   Select of a struct/array before SPIR-V 1.4 (no composite OpSelect) -> the If shape,
+//   storing either (already evaluated) side into a Function temporary loaded at the merge.
 // After a terminator the rest of the IR block is dead and dropped; a merge block that
 // nothing reaches still gets code and a terminator, so every block is well formed. A
 // function whose end is reachable returns (an OpUndef for non-void functions).
@@ -160,7 +162,51 @@ uint32_t constIndex(const Value* v) {
 uint32_t FunctionEmitter::emitAccess(const Instruction& inst) {
     const Value* base = inst.operand(0);
     std::vector<const Value*> idx(inst.operands().begin() + 1, inst.operands().end());
+    if (isSamplerArray(base->type()) && base->valueKind() == Value::Kind::Instruction) {
+        // An element of a loaded array of samplers (the load itself was not emitted):
+        // an access chain into the UniformConstant variable and a load of the element.
+        std::vector<uint32_t> ops{pointer(static_cast<const Instruction*>(base)->operand(0))};
+        for (const Value* i : idx) ops.push_back(value(i));
+        uint32_t elem = w.type(inst.type());
+        uint32_t p =
+            op(spv::OpAccessChain, w.pointerType(spv::StorageClassUniformConstant, elem), ops);
+        return op(spv::OpLoad, elem, {p});
+    }
     if (base->type()->isPointer()) {
+        // Into a uniform struct with sampler members (SPIR-V member indices skip them; a
+        // sampler member is its own variable, ModuleWriter::memberSamplers).
+        const Instruction* root = nullptr;
+        std::vector<int> path;
+        if (auto rt = roots_.find(base); rt != roots_.end()) {
+            root = rt->second.first;
+            path = rt->second.second;
+        } else if (base->valueKind() == Value::Kind::Instruction &&
+                   ModuleWriter::hasSamplerMember(base->type()->element())) {
+            root = static_cast<const Instruction*>(base);
+        }
+        std::vector<uint32_t> mapped;
+        const Type* cur = base->type()->element();
+        for (size_t k = 0; k < idx.size(); ++k) {
+            if (cur->isStruct()) {
+                int mi = int(constIndex(idx[k]));
+                const Type* mt = cur->members().at(size_t(mi)).type;
+                path.push_back(mi);
+                if (root && isSamplerLike(mt)) {
+                    uint32_t var = w.memberSamplers.at({root, path});
+                    if (k + 1 == idx.size()) return var;
+                    std::vector<uint32_t> ops{var};
+                    for (size_t j = k + 1; j < idx.size(); ++j) ops.push_back(value(idx[j]));
+                    return op(spv::OpAccessChain, w.type(inst.type()), ops);
+                }
+                mapped.push_back(w.constInt(w.memberIndex(cur, mi)));
+                cur = mt;
+            } else {
+                path.push_back(-1);
+                mapped.push_back(value(idx[k]));
+                cur = cur->isArray() ? cur->element() : cur;
+            }
+        }
+        if (root && ModuleWriter::hasSamplerMember(cur)) roots_[&inst] = {root, path};
         std::vector<uint32_t> ops;
         bool flattened = false;
         if (base->valueKind() == Value::Kind::Instruction) {
@@ -171,7 +217,7 @@ uint32_t FunctionEmitter::emitAccess(const Instruction& inst) {
             }
         }
         if (!flattened) ops = {pointer(base)};
-        for (const Value* i : idx) ops.push_back(value(i));
+        ops.insert(ops.end(), mapped.begin(), mapped.end());
         return op(spv::OpAccessChain, w.type(inst.type()), ops);
     }
     bool allConst = true;
@@ -331,6 +377,8 @@ void FunctionEmitter::emitInstruction(const Instruction& inst) {
             r = t->isBoolean()
                     ? b
                     : op(spv::OpSelect, w.type(t), {b, w.splatConst(t, 1), w.splatConst(t, -1)});
+        } else if (isSamplerArray(t)) {
+            return; // only indexed (canGenerate): emitAccess reads the element it names
         } else {
             r = op(spv::OpLoad, w.type(t), {pointer(p)});
         }
@@ -454,7 +502,23 @@ void FunctionEmitter::emitInstruction(const Instruction& inst) {
         const Type* ct = inst.operand(0)->type();
         uint32_t c = value(inst.operand(0));
         uint32_t a = value(inst.operand(1)), b = value(inst.operand(2));
-        if (t->isMatrix()) {
+        if (!t->isNumeric() && w.version < 0x00010400) {
+            // OpSelect on structs/arrays needs SPIR-V 1.4: both sides are already
+            // evaluated (Cg's ?: evaluates both), so a selection stores one into a
+            // temporary that is read after the merge.
+            uint32_t tmp = tempVar(w.type(t));
+            uint32_t thenL = label(), elseL = label(), merge = label();
+            opVoid(spv::OpSelectionMerge, {merge, 0});
+            opVoid(spv::OpBranchConditional, {c, thenL, elseL});
+            startBlock(thenL);
+            opVoid(spv::OpStore, {tmp, a});
+            opVoid(spv::OpBranch, {merge});
+            startBlock(elseL);
+            opVoid(spv::OpStore, {tmp, b});
+            opVoid(spv::OpBranch, {merge});
+            startBlock(merge);
+            r = op(spv::OpLoad, w.type(t), {tmp});
+        } else if (t->isMatrix()) {
             uint32_t cc = splat(w.module.types().vector(ScalarKind::Bool, t->cols()), c);
             uint32_t colType = w.vectorType(w.floatType(), t->cols());
             std::vector<uint32_t> cols;
