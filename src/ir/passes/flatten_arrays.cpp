@@ -57,17 +57,7 @@ public:
     const Type* flat(const Type* t) { return flat_(t); }
     bool changes(const Type* t) { return flat_.changes(t); }
 
-    bool needed() {
-        for (const Instruction* g : m_.globals())
-            if (changes(g->type())) return true;
-        for (const Function* f : m_.functions()) {
-            if (changes(f->returnType())) return true;
-            for (const Param* p : f->params())
-                if (changes(p->type())) return true;
-            if (blockNeeds(f->body())) return true;
-        }
-        return false;
-    }
+    bool needed() { return flat_.changesModule(); }
 
     bool run(const FlattenArraysConfig& config) {
         if (!needed()) return false;
@@ -95,17 +85,6 @@ public:
     }
 
 private:
-    bool blockNeeds(const Block* b) {
-        for (const Instruction* inst : b->instructions()) {
-            if (inst->type() && changes(inst->type())) return true;
-            for (const Value* op : inst->operands())
-                if (changes(op->type())) return true;
-            for (const Block* child : inst->blocks())
-                if (blockNeeds(child)) return true;
-        }
-        return false;
-    }
-
     Builder& b() { return *b_; }
 
     // ---- views

@@ -61,28 +61,7 @@ public:
     }
 
 private:
-    bool needed() {
-        for (const Instruction* g : m_.globals())
-            if (changes(g->type())) return true;
-        for (const Function* f : m_.functions()) {
-            if (changes(f->returnType())) return true;
-            for (const Param* p : f->params())
-                if (changes(p->type())) return true;
-            if (blockNeeds(f->body())) return true;
-        }
-        return false;
-    }
-
-    bool blockNeeds(const Block* b) {
-        for (const Instruction* inst : b->instructions()) {
-            if (inst->type() && changes(inst->type())) return true;
-            for (const Value* op : inst->operands())
-                if (changes(op->type())) return true;
-            for (const Block* child : inst->blocks())
-                if (blockNeeds(child)) return true;
-        }
-        return false;
-    }
+    bool needed() { return rowTypes_.changesModule(); }
 
     Builder& b() { return *b_; }
 

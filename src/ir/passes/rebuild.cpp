@@ -6,6 +6,29 @@
 
 namespace cgc::ir::passes {
 
+bool TypeRewriter::changesBlock(const Block* b) {
+    for (const Instruction* inst : b->instructions()) {
+        if (inst->type() && changes(inst->type())) return true;
+        for (const Value* op : inst->operands())
+            if (changes(op->type())) return true;
+        for (const Block* child : inst->blocks())
+            if (changesBlock(child)) return true;
+    }
+    return false;
+}
+
+bool TypeRewriter::changesModule() {
+    for (const Instruction* g : m_.globals())
+        if (changes(g->type())) return true;
+    for (const Function* f : m_.functions()) {
+        if (changes(f->returnType())) return true;
+        for (const Param* p : f->params())
+            if (changes(p->type())) return true;
+        if (changesBlock(f->body())) return true;
+    }
+    return false;
+}
+
 const Type* TypeRewriter::operator()(const Type* t) {
     if (!t) return t;
     if (auto it = cache_.find(t); it != cache_.end()) return it->second;

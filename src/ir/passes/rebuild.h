@@ -49,8 +49,13 @@ public:
     TypeRewriter(Module& m, Leaf leaf) : m_(m), leaf_(std::move(leaf)) {}
     const Type* operator()(const Type* t);
     bool changes(const Type* t) { return (*this)(t) != t; }
+    // Whether any global, function signature or value of the module has a type this changes
+    // (a pass with nothing to rewrite leaves the module alone).
+    bool changesModule();
 
 private:
+    bool changesBlock(const Block* b);
+
     Module& m_;
     Leaf leaf_;
     std::unordered_map<const Type*, const Type*> cache_;
