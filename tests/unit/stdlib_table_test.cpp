@@ -67,6 +67,18 @@ struct Generated {
     bool fragmentOnly;
 };
 
+// The same call in a vertex program: the fragment program's parameters after its first, and
+// its body with the result fed to a varying instead of returned.
+std::string asVertexProgram(const Generated& g) {
+    const std::string& f = g.source;
+    std::string src =
+        "void main(float4 p : POSITION, out float4 o : POSITION, out float4 c : COLOR" +
+        f.substr(f.find(','), f.find(") : COLOR") - f.find(',')) + ") {\n    o = p;\n" +
+        f.substr(f.find("{\n") + 2);
+    src.replace(src.rfind("return "), 7, "c = ");
+    return src;
+}
+
 std::vector<Generated> generatePrograms() {
     std::vector<Generated> out;
     for (int id = 0; id < static_cast<int>(cgc::ir::BuiltinFn::Count); ++id) {
@@ -127,13 +139,7 @@ TEST(StdlibTable, EveryOverloadCompilesToSpirvOrIsRefusedByTheProfile) {
             bool vertex = std::string(profile) == "spirvv";
             if (vertex) {
                 if (g.fragmentOnly) continue;
-                src = "void main(float4 p : POSITION, out float4 o : POSITION, out float4 c : "
-                      "COLOR" +
-                      g.source.substr(g.source.find(','),
-                                      g.source.find(") : COLOR") - g.source.find(',')) +
-                      ") {\n    o = p;\n" + g.source.substr(g.source.find("{\n") + 2);
-                auto ret = src.rfind("return ");
-                src.replace(ret, 7, "c = ");
+                src = asVertexProgram(g);
             }
             SCOPED_TRACE(g.name + " " + profile + "\n" + src);
             cgc::CompileOptions o;
@@ -228,14 +234,7 @@ TEST(StdlibTable, EveryOverloadCompilesOrIsRefusedByTheProfile) {
                 bool vertex = std::string(profile) == "glslv";
                 if (vertex) {
                     if (g.fragmentOnly) continue;
-                    // Same call in a vertex program: the result feeds a varying.
-                    src = "void main(float4 p : POSITION, out float4 o : POSITION, out float4 c : "
-                          "COLOR" +
-                          g.source.substr(g.source.find(','),
-                                          g.source.find(") : COLOR") - g.source.find(',')) +
-                          ") {\n    o = p;\n" + g.source.substr(g.source.find("{\n") + 2);
-                    auto ret = src.rfind("return ");
-                    src.replace(ret, 7, "c = ");
+                    src = asVertexProgram(g);
                 }
                 SCOPED_TRACE(g.name + " " + profile + " " + v + "\n" + src);
                 cgc::CompileOptions o;
