@@ -119,18 +119,18 @@ TEST(Language, UnsizedParameterIsSpecialisedPerLength) {
 
 TEST(Language, NonSquareMatricesAtGlsl110) {
     // GLSL 1.10 stores non-square matrices as arrays of rows (ir/passes/matrix_rows.h):
-    // everything compiles except what GLSL 1.10 cannot do with arrays: return them from a
-    // function, or pass them between stages.
+    // everything compiles; functions return them through an `out` parameter.
     const char* ok = "uniform float4x3 M;\n"
                      "float3 f(float2x3 a, float3 v) { return mul(v, transpose(a)).xyx; }\n"
                      "float4 main(float3 n : TEXCOORD0) : COLOR {\n"
                      " float2x3 a = float2x3(n, n.zyx) * 2;\n"
                      " return float4(f(a, n), mul(M, n).x); }";
     EXPECT_EQ(errors(ok, "version=110"), "");
+    // Returning one goes through an `out` parameter (ReturnThroughOutParam).
     EXPECT_EQ(errors("float3x2 f(float x) { return float3x2(x, 1, 2, 3, 4, 5); }\n"
                      "float4 main() : COLOR {\n return f(0)[0].xyxy; }",
                      "version=110"),
-              "C3505:1");
+              "");
     EXPECT_EQ(errors("float3x2 f(float x) { return float3x2(x, 1, 2, 3, 4, 5); }\n"
                      "float4 main() : COLOR {\n return f(0)[0].xyxy; }",
                      "version=120"),

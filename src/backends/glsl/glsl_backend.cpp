@@ -2,8 +2,8 @@
 //
 // Design: generate() first runs the IR passes that shape the module for GLSL:
 //   -. before GLSL 1.20 / ES 3.00, ReturnThroughOutParam (ir/passes/return_out_param.h):
-//      a function returning a struct that holds an array returns it through an `out`
-//      parameter instead;
+//      a function returning a struct that holds an array, or (where MatricesAsRowArrays
+//      runs) anything holding a non-square matrix, returns it through an `out` parameter;
 //   -. with the fixed-function interface (GLSL 1.10/1.20), SplitInterfaceSlots
 //      (ir/passes/split_interface.h): a matrix or array varying/attribute becomes one
 //      variable per row/element on consecutive semantics (float3x3 at TEXCOORD1 is
@@ -126,9 +126,14 @@ GlslOutput generate(Module& m, const Profile& profile) {
     passes::GlobalReplacements flattened, widened, retyped;
     passes::GlobalReplacements rowArrays, split;
     if (!t.arrayReturn()) {
-        // Structs holding an array (canGenerate refuses returning arrays themselves).
+        // Structs holding an array (canGenerate refuses returning arrays themselves), and
+        // anything holding a non-square matrix where MatricesAsRowArrays makes it an array.
         passes::ReturnThroughOutParamConfig rc;
-        rc.rewrite = [](const Type* rt) { return rt->isStruct() && passes::holdsArray(rt); };
+        bool rowArrays = !t.nonSquareMatrices();
+        rc.rewrite = [rowArrays](const Type* rt) {
+            return (rt->isStruct() && passes::holdsArray(rt)) ||
+                   (rowArrays && passes::holdsRowArrayMatrix(rt));
+        };
         passes::ReturnThroughOutParam(m, rc);
     }
     if (t.fixedFunctionInterface()) {

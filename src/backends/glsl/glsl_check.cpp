@@ -20,8 +20,8 @@
 //          sampler2DMS / sampler2DMSARRAY before 1.50
 //   C3503  discard in a vertex program
 //   C3504  integer bitwise / shift operators before GLSL 1.30 / ES 3.00
-//   C3505  a function returning an array, or a non-square matrix (or a struct holding one)
-//          before GLSL 1.20
+//   C3505  a function returning an array before GLSL 1.20 (structs holding arrays and
+//          non-square matrices are returned through an `out` parameter instead)
 //   C3506  render target outputs the version cannot have (COLOR1+ on ES 1.00, > COLOR7)
 //   C3507  a stage input/output whose type cannot be an attribute/varying (struct)
 //   C3509  a sampler read by shadow-compare lookups and by plain ones (one GLSL sampler is
@@ -209,12 +209,7 @@ private:
         return passes::isRowArrayMatrix(ty) && !t_.nonSquareMatrices();
     }
     bool containsRowArray(const Type* ty) const {
-        while (ty->isArray()) ty = ty->element();
-        if (rowArray(ty)) return true;
-        if (ty->isStruct())
-            for (const StructMember& mem : ty->members())
-                if (containsRowArray(mem.type)) return true;
-        return false;
+        return !t_.nonSquareMatrices() && passes::holdsRowArrayMatrix(ty);
     }
     // An array that FlattenArrays turns into one array (after MatricesAsRowArrays), and the
     // number of elements it then has.
@@ -303,12 +298,6 @@ private:
             error("C3505", loc,
                   "function '" + f->name() +
                       "' returns an array, which needs GLSL 1.20 or GLSL ES 3.00");
-        else if (containsRowArray(rt))
-            error("C3505", loc,
-                  "function '" + f->name() + "' returns " + rt->str() +
-                      ", which holds a non-square matrix and needs GLSL 1.20 (target: " +
-                      versionName() +
-                      ", where it is an array of rows, and functions cannot return arrays)");
         for (const Param* p : f->params()) type(p->type(), loc);
         block(f->body());
     }

@@ -11,6 +11,15 @@ bool isRowArrayMatrix(const Type* t) {
            isFloatKind(t->scalarKind());
 }
 
+bool holdsRowArrayMatrix(const Type* t) {
+    while (t->isArray()) t = t->element();
+    if (isRowArrayMatrix(t)) return true;
+    if (t->isStruct())
+        for (const StructMember& m : t->members())
+            if (holdsRowArrayMatrix(m.type)) return true;
+    return false;
+}
+
 namespace {
 
 class RowArrays {

@@ -33,9 +33,10 @@
 // the row array, so `uniform float3x2 m` is reported as `m`, type float2, array size 3, and
 // its default value (row-major) is already in that element order.
 //
-// Functions returning such a matrix and stage inputs/outputs of such a type cannot be
-// expressed this way in GLSL 1.10 (no array returns, no array attributes/varyings); the GLSL
-// backend refuses them (C3505 / C3501) before this pass runs. Returns true if the module
+// GLSL 1.10 functions cannot return arrays: the GLSL backend first makes functions returning
+// such a matrix return it through an `out` parameter (return_out_param.h). Stage
+// inputs/outputs of such a type are split per row (split_interface.h) or refused (C3501)
+// before this pass runs. Returns true if the module
 // changed.
 #pragma once
 
@@ -51,5 +52,7 @@ bool MatricesAsRowArrays(Module& m, const MatricesAsRowArraysConfig& config = {}
 
 // True for the types the pass replaces: float-like matrices with rows != cols, both >= 2.
 bool isRowArrayMatrix(const Type* t);
+// True if t is, or holds at any depth (array elements, struct members), such a matrix.
+bool holdsRowArrayMatrix(const Type* t);
 
 } // namespace cgc::ir::passes
