@@ -155,6 +155,9 @@ enum class BuiltinVar : uint8_t {
     FragCoord,   // fragment input WPOS (and POSITION read in a fragment program)
     FrontFacing, // fragment input FACE
     FragDepth,   // fragment output DEPTH
+    // vertex output float[K]: user clip distances (CLP0..CLP5, and CLPV where the target has
+    // no clip vertex; passes/clip_distances.h)
+    ClipDistance,
 };
 
 struct InterfaceInfo {

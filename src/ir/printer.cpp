@@ -77,7 +77,8 @@
 //   break / continue / discard / return / return %x
 //
 // Decorations on a Var, in this order, each only when set: @builtin(position|point_size|
-// frag_coord|front_facing|frag_depth), @semantic(NAME), @location(N) (InterfaceInfo);
+// frag_coord|front_facing|frag_depth|clip_distance), @semantic(NAME), @location(N)
+// (InterfaceInfo);
 // @cgname("path"), @semantic(NAME), @register(text), @sampler_unit(N) (UniformInfo).
 //
 // Broken structure prints rather than crashes: a null instruction as `<null instruction>`,
@@ -110,6 +111,8 @@ const char* builtinVarName(BuiltinVar b) {
         return "front_facing";
     case BuiltinVar::FragDepth:
         return "frag_depth";
+    case BuiltinVar::ClipDistance:
+        return "clip_distance";
     }
     return "?";
 }

@@ -373,6 +373,9 @@ private:
         case BuiltinVar::FragDepth:
             name = "frag_depth", stage = Stage::Fragment;
             break;
+        case BuiltinVar::ClipDistance:
+            name = "clip_distance";
+            break;
         }
         if (space != want || m_.stage() != stage)
             error(g, std::string("builtin ") + name + " must be a " +

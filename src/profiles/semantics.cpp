@@ -67,6 +67,12 @@ bool isBackColor(std::string_view c) {
     return c == "BCOL0" || c == "BCOL1";
 }
 
+int clipDistanceIndex(std::string_view c) {
+    if (c.size() == 4 && c.substr(0, 3) == "CLP" && c[3] >= '0' && c[3] < '0' + kClipPlanes)
+        return c[3] - '0';
+    return -1;
+}
+
 std::optional<SemanticInfo> fragmentOutputSemantic(std::string_view c) {
     std::string s(c);
     auto [base, index] = splitIndex(s);

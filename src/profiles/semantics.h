@@ -37,6 +37,10 @@ std::optional<SemanticInfo> varyingSemantic(std::string_view canonical);
 // BCOL0/BCOL1: written by vertex programs (gl_BackColor / gl_BackSecondaryColor up to GLSL
 // 1.20); no fragment semantic reads them (glslf.txt).
 bool isBackColor(std::string_view canonical);
+// CLP0..CLP5 (vp40/gp4vp: one user clip distance each) -> 0..5; anything else -> -1. The
+// clip vertex CLPV (glslv) is compared with the planes glstate.clip[0..5].plane.
+int clipDistanceIndex(std::string_view canonical);
+constexpr int kClipPlanes = 6;
 
 // Fragment outputs: COLOR0-7 = draw buffers 0-7 (glslf.txt); DEPTH is special.
 std::optional<SemanticInfo> fragmentOutputSemantic(std::string_view canonical);

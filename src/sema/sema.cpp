@@ -685,7 +685,7 @@ void Checker::checkEntrySemantics(FunctionDecl* entry) {
                 known = vertexInputSemantic(c).has_value();
             else if (vertex)
                 known = c == "POSITION" || c == "PSIZE" || varyingSemantic(c).has_value() ||
-                        c == "CLPV";
+                        c == "CLPV" || clipDistanceIndex(c) >= 0;
             else if (!output)
                 known = c == "WPOS" || c == "POSITION" || c == "FACE" ||
                         (varyingSemantic(c).has_value() && !isBackColor(c));

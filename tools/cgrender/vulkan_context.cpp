@@ -95,6 +95,8 @@ VulkanContext::VulkanContext(const std::string& wanted) {
     vkGetPhysicalDeviceFeatures(phys_, &supported);
     enabled.shaderSampledImageArrayDynamicIndexing =
         supported.shaderSampledImageArrayDynamicIndexing;
+    // User clip planes (CLPV, CLP0..CLP5: the ClipDistance built-in).
+    enabled.shaderClipDistance = supported.shaderClipDistance;
     dci.pEnabledFeatures = &enabled;
     CGR_VK(vkCreateDevice(phys_, &dci, nullptr, &device_));
     vkGetDeviceQueue(device_, queueFamily_, 0, &queue_);

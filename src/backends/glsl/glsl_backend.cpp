@@ -4,6 +4,8 @@
 //   -. before GLSL 1.20 / ES 3.00, ReturnThroughOutParam (ir/passes/return_out_param.h):
 //      a function returning a struct that holds an array, or (where MatricesAsRowArrays
 //      runs) anything holding a non-square matrix, returns it through an `out` parameter;
+//   -. from GLSL 1.30, ClipDistances (ir/passes/clip_distances.h): CLP0..CLP5 outputs, and
+//      the clip vertex CLPV (gl_ClipVertex up to 1.20), become gl_ClipDistance[n];
 //   -. with the fixed-function interface (GLSL 1.10/1.20), SplitInterfaceSlots
 //      (ir/passes/split_interface.h): a matrix or array varying/attribute becomes one
 //      variable per row/element on consecutive semantics (float3x3 at TEXCOORD1 is
@@ -40,6 +42,7 @@
 #include "glsl_emit.h"
 #include "glsl_interface.h"
 #include "glsl_printer.h"
+#include "ir/passes/clip_distances.h"
 #include "ir/passes/flatten_arrays.h"
 #include "ir/passes/matrix_rows.h"
 #include "ir/passes/return_out_param.h"
@@ -124,7 +127,7 @@ GlslOutput generate(Module& m, const Profile& profile) {
 
     // ---- Raise
     passes::GlobalReplacements flattened, widened, retyped;
-    passes::GlobalReplacements rowArrays, split;
+    passes::GlobalReplacements rowArrays, split, clipped;
     if (!t.arrayReturn()) {
         // Structs holding an array (canGenerate refuses returning arrays themselves), and
         // anything holding a non-square matrix where MatricesAsRowArrays makes it an array.
@@ -135,6 +138,12 @@ GlslOutput generate(Module& m, const Profile& profile) {
                    (rowArrays && passes::holdsRowArrayMatrix(rt));
         };
         passes::ReturnThroughOutParam(m, rc);
+    }
+    if (t.clipDistances()) {
+        passes::ClipDistancesConfig cc;
+        cc.clipVertex = true;
+        cc.replaced = &clipped;
+        passes::ClipDistances(m, cc);
     }
     if (t.fixedFunctionInterface()) {
         passes::SplitInterfaceConfig sc;
@@ -269,6 +278,7 @@ GlslOutput generate(Module& m, const Profile& profile) {
         result.globalNames[old] = ctx.globalName[it == flattened.end() ? mid : it->second];
     }
     for (const auto& [old, now] : retyped) result.globalNames[old] = ctx.globalName[now];
+    for (const auto& [old, now] : clipped) result.globalNames[old] = ctx.globalName[now];
     for (const auto& [old, mid] : widened) {
         auto it = retyped.find(mid);
         result.globalNames[old] = ctx.globalName[it == retyped.end() ? mid : it->second];

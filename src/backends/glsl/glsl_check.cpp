@@ -37,6 +37,7 @@
 #include "ir/passes/flatten_arrays.h"
 #include "ir/passes/matrix_rows.h"
 #include "ir/passes/shadow_samplers.h"
+#include "profiles/semantics.h"
 
 #include <cctype>
 #include <set>
@@ -273,6 +274,22 @@ private:
                   "stage " + std::string(s == AddressSpace::Input ? "input" : "output") + " '" +
                       g->name() + "' of type " + ty->str() +
                       " cannot be a GLSL attribute or varying");
+        const std::string& sem = g->interface().semantic;
+        if (m_.stage() == Stage::Vertex && s == AddressSpace::Output) {
+            bool clipDistance = clipDistanceIndex(sem) >= 0;
+            if (clipDistance || sem == "CLPV") {
+                if (!ty->isScalar() && !ty->isVector())
+                    error("C3501", loc,
+                          "clip output '" + g->name() + "' (" + sem + ") must be a " +
+                              (clipDistance ? "float" : "float4") + ", not " + ty->str());
+                else if (clipDistance ? !t_.clipDistances()
+                                      : !t_.clipVertex() && !t_.clipDistances())
+                    error("C3501", loc,
+                          "output " + sem + " needs user clip " +
+                              (clipDistance ? "distances (GLSL 1.30)" : "planes") + ", which " +
+                              versionName() + " does not have");
+            }
+        }
         if (m_.stage() == Stage::Fragment && s == AddressSpace::Output &&
             g->interface().builtin == BuiltinVar::None) {
             auto [base, index] = splitIndex(g->interface().semantic);

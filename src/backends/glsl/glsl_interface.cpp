@@ -69,7 +69,6 @@ std::optional<BuiltinSlot> fixedVarying(const std::string& sem, bool vertexSide)
     if (sem == "FOG") return BuiltinSlot{"gl_FogFragCoord", 1};
     if (vertexSide && sem == "BCOL0") return BuiltinSlot{"gl_BackColor", 4};
     if (vertexSide && sem == "BCOL1") return BuiltinSlot{"gl_BackSecondaryColor", 4};
-    if (vertexSide && sem == "CLPV") return BuiltinSlot{"gl_ClipVertex", 4};
     return std::nullopt;
 }
 
@@ -153,6 +152,8 @@ std::vector<passes::InterfaceRetype> interfaceRetypes(Module& m, const Target& t
         case BuiltinVar::FragDepth:
             want = floatOf(1);
             break;
+        case BuiltinVar::ClipDistance:
+            break;
         case BuiltinVar::None:
             break;
         }
@@ -227,6 +228,9 @@ std::vector<std::string> planInterface(EmitContext& ctx) {
         case BuiltinVar::FrontFacing:
             name = "gl_FrontFacing";
             break;
+        case BuiltinVar::ClipDistance:
+            name = "gl_ClipDistance";
+            break;
         case BuiltinVar::FragDepth:
             if (t.fragDepthNeedsExtension()) {
                 ctx.requireExtension("GL_EXT_frag_depth");
@@ -260,6 +264,8 @@ std::vector<std::string> planInterface(EmitContext& ctx) {
             bool vertexSide = m.stage() == Stage::Vertex;
             std::optional<BuiltinSlot> slot;
             if (t.fixedFunctionInterface()) slot = fixedVarying(sem, vertexSide);
+            if (vertexSide && sem == "CLPV" && t.clipVertex())
+                slot = BuiltinSlot{"gl_ClipVertex", 4};
             if (slot) {
                 name = slot->name;
             } else {

@@ -74,6 +74,11 @@ struct Target {
     bool derivativesNeedExtension() const { return es && version < 300; }
 
     // Fragment outputs.
+    // User clip planes: gl_ClipVertex (CLPV) up to 1.20; gl_ClipDistance from 1.30 (CLPn, and
+    // CLPV through ClipDistances). GLSL ES has neither (GL_EXT_clip_cull_distance, which
+    // glslang does not know, aside).
+    bool clipVertex() const { return !es && version < 130; }
+    bool clipDistances() const { return desktopAtLeast(130); }
     bool fragDepthNeedsExtension() const { return es && version < 300; }
     bool multipleRenderTargets() const { return !(es && version < 300); }
     // gl_FragData[] is usable (desktop <= 1.40, ES 1.00).

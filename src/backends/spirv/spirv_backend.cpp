@@ -1,8 +1,10 @@
 // SPIR-V backend driver: canGenerate, generate (Raise + Emit), disassemble, validate.
 //
 // Design: generate() first runs WidenVaryings exactly as the GLSL backend does (COLOR/
-// TEXCOORD/FOG varyings become float4), so the SPIR-V and GLSL interfaces match, and
-// ShadowSamplers (samplers read by shadow-compare lookups get Depth = 1 images). Then:
+// TEXCOORD/FOG varyings become float4), so the SPIR-V and GLSL interfaces match,
+// ClipDistances (CLP0..CLP5 and the clip vertex CLPV become the ClipDistance built-in, CLPV
+// against the glstate.clip[i].plane uniforms) and ShadowSamplers (samplers read by
+// shadow-compare lookups get Depth = 1 images). Then:
 //   - every non-sampler uniform becomes a member (Cg name, OpMemberName) of one std140
 //     block `cgc_Uniforms` (variable `cgc_uniforms`, Binding 0 of the stage's set:
 //     DescriptorSet 0 for vertex programs, 1 for fragment programs);
@@ -15,6 +17,7 @@
 // so generate() never produces a module that fails validation.
 #include "spirv_internal.h"
 
+#include "ir/passes/clip_distances.h"
 #include "ir/passes/shadow_samplers.h"
 #include "ir/passes/widen_varyings.h"
 #include "profiles/semantics.h"
@@ -145,8 +148,17 @@ public:
         case BuiltinVar::FrontFacing:
             want(in && m.stage() == Stage::Fragment && t->isScalar(), "a scalar fragment input");
             return;
+        case BuiltinVar::ClipDistance: // made by ClipDistances, after this check
+            return;
         case BuiltinVar::None:
             break;
+        }
+        // CLPn / CLPV: one element of the ClipDistance built-in (ClipDistances pass).
+        if (!in && m.stage() == Stage::Vertex &&
+            (clipDistanceIndex(info.semantic) >= 0 || info.semantic == "CLPV")) {
+            want(t->isScalar() || t->isVector(),
+                 info.semantic == "CLPV" ? "a float4 vertex output" : "a float vertex output");
+            return;
         }
         if (t->isStruct() || containsBool(t)) {
             want(false, "numeric (struct and bool interface variables are not supported)");
@@ -320,6 +332,9 @@ SpirvOutput generate(Module& m, const Profile& profile) {
     passes::WidenVaryingsConfig wc;
     wc.scalarFog = false;
     wc.replaced = &widened;
+    passes::ClipDistancesConfig cc;
+    cc.clipVertex = true; // SPIR-V has no clip vertex
+    passes::ClipDistances(m, cc);
     passes::WidenVaryings(m, wc);
     passes::ShadowSamplers(m);
 
@@ -397,8 +412,7 @@ SpirvOutput generate(Module& m, const Profile& profile) {
             if (w.relaxedPrecision && ModuleWriter::isRelaxedType(t))
                 w.memberDecorate(st, uint32_t(i), spv::DecorationRelaxedPrecision);
             w.uniformMember[g] = uint32_t(i);
-            const std::string& cg = g->uniform().cgName;
-            out.uniforms[g] = {cg.empty() ? g->name() : cg, int(descriptorSet), 0, int(off)};
+            out.uniforms[g] = {g->name(), int(descriptorSet), 0, int(off)}; // the member name
             off += l.size;
         }
         uint32_t var = w.id();
@@ -485,6 +499,10 @@ SpirvOutput generate(Module& m, const Profile& profile) {
         case BuiltinVar::FragDepth:
             bi = spv::BuiltInFragDepth;
             depthReplacing = true;
+            break;
+        case BuiltinVar::ClipDistance:
+            bi = spv::BuiltInClipDistance;
+            w.capabilities.insert(spv::CapabilityClipDistance);
             break;
         case BuiltinVar::None:
             break;
