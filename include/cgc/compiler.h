@@ -45,6 +45,17 @@ struct CompileOptions {
     SourceManager::Loader loader;
 };
 
+// One CgFX annotation entry `< type name = value; ... >` (after a uniform's declarator, a
+// technique or a pass; docs/cgfx.md), as written.
+struct ReflectedAnnotation {
+    std::string type;  // string, float, float4, int, bool ...
+    std::string name;  // UIName, UIMin, ResourceName ...
+    std::string value; // a string's contents; otherwise the value's tokens, space-separated
+    std::vector<double> numbers; // a numeric value's numbers in order (`{1, 0, 0, 1}`,
+                                 // `float3(1, 2, 3)`, `true` as 1); empty otherwise
+    uint32_t line = 0;
+};
+
 // One CgFX state assignment (`MinFilter = Linear;`, `VertexProgram = compile vp40 f();`).
 struct ReflectedState {
     std::string state; // DepthTestEnable, BlendFunc, VertexProgram ...
@@ -90,6 +101,8 @@ struct ReflectedVariable {
     std::vector<ReflectedMember> members;
     // Samplers of an effect file: their `sampler_state { ... }` block, as written.
     std::vector<ReflectedState> samplerState;
+    // Uniforms and samplers of an effect file: their annotations, in source order.
+    std::vector<ReflectedAnnotation> annotations;
 };
 
 // A RetroArch/libretro-style `#pragma parameter NAME "Label" initial minimum maximum [step]`
@@ -109,11 +122,13 @@ struct ReflectedPass {
     std::string name; // empty for an unnamed pass
     uint32_t line = 0;
     std::vector<ReflectedState> states;
+    std::vector<ReflectedAnnotation> annotations;
 };
 struct ReflectedTechnique {
     std::string name;
     uint32_t line = 0;
     std::vector<ReflectedPass> passes;
+    std::vector<ReflectedAnnotation> annotations;
 };
 
 struct Reflection {

@@ -226,6 +226,7 @@ CompileResult compileImpl(SourceManager& sm, uint32_t file, const CompileOptions
         for (const auto& [var, placement] : out.uniforms) names[var] = placement.name;
         fillReflection(module, names, false, result.reflection);
         attachSamplerStates(*tu, result.reflection);
+        attachAnnotations(*tu, options.entry, result.reflection);
         if (!options.noCode) {
             if (profile->spirvText)
                 result.output = spirv::disassemble(out.words, profile->spirvVersion);
@@ -237,6 +238,7 @@ CompileResult compileImpl(SourceManager& sm, uint32_t file, const CompileOptions
     glsl::GlslOutput out = glsl::generate(module, *profile);
     fillReflection(module, out.globalNames, true, result.reflection);
     attachSamplerStates(*tu, result.reflection);
+    attachAnnotations(*tu, options.entry, result.reflection);
     if (!options.noCode) result.output = std::move(out.code);
     return finish();
 }

@@ -44,14 +44,21 @@ ReflectedState reflectState(const ast::StateAssignment& s) {
     return rs;
 }
 
+std::vector<ReflectedAnnotation> reflectAnnotations(const std::vector<ast::Annotation>& in) {
+    std::vector<ReflectedAnnotation> out;
+    for (const ast::Annotation& a : in)
+        out.push_back({a.type, a.name, a.value, a.numbers, a.loc.line});
+    return out;
+}
+
 } // namespace
 
 std::vector<ReflectedTechnique> reflectTechniques(const ast::TranslationUnit& tu) {
     std::vector<ReflectedTechnique> techniques;
     for (const ast::Technique& t : tu.techniques) {
-        ReflectedTechnique rt{t.name, t.loc.line, {}};
+        ReflectedTechnique rt{t.name, t.loc.line, {}, reflectAnnotations(t.annotations)};
         for (const ast::Pass& p : t.passes) {
-            ReflectedPass rp{p.name, p.loc.line, {}};
+            ReflectedPass rp{p.name, p.loc.line, {}, reflectAnnotations(p.annotations)};
             for (const ast::StateAssignment& s : p.states) rp.states.push_back(reflectState(s));
             rt.passes.push_back(std::move(rp));
         }
@@ -68,6 +75,27 @@ void attachSamplerStates(const ast::TranslationUnit& tu, Reflection& reflection)
                 for (const ast::StateAssignment& s : block.states)
                     sampler.samplerState.push_back(reflectState(s));
             }
+}
+
+void attachAnnotations(const ast::TranslationUnit& tu, const std::string& entry,
+                       Reflection& reflection) {
+    // File-scope declarations first, then the entry's parameters (uniform parameters are
+    // reflected under their own names).
+    std::vector<const ast::VarDecl*> decls;
+    for (const ast::TopLevel& t : tu.decls) {
+        if (t.kind == ast::TopLevel::Kind::Variables)
+            for (const ast::VarDecl* v : t.vars) decls.push_back(v);
+        if (t.kind == ast::TopLevel::Kind::Function && t.function && t.function->body &&
+            t.function->name == entry)
+            for (const ast::VarDecl* v : t.function->params) decls.push_back(v);
+    }
+    for (std::vector<ReflectedVariable>* list : {&reflection.uniforms, &reflection.samplers})
+        for (ReflectedVariable& var : *list)
+            for (const ast::VarDecl* d : decls)
+                if (!d->annotations.empty() && d->name == var.cgName) {
+                    var.annotations = reflectAnnotations(d->annotations);
+                    break;
+                }
 }
 
 } // namespace cgc

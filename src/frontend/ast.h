@@ -237,6 +237,16 @@ struct Qualifiers {
 };
 
 // One declared variable: global, local, parameter or struct member.
+// CgFX: one `< type name = value; >` annotation entry, as written (docs/cgfx.md).
+struct Annotation {
+    SourceLoc loc;
+    std::string type;            // string, float, float4, int, bool ...
+    std::string name;            // UIName, UIMin ...
+    std::string value;           // a string's contents (adjacent literals joined); else the tokens
+    std::vector<double> numbers; // a numeric value's numbers in order (`{1, 0, 0, 1}`,
+                                 // `float3(1, 2, 3)`, `true` = 1); empty otherwise
+};
+
 struct VarDecl : Node {
     enum class Scope { Global, Local, Parameter, StructMember } scope = Scope::Local;
     Qualifiers quals;
@@ -245,9 +255,10 @@ struct VarDecl : Node {
     std::vector<Expr*> arrayDims; // outermost first; nullptr entry = unsized `[]`
     std::string semantic;         // as written (`TEXCOORD0`); empty if none
     SourceLoc semanticLoc;
-    std::string registerBinding;    // `register(s0)` -> "s0"
-    Expr* init = nullptr;           // initializer or parameter default
-    const ir::Type* type = nullptr; // sema: full type including array dims
+    std::string registerBinding;         // `register(s0)` -> "s0"
+    std::vector<Annotation> annotations; // CgFX `< ... >` after the declarator
+    Expr* init = nullptr;                // initializer or parameter default
+    const ir::Type* type = nullptr;      // sema: full type including array dims
     // sema: for a local or entry parameter of interface type, the implementation it holds
     // (Cg resolves interface calls at compile time): a struct type, or a parameter of
     // interface type it was assigned from (then it holds whatever that parameter holds).
@@ -406,11 +417,13 @@ struct StateAssignment {
 struct Pass {
     SourceLoc loc;
     std::string name;
+    std::vector<Annotation> annotations;
     std::vector<StateAssignment> states;
 };
 struct Technique {
     SourceLoc loc;
     std::string name;
+    std::vector<Annotation> annotations;
     std::vector<Pass> passes;
 };
 

@@ -39,6 +39,7 @@
 
 #include <charconv>
 #include <climits>
+#include <cstdlib>
 #include <optional>
 #include <string_view>
 #include <unordered_map>
@@ -399,7 +400,7 @@ private:
     void parseArraySuffixes(std::vector<Expr*>& dims);
     void parseBinding(VarDecl* v);
     void parseRegister(VarDecl* v);
-    void skipAnnotation();
+    std::vector<Annotation> parseAnnotations();
     Expr* parseInitializer();
     // CgFX (ParserOptions::effects)
     void parseTechnique();
@@ -788,7 +789,7 @@ void Parser::parseParameterList(std::vector<VarDecl*>& params) {
 void Parser::parseDeclaratorTail(VarDecl* v) {
     parseArraySuffixes(v->arrayDims);
     parseBinding(v);
-    skipAnnotation();
+    v->annotations = parseAnnotations();
     // CgFX: `sampler2D s = sampler_state { MinFilter = Linear; };` (kept for reflection).
     if (opts_.effects && at(TokenKind::Equal) && peek(1).isIdent("sampler_state") &&
         peek(2).is(TokenKind::LBrace)) {
@@ -901,15 +902,60 @@ void Parser::parseRegister(VarDecl* v) {
     expect(TokenKind::RParen);
 }
 
-// annotation := '<' ... '>'          -- CgFX: reported (C0502) and skipped
-void Parser::skipAnnotation() {
-    if (!at(TokenKind::Less)) return;
+// annotation := '<' annotation-entry* '>'            -- CgFX only (else C0502)
+// annotation-entry := type-word identifier '=' annotation-value ';'
+// annotation-value := string-literal+ | tokens with balanced brackets up to ';'
+std::vector<Annotation> Parser::parseAnnotations() {
+    std::vector<Annotation> out;
+    if (!at(TokenKind::Less)) return out;
     if (!opts_.effects) report(peek(), "C0502", "CgFX annotations are not supported here");
+    DepthGuard guard(*this);
     next();
-    while (!at(TokenKind::EndOfFile) && !at(TokenKind::Greater) && !at(TokenKind::LBrace) &&
-           !at(TokenKind::RBrace))
-        next();
-    accept(TokenKind::Greater);
+    while (!at(TokenKind::Greater) && !at(TokenKind::EndOfFile)) {
+        Annotation a;
+        a.loc = peek().userLoc();
+        if (!isNameToken(peek()) && !isTypeStart(peek()) && !peek().isIdent("string"))
+            unexpected(peek());
+        a.type = next().text;
+        if (!isNameToken(peek())) unexpected(peek());
+        a.name = next().text;
+        expect(TokenKind::Equal);
+        size_t begin = pos_;
+        if (at(TokenKind::StringLiteral)) {
+            while (at(TokenKind::StringLiteral)) {
+                const std::string& t = next().text; // with its quotes
+                a.value += t.size() >= 2 ? t.substr(1, t.size() - 2) : std::string();
+            }
+        } else {
+            skipBalancedUntilSemicolon();
+            if (pos_ == begin) unexpected(peek());
+            bool numeric = true;
+            double sign = 1;
+            for (size_t i = begin; i < pos_; ++i) {
+                const Token& t = toks_[i];
+                a.value += (i > begin ? " " : "") + t.text;
+                if (t.is(TokenKind::IntLiteral) || t.is(TokenKind::FloatLiteral)) {
+                    a.numbers.push_back(sign * std::strtod(t.text.c_str(), nullptr));
+                    sign = 1;
+                } else if (t.isIdent("true") || t.isIdent("false")) {
+                    a.numbers.push_back(t.isIdent("true") ? 1 : 0);
+                } else if (t.is(TokenKind::Minus)) {
+                    sign = -sign;
+                } else if (t.is(TokenKind::Identifier) && i == begin) {
+                    // a constructor: float3(1, 2, 3)
+                } else if (!t.is(TokenKind::Plus) && !t.is(TokenKind::Comma) &&
+                           !t.is(TokenKind::LBrace) && !t.is(TokenKind::RBrace) &&
+                           !t.is(TokenKind::LParen) && !t.is(TokenKind::RParen)) {
+                    numeric = false;
+                }
+            }
+            if (!numeric) a.numbers.clear();
+        }
+        expect(TokenKind::Semicolon);
+        out.push_back(std::move(a));
+    }
+    expect(TokenKind::Greater);
+    return out;
 }
 
 // initializer := brace-initializer | assignment-expression
@@ -1394,14 +1440,14 @@ void Parser::parseTechnique() {
     Technique tech;
     tech.loc = next().userLoc(); // technique
     if (isNameToken(peek())) tech.name = next().text;
-    skipAnnotation();
+    tech.annotations = parseAnnotations();
     expect(TokenKind::LBrace);
     while (!at(TokenKind::RBrace)) {
         if (!atWord("pass")) unexpected(peek());
         Pass pass;
         pass.loc = next().userLoc();
         if (isNameToken(peek())) pass.name = next().text;
-        skipAnnotation();
+        pass.annotations = parseAnnotations();
         parseStateBlock(pass.states);
         tech.passes.push_back(std::move(pass));
     }
@@ -1492,7 +1538,7 @@ bool Parser::skipEffectDeclaration() {
         if (!peek().is(TokenKind::Identifier)) unexpected(peek());
         next();
     }
-    skipAnnotation();
+    parseAnnotations(); // of a texture or string: nothing reports them
     if (accept(TokenKind::Equal)) skipBalancedUntilSemicolon();
     expect(TokenKind::Semicolon);
     return true;

@@ -188,5 +188,91 @@ TEST(CgFX, ReflectionReportsTechniquesPassesAndStates) {
     EXPECT_TRUE(r.reflection.techniques.empty());
 }
 
+TEST(CgFX, ReflectionReportsAnnotations) {
+    CompileOptions options;
+    options.profile = "glslf";
+    options.entry = "f";
+    const char* src =
+        "float4 Tint < string UIName = \"Tint \" \"colour\"; string UIWidget = \"Color\";\n"
+        "              float4 Default = {1, 0.5, -0.25, 1}; > = {1, 1, 1, 1};\n"
+        "float Gain < float UIMin = -2; float UIMax = 2.0f; bool Visible = true;\n"
+        "             float3 Axis = float3(0, 1, 0); int Steps = 4; string Space = World; >;\n"
+        "sampler2D Albedo < string ResourceName = \"albedo.dds\"; >;\n"
+        "float4 f(float2 uv : TEXCOORD0, uniform float k < float UIStep = 0.125; >) : COLOR\n"
+        "{ return tex2D(Albedo, uv) * Tint * Gain * k; }\n"
+        "technique T < string Script = \"Pass=p;\"; > {\n"
+        "  pass p < int Order = 2; > { FragmentProgram = compile glslf f(1); } }\n";
+    for (const char* profile : {"glslf", "spirvf"}) {
+        options.profile = profile;
+        CompileResult r = compileSource(src, "ann.cgfx", options);
+        ASSERT_TRUE(r.success) << r.diagnosticText;
+        auto uniform = [&](const std::string& name) -> const ReflectedVariable* {
+            for (const ReflectedVariable& u : r.reflection.uniforms)
+                if (u.cgName == name) return &u;
+            return nullptr;
+        };
+        const ReflectedVariable* tint = uniform("Tint");
+        ASSERT_NE(tint, nullptr);
+        ASSERT_EQ(tint->annotations.size(), 3u);
+        EXPECT_EQ(tint->annotations[0].type, "string");
+        EXPECT_EQ(tint->annotations[0].name, "UIName");
+        EXPECT_EQ(tint->annotations[0].value, "Tint colour"); // adjacent literals joined
+        EXPECT_TRUE(tint->annotations[0].numbers.empty());
+        EXPECT_EQ(tint->annotations[0].line, 1u);
+        EXPECT_EQ(tint->annotations[2].name, "Default");
+        EXPECT_EQ(tint->annotations[2].numbers, (std::vector<double>{1, 0.5, -0.25, 1}));
+        EXPECT_EQ(tint->annotations[2].line, 2u);
+        EXPECT_EQ(tint->defaultValue, (std::vector<double>{1, 1, 1, 1})); // the initializer
+
+        const ReflectedVariable* gain = uniform("Gain");
+        ASSERT_NE(gain, nullptr);
+        ASSERT_EQ(gain->annotations.size(), 6u);
+        EXPECT_EQ(gain->annotations[0].numbers, (std::vector<double>{-2}));
+        EXPECT_EQ(gain->annotations[1].numbers, (std::vector<double>{2}));
+        EXPECT_EQ(gain->annotations[2].type, "bool");
+        EXPECT_EQ(gain->annotations[2].numbers, (std::vector<double>{1}));
+        EXPECT_EQ(gain->annotations[3].value, "float3 ( 0 , 1 , 0 )");
+        EXPECT_EQ(gain->annotations[3].numbers, (std::vector<double>{0, 1, 0}));
+        EXPECT_EQ(gain->annotations[4].numbers, (std::vector<double>{4}));
+        EXPECT_EQ(gain->annotations[5].value, "World"); // not a number, not a string
+        EXPECT_TRUE(gain->annotations[5].numbers.empty());
+
+        const ReflectedVariable* k = uniform("k"); // an entry parameter
+        ASSERT_NE(k, nullptr);
+        ASSERT_EQ(k->annotations.size(), 1u);
+        EXPECT_EQ(k->annotations[0].numbers, (std::vector<double>{0.125}));
+
+        ASSERT_EQ(r.reflection.samplers.size(), 1u);
+        ASSERT_EQ(r.reflection.samplers[0].annotations.size(), 1u);
+        EXPECT_EQ(r.reflection.samplers[0].annotations[0].value, "albedo.dds");
+
+        ASSERT_EQ(r.reflection.techniques.size(), 1u);
+        const ReflectedTechnique& t = r.reflection.techniques[0];
+        ASSERT_EQ(t.annotations.size(), 1u);
+        EXPECT_EQ(t.annotations[0].name, "Script");
+        EXPECT_EQ(t.annotations[0].value, "Pass=p;");
+        ASSERT_EQ(t.passes.size(), 1u);
+        ASSERT_EQ(t.passes[0].annotations.size(), 1u);
+        EXPECT_EQ(t.passes[0].annotations[0].numbers, (std::vector<double>{2}));
+    }
+
+    // A malformed entry is an error at the offending token, and the file still parses on.
+    options.profile = "glslf";
+    CompileResult bad = compileSource("float g < float UIMin 1; >;\n"
+                                      "float4 f() : COLOR { return g; }\n",
+                                      "bad.cgfx", options);
+    EXPECT_FALSE(bad.success);
+    ASSERT_FALSE(bad.diagnostics.empty());
+    EXPECT_EQ(bad.diagnostics[0].code, "C0000");
+    EXPECT_EQ(bad.diagnostics[0].loc.line, 1u);
+    EXPECT_EQ(bad.diagnostics[0].loc.column, 23u);
+    // Outside effect files annotations are C0502.
+    CompileResult plain = compileSource("float g < float UIMin = 1; >;\n"
+                                        "float4 f() : COLOR { return g; }\n",
+                                        "plain.cg", options);
+    ASSERT_FALSE(plain.diagnostics.empty());
+    EXPECT_EQ(plain.diagnostics[0].code, "C0502");
+}
+
 } // namespace
 } // namespace cgc
