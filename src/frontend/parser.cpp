@@ -1635,7 +1635,7 @@ bool isBuiltinTypeName(std::string_view word) {
     for (std::string_view w : plain)
         if (word == w) return true;
     static constexpr std::string_view samplers[] = {"samplerCUBEARRAY", "samplerBUF", "sampler2DMS",
-                                                    "sampler2DMSARRAY"};
+                                                    "sampler2DMSARRAY", "samplerRBUF"};
     for (std::string_view w : samplers)
         if (word == w) return true;
     static constexpr std::string_view scalars[] = {"bool", "int",   "uint",  "float",

@@ -42,6 +42,8 @@ const ir::Type* builtinNumericType(ir::TypeTable& types, const std::string& name
 
 const ir::Type* samplerType(ir::TypeTable& types, const std::string& name) {
     if (name == "sampler") return types.sampler(ir::SamplerDim::Generic);
+    // NV_explicit_multisample's renderbuffer sampler reads a multisample 2D texture.
+    if (name == "samplerRBUF") return types.sampler(ir::SamplerDim::Dim2DMS);
     if (!name.starts_with("sampler")) return nullptr;
     ir::SamplerDim d = ir::samplerDimFromName(name.substr(7));
     return d == ir::SamplerDim::Generic ? nullptr : types.sampler(d);

@@ -1089,6 +1089,8 @@ constexpr Lowering kLowerings[] = {
     {BuiltinFn::Tex2DMSArrayFetch, [](Call& c) -> R { return c.all("texelFetch"); }},
     {BuiltinFn::Tex2DMSArraySize,
      [](Call& c) -> R { return paddedSize(c, c.fn("textureSize", {c.arg(0)}), 3); }},
+    {BuiltinFn::TexRBUF, [](Call& c) -> R { return c.all("texelFetch"); }},
+    {BuiltinFn::TexRBUFSize, [](Call& c) -> R { return c.fn("textureSize", {c.arg(0)}); }},
     {BuiltinFn::Ddx,
      [](Call& c) -> R {
          if (c.t.derivativesNeedExtension()) c.ctx.requireExtension("GL_OES_standard_derivatives");

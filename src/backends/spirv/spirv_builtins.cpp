@@ -109,12 +109,12 @@ struct B {
     uint32_t fetchSample() {
         return op(spv::OpImageFetch, rt(), {image(), a(1), spv::ImageOperandsSampleMask, a(2)});
     }
-    // OpImageQuerySize (no level: buffers, multisample) padded to int3.
-    uint32_t sizeNoLod(int dims) {
+    // OpImageQuerySize (no level: buffers, multisample), padded to int3 unless not `padded`.
+    uint32_t sizeNoLod(int dims, bool padded = true) {
         w.capabilities.insert(spv::CapabilityImageQuery);
         uint32_t it = dims == 1 ? w.intType() : w.vectorType(w.intType(), dims);
         uint32_t q = op(spv::OpImageQuerySize, it, {image()});
-        return pad(q, dims);
+        return padded ? pad(q, dims) : q;
     }
     uint32_t pad(uint32_t q, int dims) {
         if (dims == 3) return q;
@@ -631,7 +631,10 @@ uint32_t lower(B& b) {
         return b.sizeNoLod(1);
     case BuiltinFn::Tex2DMSFetch:
     case BuiltinFn::Tex2DMSArrayFetch:
+    case BuiltinFn::TexRBUF:
         return b.fetchSample();
+    case BuiltinFn::TexRBUFSize:
+        return b.sizeNoLod(2, false);
     case BuiltinFn::Tex2DMSSize:
         return b.sizeNoLod(2);
     case BuiltinFn::Tex2DMSArraySize:
