@@ -101,6 +101,16 @@ const ir::Type* Checker::resolveStruct(StructDecl* s) {
         if (!ft) continue;
         ft = applyArrayDims(ft, f->arrayDims, f->loc, false, f->typeSpec.isPacked);
         f->type = ft;
+        const ir::Type* element = ft;
+        while (element->isArray()) element = element->element();
+        if (isInterfaceType(element))
+            diags_.error("C1072", f->loc,
+                         "member \"" + f->name + "\" of \"" + s->name + "\" has interface type \"" +
+                             typeName(element) +
+                             "\": cgc resolves calls through interfaces at compile time, from "
+                             "locals and parameters only, and a struct member cannot say which "
+                             "implementation it holds (use a parameter or local of the interface "
+                             "type, or a member of the implementing struct's type)");
         if (std::any_of(members.begin(), members.end(),
                         [&](const ir::StructMember& m) { return m.name == f->name; }))
             diags_.error("C1014", f->loc, "redefinition of member \"" + f->name + "\"");
@@ -332,6 +342,13 @@ void Checker::declareFunctionSignature(FunctionDecl* f) {
         p->scope = VarDecl::Scope::Parameter;
         const ir::Type* pt = resolveType(p->typeSpec);
         if (pt) p->type = applyArrayDims(pt, p->arrayDims, p->loc, true, p->typeSpec.isPacked);
+        if (pt && isInterfaceType(pt) && p->quals.direction != ParamDirection::None &&
+            p->quals.direction != ParamDirection::In)
+            diags_.error("C1072", p->loc,
+                         "parameter \"" + p->name + "\" of interface type \"" + typeName(pt) +
+                             "\" is an out parameter: cgc resolves calls through interfaces at "
+                             "compile time, so the caller must pass the implementation in (an "
+                             "`in` parameter), not receive it");
     }
 }
 

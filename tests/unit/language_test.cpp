@@ -216,6 +216,19 @@ TEST(Language, InterfaceObjectsAreResolvedAtCompileTime) {
     EXPECT_EQ(errors("interface I { float get(); };\nstruct S : I { float get() { return 1; } };\n"
                      "float4 main(I i : TEXCOORD0) : COLOR {\n return i.get(); }"),
               "C1072:3");
+    // A struct member, or an array member, of interface type cannot say what it holds.
+    EXPECT_EQ(errors(d + "struct Holder { float k;\n Op op; };\n"
+                         "float4 main() : COLOR { return 1; }"),
+              "C1072:5");
+    EXPECT_EQ(errors(d + "struct Holder {\n Op ops[2]; };\nfloat4 main() : COLOR { return 1; }"),
+              "C1072:5");
+    // An out / inout parameter of interface type would hand an implementation back.
+    EXPECT_EQ(errors(d + "void pick(\n out Op o) { Twice t; o = t; }\n"
+                         "float4 main() : COLOR { return 1; }"),
+              "C1072:5");
+    EXPECT_EQ(errors(d + "float use(\n inout Op o) { return o.get(1); }\n"
+                         "float4 main() : COLOR { return 1; }"),
+              "C1072:5");
     // A local assigned in both branches of an if, with the same implementation, is fine.
     EXPECT_EQ(errors(d + "float4 main(float2 uv : TEXCOORD0) : COLOR { Half h, g;\n Op o;\n"
                          " if (uv.x > 0) o = h; else o = g;\n return o.get(1); }"),
