@@ -104,12 +104,18 @@ void collectMembers(const ir::Type* t, const std::string& cg, const std::string&
 
 void fillReflection(const ir::Module& m,
                     const std::map<const ir::Instruction*, std::string>& emittedNames,
-                    bool glslNames, Reflection& r) {
+                    bool glslNames, Reflection& r,
+                    const std::map<const ir::Instruction*, const ir::Type*>* cgTypes = nullptr) {
     for (const ir::Instruction* g : m.globals()) {
         ReflectedVariable v;
         auto it = emittedNames.find(g);
         v.glslName = it != emittedNames.end() ? it->second : g->name();
-        const ir::Type* t = g->type()->element();
+        // The type reflection reports: the emitted one, unless a pass only changed how the
+        // target holds it (GlslOutput::cgTypes: sampler1D on GLSL ES).
+        const ir::Type* declared = g->type()->element();
+        if (cgTypes)
+            if (auto c = cgTypes->find(g); c != cgTypes->end()) declared = c->second;
+        const ir::Type* t = declared;
         if (t->isArray()) {
             v.arraySize = t->arrayLength();
             t = t->element();
@@ -120,9 +126,8 @@ void fillReflection(const ir::Module& m,
             v.cgName = g->uniform().cgName;
             v.semantic = g->uniform().semantic;
             v.defaultValue = g->uniform().defaultValue;
-            if (g->type()->element()->isStruct() ||
-                (g->type()->element()->isArray() && t->isStruct()))
-                collectMembers(g->type()->element(), v.cgName, v.glslName, glslNames, v.members);
+            if (declared->isStruct() || (declared->isArray() && t->isStruct()))
+                collectMembers(declared, v.cgName, v.glslName, glslNames, v.members);
             (t->isSampler() ? r.samplers : r.uniforms).push_back(v);
             break;
         case ir::AddressSpace::Input:
@@ -235,7 +240,7 @@ CompileResult compileImpl(SourceManager& sm, uint32_t file, const CompileOptions
     }
     if (!glsl::canGenerate(module, *profile, diags)) return finish();
     glsl::GlslOutput out = glsl::generate(module, *profile);
-    fillReflection(module, out.globalNames, true, result.reflection);
+    fillReflection(module, out.globalNames, true, result.reflection, &out.cgTypes);
     attachSamplerStates(*tu, result.reflection);
     if (!options.noCode) result.output = std::move(out.code);
     return finish();

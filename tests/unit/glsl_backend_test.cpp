@@ -946,7 +946,6 @@ TEST(GlslBackend, TextureBuiltinsPerVersion) {
     }
 }
 
-// 1D and rectangle textures: desktop only.
 // Shadow-compare lookups (ir/passes/shadow_samplers.h): a sampler read by tex2D(s, float3) &
 // co becomes sampler2DShadow, each lookup GLSL's compare form with the result smeared to vec4.
 std::unique_ptr<Module> shadowFragment() {
@@ -973,7 +972,6 @@ std::unique_ptr<Module> shadowFragment() {
 
 TEST(GlslBackend, ShadowCompareLookups) {
     for (Version v : kAllVersions) {
-        if (v.es) continue; // no 1D textures on ES
         auto m = shadowFragment();
         Profile p = profileFor(Stage::Fragment, v);
         DiagnosticEngine d;
@@ -982,6 +980,13 @@ TEST(GlslBackend, ShadowCompareLookups) {
         Generated g = generateChecked(*m, p);
         const std::string& c = g.code;
         expectContains(c, "uniform sampler2DShadow shadowMap;\n");
+        if (v.es) {
+            // ES: a 2D shadow texture of height 1 (ir/passes/sampler1d_as_2d.h).
+            expectContains(c, "uniform sampler2DShadow depth1D;\n");
+            expectContains(c, v.number >= 300 ? "texture(depth1D, vec3(a.x, 0.5, a.y))"
+                                              : "shadow2DEXT(depth1D, vec3(a.x, 0.5, a.y))");
+            continue;
+        }
         expectContains(c, "uniform sampler1DShadow depth1D;\n");
         if (v.number >= 130) {
             expectContains(c, "r += vec4(texture(shadowMap, a.xyz));\n");
@@ -1019,6 +1024,8 @@ TEST(GlslBackend, ShadowSamplersOnGlslEs) {
     }
 }
 
+// 1D and rectangle textures: desktop only (1D ones are 2D textures of height 1 on ES,
+// GlslBackend.OneDTexturesOnGlslEs).
 std::unique_ptr<Module> desktopTexturesFragment() {
     auto m = std::make_unique<Module>(Stage::Fragment);
     Types t(*m);
@@ -1045,10 +1052,10 @@ TEST(GlslBackend, DesktopOnlyTextures) {
             DiagnosticEngine d;
             EXPECT_FALSE(glsl::canGenerate(*m, p, d));
             std::string text = diagText(d);
-            expectContains(text, "C3004: function \"tex1D\" not supported in this profile (GLSL ES "
-                                 "has no 1D textures)");
+            // Only the rectangle texture: 1D ones are 2D textures of height 1 there.
+            expectMissing(text, "tex1D");
+            expectMissing(text, "sampler1D");
             expectContains(text, "C3004: function \"texRECT\" not supported in this profile");
-            expectContains(text, "C3501: sampler1D is not available in GLSL ES");
             continue;
         }
         Generated g = generateChecked(*m, p);

@@ -117,4 +117,136 @@ TEST(Textures, SpirvShadowLookupsUseDrefInstructions) {
     EXPECT_NE(r.output.find("OpImageSampleDrefExplicitLod"), std::string::npos) << r.output;
 }
 
+// GLSL ES has no 1D textures: a sampler1D is a sampler2D of height 1 read at its row centre
+// (ir/passes/sampler1d_as_2d.h), every form at (x, 0.5); reflection keeps the Cg type.
+const char* kOneD =
+    "struct Ramps { sampler1D warm; float k; };\n"
+    "float4 look(sampler1D s, float x) { return tex1D(s, x); }\n"
+    "float4 main_f(float4 a : TEXCOORD0, uniform sampler1D ramp, uniform sampler1D pair[2],\n"
+    "              uniform Ramps rs) : COLOR {\n"
+    "    float4 r = tex1D(ramp, a.x) + look(ramp, a.y);\n"
+    "    r += tex1D(ramp, a.x, a.y, a.z);\n"
+    "    r += tex1Dproj(ramp, a.xy);\n"
+    "    r += tex1Dlod(ramp, a) + tex1Dbias(ramp, a);\n"
+    "    r += h4tex1D(pair[1], a.z) + tex1D(rs.warm, a.w) * rs.k;\n"
+    "#ifdef FETCH\n"
+    "    r += tex1Dfetch(ramp, int4(a)) + float4(tex1Dsize(ramp, 0), 1);\n"
+    "#endif\n"
+    "    return r;\n"
+    "}\n";
+
+TEST(Textures, OneDTexturesOnGlslEsAreTwoDTexturesOfHeightOne) {
+    for (const char* version : {"100", "300es"}) {
+        bool es3 = std::string(version) == "300es";
+        std::string src = (es3 ? std::string("#define FETCH 1\n") : std::string()) + kOneD;
+        cgc::CompileResult r = compile(src, "glslf", version);
+        ASSERT_TRUE(r.success) << version << "\n" << r.diagnosticText;
+        const std::string& c = r.output;
+        EXPECT_EQ(c.find("sampler1D"), std::string::npos) << c;
+        EXPECT_NE(c.find("uniform sampler2D ramp;"), std::string::npos) << c;
+        EXPECT_NE(c.find("uniform sampler2D pair[2];"), std::string::npos) << c;
+        EXPECT_NE(c.find("sampler2D warm;"), std::string::npos) << c;
+        EXPECT_NE(c.find("(sampler2D s, float x)"), std::string::npos) << c;
+        std::string tex = es3 ? "texture(" : "texture2D(";
+        EXPECT_NE(c.find(tex + "ramp, vec2(a.x, 0.5))"), std::string::npos) << c;
+        EXPECT_NE(c.find(tex + "s, vec2(x, 0.5))"), std::string::npos) << c;
+        EXPECT_NE(c.find("vec2(a.y, 0.0), vec2(a.z, 0.0))"), std::string::npos) << c;
+        EXPECT_NE(c.find("ramp, vec3(a.x, 0.5 * a.y, a.y))"), std::string::npos) << c;
+        EXPECT_NE(c.find("vec4(a.x, 0.5, a.z, a.w)"), std::string::npos) << c;
+        if (es3) {
+            EXPECT_NE(c.find("texelFetch(ramp, "), std::string::npos) << c;
+            EXPECT_NE(c.find("textureSize(ramp, 0)"), std::string::npos) << c;
+        }
+        auto v = cgc::test::compileGlsl(cgc::test::GlslStage::Fragment, c);
+        EXPECT_TRUE(v.ok) << version << "\n" << v.log << c;
+        // Reflection: the Cg names and types.
+        bool ramp = false, pair = false, rs = false;
+        for (const cgc::ReflectedVariable& s : r.reflection.samplers) {
+            if (s.cgName == "ramp") ramp = s.type == "sampler1D" && s.glslName == "ramp";
+            if (s.cgName == "pair") pair = s.type == "sampler1D" && s.arraySize == 2;
+        }
+        for (const cgc::ReflectedVariable& u : r.reflection.uniforms)
+            if (u.cgName == "rs")
+                for (const cgc::ReflectedMember& m : u.members)
+                    if (m.cgName == "rs.warm") rs = m.type == "sampler1D";
+        EXPECT_TRUE(ramp && pair && rs) << version;
+    }
+}
+
+TEST(Textures, OneDCompareFormsOnGlslEs300AreTwoDShadowLookups) {
+    const char* src = "float4 main_f(float4 a : TEXCOORD0, uniform sampler1D g) : COLOR {\n"
+                      "    return tex1D(g, a.xy) + tex1Dproj(g, a.xyz) + tex1Dcmplod(g, a)\n"
+                      "         + tex1Dcmpbias(g, a) + tex1D(g, a.xy, a.z, a.w);\n"
+                      "}\n";
+    cgc::CompileResult r = compile(src, "glslf", "300es");
+    ASSERT_TRUE(r.success) << r.diagnosticText;
+    const std::string& c = r.output;
+    EXPECT_NE(c.find("uniform sampler2DShadow g;"), std::string::npos) << c;
+    EXPECT_NE(c.find("texture(g, vec3(a.x, 0.5, a.y))"), std::string::npos) << c;
+    EXPECT_NE(c.find("textureProj(g, vec4(a.x, 0.5 * a.z, a.y, a.z))"), std::string::npos) << c;
+    // tex1Dcmplod / tex1Dcmpbias: (x, 0.5, compare, level / bias), held in a temporary.
+    EXPECT_NE(c.find("vec4 _t1 = vec4(a.x, 0.5, a.y, a.w);"), std::string::npos) << c;
+    EXPECT_NE(c.find("textureLod(g, _t1.xyz, _t1.w)"), std::string::npos) << c;
+    EXPECT_NE(c.find("texture(g, _t2.xyz, _t2.w)"), std::string::npos) << c;
+    EXPECT_NE(c.find("textureGrad(g, vec3(a.x, 0.5, a.y), vec2(a.z, 0.0), vec2(a.w, 0.0))"),
+              std::string::npos)
+        << c;
+    auto v = cgc::test::compileGlsl(cgc::test::GlslStage::Fragment, c);
+    EXPECT_TRUE(v.ok) << v.log << c;
+    ASSERT_EQ(r.reflection.samplers.size(), 1u);
+    EXPECT_EQ(r.reflection.samplers[0].type, "sampler1D");
+}
+
+TEST(Textures, OneDFormsOnGlslEs100AreDiagnosedAsTheirTwoDForms) {
+    // ES 1.00 (GL_EXT_shadow_samplers) has only shadow2DEXT / shadow2DProjEXT, and no texel
+    // fetches: the rewritten forms are refused as the 2D ones are, at the Cg call.
+    const char* cmplod = "float4 main_f(float4 a : TEXCOORD0, uniform sampler1D g) : COLOR {\n"
+                         "    float4 p = tex1D(g, a.xy);\n"
+                         "    return p + tex1Dcmplod(g, a);\n"
+                         "}\n";
+    cgc::CompileResult r = compile(cmplod, "glslf", "100");
+    EXPECT_FALSE(r.success);
+    const cgc::Diagnostic* d = findCode(r, "C3004");
+    ASSERT_TRUE(d) << r.diagnosticText;
+    EXPECT_EQ(d->loc.line, 3u);
+    EXPECT_NE(d->message.find("tex1Dcmplod"), std::string::npos) << d->message;
+    EXPECT_NE(d->message.find("GLSL ES 1.00"), std::string::npos) << d->message;
+    EXPECT_EQ(r.diagnostics.size(), 1u) << r.diagnosticText; // tex1D(g, float2) is fine
+
+    const char* fetch = "float4 main_f(float4 a : TEXCOORD0, uniform sampler1D g) : COLOR {\n"
+                        "    return tex1Dfetch(g, int4(a));\n"
+                        "}\n";
+    r = compile(fetch, "glslf", "100");
+    d = findCode(r, "C3004");
+    ASSERT_TRUE(d) << r.diagnosticText;
+    EXPECT_EQ(d->loc.line, 2u);
+    EXPECT_NE(d->message.find("texel fetches"), std::string::npos) << d->message;
+
+    // Explicit gradients in an ES 1.00 vertex program, as for tex2D.
+    cgc::CompileOptions o;
+    o.profile = "glslv";
+    o.entry = "main_v";
+    o.profileOptions = {"version=100"};
+    const char* vs = "float4 main_v(float4 p : POSITION, uniform sampler1D g) : POSITION {\n"
+                     "    return p + tex1D(g, p.x, p.y, p.z);\n"
+                     "}\n";
+    r = cgc::compileSource(vs, "v.cg", o);
+    d = findCode(r, "C3004");
+    ASSERT_TRUE(d) << r.diagnosticText;
+    EXPECT_EQ(d->loc.line, 2u);
+    EXPECT_NE(d->message.find("explicit-gradient"), std::string::npos) << d->message;
+    // ... and the shadow compare of ES 1.00 that exists becomes shadow2DEXT.
+    const char* ok = "float4 main_f(float4 a : TEXCOORD0, uniform sampler1D g) : COLOR {\n"
+                     "    return tex1D(g, a.xy) + tex1Dproj(g, a.xyz);\n"
+                     "}\n";
+    r = compile(ok, "glslf", "100");
+    ASSERT_TRUE(r.success) << r.diagnosticText;
+    EXPECT_NE(r.output.find("shadow2DEXT(g, vec3(a.x, 0.5, a.y))"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("shadow2DProjEXT(g, vec4(a.x, 0.5 * a.z, a.y, a.z))"),
+              std::string::npos)
+        << r.output;
+    auto v = cgc::test::compileGlsl(cgc::test::GlslStage::Fragment, r.output);
+    EXPECT_TRUE(v.ok) << v.log << r.output;
+}
+
 } // namespace

@@ -18,7 +18,11 @@
 //   2. RetypeInterfaceVars (ir/passes/retype_interface.h) with the GLSL-side type of
 //      each built-in or otherwise constrained interface variable (glsl_interface.h);
 //   3. ShadowSamplers (ir/passes/shadow_samplers.h): samplers read by shadow-compare
-//      lookups become sampler*Shadow.
+//      lookups become sampler*Shadow;
+//   4. on GLSL ES, Sampler1DAs2D (ir/passes/sampler1d_as_2d.h): sampler1D becomes a
+//      sampler2D of height 1 read at its row centre, tex1D(s, x) is tex2D(s, (x, 0.5));
+//      after ShadowSamplers, which classifies the Cg 1D forms (sampler1DShadow becomes
+//      sampler2DShadow); reflection keeps the Cg type (GlslOutput::cgTypes).
 // Then it names everything at module scope (glsl_interface.cpp for the stage
 // interface; uniforms and statics keep their Cg names unless GLSL reserves them, see
 // glsl_names.h), prints the functions reachable from the entry point callees first
@@ -44,6 +48,7 @@
 #include "ir/passes/matrix_rows.h"
 #include "ir/passes/return_out_param.h"
 #include "ir/passes/retype_interface.h"
+#include "ir/passes/sampler1d_as_2d.h"
 #include "ir/passes/shadow_samplers.h"
 #include "ir/passes/split_interface.h"
 #include "ir/passes/widen_varyings.h"
@@ -156,6 +161,12 @@ GlslOutput generate(Module& m, const Profile& profile) {
     rc.replaced = &retyped;
     passes::RetypeInterfaceVars(m, rc);
     passes::ShadowSamplers(m);
+    std::map<const Instruction*, const Type*> cgTypes;
+    if (t.es) {
+        passes::Sampler1DAs2DConfig sc;
+        sc.cgTypes = &cgTypes;
+        passes::Sampler1DAs2D(m, sc);
+    }
 
     // ---- Names
     EmitContext ctx(m, t);
@@ -257,6 +268,7 @@ GlslOutput generate(Module& m, const Profile& profile) {
 
     GlslOutput result;
     result.code = std::move(out);
+    result.cgTypes = std::move(cgTypes);
     for (const Instruction* g : m.globals()) result.globalNames[g] = ctx.globalName[g];
     for (const auto& [old, now] : flattened) result.globalNames[old] = ctx.globalName[now];
     for (const auto& [old, mid] : rowArrays) {

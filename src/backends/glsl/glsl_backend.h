@@ -17,6 +17,9 @@ struct GlslOutput {
     std::string code;
     // Name each module-scope variable got in the emitted code (for reflection).
     std::map<const ir::Instruction*, std::string> globalNames;
+    // Module-scope variables whose emitted type is not the Cg type reflection reports: a
+    // sampler1D uniform on GLSL ES (a sampler2D of height 1, ir/passes/sampler1d_as_2d.h).
+    std::map<const ir::Instruction*, const ir::Type*> cgTypes;
 };
 
 // Reports (as errors) what the target cannot express, e.g. a sampler3D on GLSL ES 100

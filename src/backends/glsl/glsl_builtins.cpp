@@ -1227,8 +1227,10 @@ std::string builtinUnsupported(const Target& t, const Instruction& inst, bool sh
         bool cube = fn == BuiltinFn::TexCUBE;
         if (cube && t.legacy())
             return "shadow-compare lookups of cube textures need GLSL 1.30 or GLSL ES 3.00";
+        // On ES tex1D(s, float2) / tex1Dproj(s, float3) are these 2D forms (Sampler1DAs2D).
         bool plain2D =
-            (fn == BuiltinFn::Tex2D && inst.operands().size() == 2) || fn == BuiltinFn::Tex2DProj;
+            ((fn == BuiltinFn::Tex2D || fn == BuiltinFn::Tex1D) && inst.operands().size() == 2) ||
+            fn == BuiltinFn::Tex2DProj || fn == BuiltinFn::Tex1DProj;
         if (t.es && t.legacy() && !plain2D)
             return "GLSL ES 1.00 (GL_EXT_shadow_samplers) has only shadow2DEXT and "
                    "shadow2DProjEXT; this shadow-compare form needs GLSL ES 3.00";
@@ -1262,7 +1264,11 @@ std::string builtinUnsupported(const Target& t, const Instruction& inst, bool sh
     case BuiltinFn::Tex1DBias:
     case BuiltinFn::Tex1DFetch:
     case BuiltinFn::Tex1DSize:
-        if (!t.sampler1D()) return "GLSL ES has no 1D textures";
+        // ES: 2D lookups of a texture of height 1 (ir/passes/sampler1d_as_2d.h), judged as the
+        // 2D forms below (fetches and size queries above).
+        if (!t.sampler1D() && inst.builtin() == BuiltinFn::Tex1D && grad && !t.gradFns() &&
+            t.vertex)
+            return "explicit-gradient lookups in vertex programs need GLSL ES 3.00";
         break;
     case BuiltinFn::TexRECT:
     case BuiltinFn::TexRECTProj:

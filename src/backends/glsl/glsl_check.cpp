@@ -5,19 +5,20 @@
 // is reported once, at the first place it is seen. Warnings do not make canGenerate
 // fail; errors do. Codes (docs/diagnostics.md lists them with the others):
 //   C3004  function "tex1D" not supported in this profile (cgc's code): a builtin the
-//          version cannot express (1D/rectangle textures on ES, explicit gradients in
-//          an ES 1.00 vertex program) or one used in the wrong stage (ddx in a vertex
+//          version cannot express (rectangle textures on ES, explicit gradients in
+//          an ES 1.00 vertex program; an ES 1D lookup is judged as the 2D one
+//          Sampler1DAs2D makes of it) or one used in the wrong stage (ddx in a vertex
 //          program, ...)
 //   C3500  the module's stage does not match the profile, or it has no entry point
 //   C3501  a type GLSL (or this version) cannot express: matrices with a dimension of 1,
 //          int/bool matrices, non-square matrices as stage inputs/outputs before 1.20
 //          (elsewhere they are arrays of rows there) unless the fixed-function interface
-//          passes them one row per built-in (glsl_interface.h), 1D and
-//          rectangle samplers on ES, untyped samplers, unsized arrays, strings; before
-//          4.30, arrays of arrays of more than 65536 elements (smaller ones are flattened)
-//          and arrays of arrays as stage inputs/outputs; array samplers before 1.30 /
-//          ES 3.00 (1D arrays: not ES; cube arrays: 4.00), samplerBUF before 1.40,
-//          sampler2DMS / sampler2DMSARRAY before 1.50
+//          passes them one row per built-in (glsl_interface.h),
+//          rectangle samplers on ES (1D ones are 2D there: ir/passes/sampler1d_as_2d.h), untyped
+//          samplers, unsized arrays, strings; before 4.30, arrays of arrays of more than 65536
+//          elements (smaller ones are flattened) and arrays of arrays as stage inputs/outputs;
+//          array samplers before 1.30 / ES 3.00 (1D arrays: not ES; cube arrays: 4.00), samplerBUF
+//          before 1.40, sampler2DMS / sampler2DMSARRAY before 1.50
 //   C3503  discard in a vertex program
 //   C3504  integer bitwise / shift operators before GLSL 1.30 / ES 3.00
 //   C3505  a function returning an array, or a non-square matrix (or a struct holding one)
@@ -153,9 +154,7 @@ private:
             case SamplerDim::Generic:
                 error("C3501", loc, "untyped sampler is not supported in GLSL output");
                 break;
-            case SamplerDim::Dim1D:
-                if (!t_.sampler1D())
-                    error("C3501", loc, "sampler1D is not available in " + versionName());
+            case SamplerDim::Dim1D: // ES: a 2D texture of height 1 (ir/passes/sampler1d_as_2d.h)
                 break;
             case SamplerDim::Rect:
                 if (!t_.samplerRect())
