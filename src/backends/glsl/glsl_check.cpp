@@ -14,11 +14,11 @@
 //          int/bool matrices, non-square matrices as stage inputs/outputs before 1.20
 //          (elsewhere they are arrays of rows there) unless the fixed-function interface
 //          passes them one row per built-in (glsl_interface.h),
-//          rectangle samplers on ES (1D ones are 2D there: ir/passes/sampler1d_as_2d.h), untyped
-//          samplers, unsized arrays, strings; before 4.30, arrays of arrays of more than 65536
-//          elements (smaller ones are flattened) and arrays of arrays as stage inputs/outputs;
-//          array samplers before 1.30 / ES 3.00 (1D arrays: not ES; cube arrays: 4.00), samplerBUF
-//          before 1.40, sampler2DMS / sampler2DMSARRAY before 1.50
+//          rectangle samplers on ES, untyped samplers, unsized arrays, strings; before
+//          4.30, arrays of arrays of more than 65536 elements (smaller ones are flattened)
+//          and arrays of arrays as stage inputs/outputs; array samplers before 1.30 /
+//          ES 3.00 (1D arrays: not ES; cube arrays: 4.00), samplerBUF before 1.40,
+//          sampler2DMS / sampler2DMSARRAY before 1.50
 //   C3503  discard in a vertex program
 //   C3504  integer bitwise / shift operators before GLSL 1.30 / ES 3.00
 //   C3505  a function returning an array, or a non-square matrix (or a struct holding one)
