@@ -249,4 +249,49 @@ TEST(Textures, OneDFormsOnGlslEs100AreDiagnosedAsTheirTwoDForms) {
     EXPECT_TRUE(v.ok) << v.log << r.output;
 }
 
+// GLSL ES 3.00: sampler1DARRAY is a sampler2DArray of height 1, the layer after v = 0.5; the
+// bias/level compare forms have no ES form (C3004); ES 1.00 has no array textures (C3501).
+TEST(Textures, OneDArrayTexturesOnGlslEs300AreTwoDArrays) {
+    const char* src =
+        "float4 main_f(float4 a : TEXCOORD0, uniform sampler1DARRAY arr,\n"
+        "              uniform sampler1DARRAY d) : COLOR {\n"
+        "    float4 r = tex1DARRAY(arr, a.xy) + tex1DARRAYproj(arr, a.xyz);\n"
+        "    r += tex1DARRAYlod(arr, a) + tex1DARRAY(arr, a.xy, a.z, a.w);\n"
+        "    r += tex1DARRAYfetch(arr, int4(a)) + float4(tex1DARRAYsize(arr, 0), 1);\n"
+        "    r += tex1DARRAY(d, a.xyz) + tex1DARRAYproj(d, a);\n"
+        "    return r;\n"
+        "}\n";
+    cgc::CompileResult r = compile(src, "glslf", "300es");
+    ASSERT_TRUE(r.success) << r.diagnosticText;
+    const std::string& c = r.output;
+    EXPECT_NE(c.find("uniform sampler2DArray arr;"), std::string::npos) << c;
+    EXPECT_NE(c.find("uniform sampler2DArrayShadow d;"), std::string::npos) << c;
+    EXPECT_NE(c.find("texture(arr, vec3(a.x, 0.5, a.y))"), std::string::npos) << c;
+    EXPECT_NE(c.find("texture(d, vec4(a.x, 0.5, a.y, a.z))"), std::string::npos) << c;
+    EXPECT_NE(c.find("texture(d, vec4(a.x / a.w, 0.5, a.y, a.z / a.w))"), std::string::npos) << c;
+    EXPECT_NE(c.find("textureGrad(arr, vec3(a.x, 0.5, a.y), vec2(a.z, 0.0), vec2(a.w, 0.0))"),
+              std::string::npos)
+        << c;
+    EXPECT_EQ(c.find("sampler1D"), std::string::npos) << c;
+    auto v = cgc::test::compileGlsl(cgc::test::GlslStage::Fragment, c);
+    EXPECT_TRUE(v.ok) << v.log << c;
+    ASSERT_EQ(r.reflection.samplers.size(), 2u);
+    EXPECT_EQ(r.reflection.samplers[0].type, "sampler1DARRAY");
+
+    const char* cmplod = "float4 main_f(float4 a : TEXCOORD0, uniform sampler1DARRAY d) : COLOR {\n"
+                         "    return tex1DARRAY(d, a.xyz) +\n"
+                         "           tex1DARRAYcmplod(d, a);\n"
+                         "}\n";
+    r = compile(cmplod, "glslf", "300es");
+    const cgc::Diagnostic* d = findCode(r, "C3004");
+    ASSERT_TRUE(d) << r.diagnosticText;
+    EXPECT_EQ(d->loc.line, 3u);
+    EXPECT_NE(d->message.find("tex1DARRAYcmplod"), std::string::npos) << d->message;
+    r = compile(cmplod, "glslf", "100");
+    d = findCode(r, "C3501");
+    ASSERT_TRUE(d) << r.diagnosticText;
+    EXPECT_NE(d->message.find("sampler1DARRAY needs GLSL 1.30 or GLSL ES 3.00"), std::string::npos)
+        << d->message;
+}
+
 } // namespace

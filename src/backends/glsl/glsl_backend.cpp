@@ -20,7 +20,8 @@
 //   3. ShadowSamplers (ir/passes/shadow_samplers.h): samplers read by shadow-compare
 //      lookups become sampler*Shadow;
 //   4. on GLSL ES, Sampler1DAs2D (ir/passes/sampler1d_as_2d.h): sampler1D becomes a
-//      sampler2D of height 1 read at its row centre, tex1D(s, x) is tex2D(s, (x, 0.5));
+//      sampler2D of height 1 read at its row centre, tex1D(s, x) is tex2D(s, (x, 0.5))
+//      (ES 3.00: sampler1DARRAY a sampler2DArray likewise);
 //      after ShadowSamplers, which classifies the Cg 1D forms (sampler1DShadow becomes
 //      sampler2DShadow); reflection keeps the Cg type (GlslOutput::cgTypes).
 // Then it names everything at module scope (glsl_interface.cpp for the stage
@@ -165,6 +166,7 @@ GlslOutput generate(Module& m, const Profile& profile) {
     if (t.es) {
         passes::Sampler1DAs2DConfig sc;
         sc.cgTypes = &cgTypes;
+        sc.arrays = t.modern(); // ES 3.00: sampler1DARRAY as sampler2DArray
         passes::Sampler1DAs2D(m, sc);
     }
 

@@ -1270,6 +1270,14 @@ std::string builtinUnsupported(const Target& t, const Instruction& inst, bool sh
             t.vertex)
             return "explicit-gradient lookups in vertex programs need GLSL ES 3.00";
         break;
+    case BuiltinFn::Tex1DArrayCmpBias:
+    case BuiltinFn::Tex1DArrayCmpLod:
+        // ES 3.00: a sampler2DArrayShadow (ir/passes/sampler1d_as_2d.h), which takes no bias or
+        // level.
+        if (t.es && t.modern())
+            return "GLSL ES 3.00 has no bias or level-of-detail shadow-compare lookups of array "
+                   "textures";
+        break;
     case BuiltinFn::TexRECT:
     case BuiltinFn::TexRECTProj:
     case BuiltinFn::TexRECTLod:

@@ -17,7 +17,7 @@
 //          rectangle samplers on ES, untyped samplers, unsized arrays, strings; before
 //          4.30, arrays of arrays of more than 65536 elements (smaller ones are flattened)
 //          and arrays of arrays as stage inputs/outputs; array samplers before 1.30 /
-//          ES 3.00 (1D arrays: not ES; cube arrays: 4.00), samplerBUF before 1.40,
+//          ES 3.00 (cube arrays: 4.00), samplerBUF before 1.40,
 //          sampler2DMS / sampler2DMSARRAY before 1.50
 //   C3503  discard in a vertex program
 //   C3504  integer bitwise / shift operators before GLSL 1.30 / ES 3.00
@@ -160,11 +160,11 @@ private:
                 if (!t_.samplerRect())
                     error("C3501", loc, "samplerRECT is not available in " + versionName());
                 break;
-            case SamplerDim::Dim1DArray:
-                if (!t_.desktopAtLeast(130))
+            case SamplerDim::Dim1DArray: // ES 3.00: a sampler2DArray (sampler1d_as_2d.h)
+                if (!t_.modern())
                     error("C3501", loc,
-                          "sampler1DARRAY needs GLSL 1.30 (not GLSL ES; target: " + versionName() +
-                              ")");
+                          "sampler1DARRAY needs GLSL 1.30 or GLSL ES 3.00 (target: " +
+                              versionName() + ")");
                 break;
             case SamplerDim::Dim2DArray:
                 if (!t_.modern())

@@ -9,10 +9,13 @@ namespace {
 
 class Rewriter {
 public:
-    explicit Rewriter(Module& m)
-        : m_(m), T_(m.types()), types_(m, [this](const Type* t, TypeRewriter&) -> const Type* {
+    Rewriter(Module& m, bool arrays)
+        : m_(m), T_(m.types()),
+          types_(m, [this, arrays](const Type* t, TypeRewriter&) -> const Type* {
               if (t->isSampler() && t->samplerDim() == SamplerDim::Dim1D)
                   return T_.sampler(SamplerDim::Dim2D, t->isShadowSampler());
+              if (arrays && t->isSampler() && t->samplerDim() == SamplerDim::Dim1DArray)
+                  return T_.sampler(SamplerDim::Dim2DArray, t->isShadowSampler());
               return nullptr;
           }) {}
 
@@ -50,10 +53,12 @@ private:
         if (inst->op() != Op::Builtin) return false;
         std::vector<Value*> a;
         for (Value* op : inst->operands()) a.push_back(r.lookup(op));
-        // The 1D builtins below take a sampler1D, now a sampler2D.
-        if (a.empty() || !a[0]->type()->isSampler() ||
-            a[0]->type()->samplerDim() != SamplerDim::Dim2D)
-            return false;
+        // The 1D (array) builtins below take a sampler1D (sampler1DARRAY), now a sampler2D
+        // (sampler2DArray).
+        if (a.empty() || !a[0]->type()->isSampler()) return false;
+        SamplerDim dim = a[0]->type()->samplerDim();
+        if (dim == SamplerDim::Dim2DArray) return visitArray(inst, r, a);
+        if (dim != SamplerDim::Dim2D) return false;
         int ov = inst->overload();
         const Type* rt = r.newType(inst->type());
         Value* s = a[0];
@@ -111,6 +116,68 @@ private:
         }
     }
 
+    Value* div(Value* a, Value* b) { return b_->binary(BinaryOp::Div, a->type(), a, b); }
+
+    // 1D array lookups (layer after x, then the compare value) as 2D array ones at
+    // (x, 0.5, layer).
+    bool visitArray(Instruction* inst, ModuleRebuilder& r, const std::vector<Value*>& a) {
+        int ov = inst->overload();
+        const Type* rt = r.newType(inst->type());
+        Value* t = a.size() > 1 ? a[1] : nullptr;
+        auto call = [&](BuiltinFn fn, int overload, std::vector<Value*> args) {
+            args.insert(args.begin(), a[0]);
+            r.map(inst, b().builtin(fn, overload, rt, args));
+            return true;
+        };
+        switch (inst->builtin()) {
+        case BuiltinFn::Tex1DArray: {
+            // (s, (x, layer)) (s, (x, layer, compare)), each also with dx, dy
+            bool cmp = ov == 1 || ov == 3;
+            Value* x = lane(t, 0);
+            std::vector<Value*> c{x, constLike(x, 0.5), lane(t, 1)};
+            if (cmp) c.push_back(lane(t, 2));
+            if (ov >= 2) return call(BuiltinFn::Tex2DArray, ov, {vec(c), deriv(a[2]), deriv(a[3])});
+            return call(BuiltinFn::Tex2DArray, ov, {vec(c)});
+        }
+        case BuiltinFn::Tex1DArrayProj: {
+            // (s, (x, layer, q)): the 2D array projective form; (s, (x, layer, compare, q)):
+            // 2D arrays have no projective compare, so x and the compare are divided here.
+            Value* x = lane(t, 0);
+            if (ov == 1) {
+                Value* q = lane(t, 3);
+                return call(BuiltinFn::Tex2DArray, 1,
+                            {vec({div(x, q), constLike(x, 0.5), lane(t, 1), div(lane(t, 2), q)})});
+            }
+            Value* q = lane(t, 2);
+            Value* v = b().binary(BinaryOp::Mul, q->type(), constLike(q, 0.5), q);
+            return call(BuiltinFn::Tex2DArrayProj, 0, {vec({x, v, lane(t, 1), q})});
+        }
+        case BuiltinFn::Tex1DArrayLod:
+        case BuiltinFn::Tex1DArrayBias: {
+            Value* x = lane(t, 0);
+            BuiltinFn fn = inst->builtin() == BuiltinFn::Tex1DArrayLod ? BuiltinFn::Tex2DArrayLod
+                                                                       : BuiltinFn::Tex2DArrayBias;
+            return call(fn, 0, {vec({x, constLike(x, 0.5), lane(t, 1), lane(t, 3)})});
+        }
+        case BuiltinFn::Tex1DArrayFetch: {
+            Value* x = lane(t, 0);
+            return call(BuiltinFn::Tex2DArrayFetch, 0,
+                        {vec({x, constLike(x, 0), lane(t, 1), lane(t, 3)})});
+        }
+        case BuiltinFn::Tex1DArraySize: {
+            // (width, layers, 0) from the 2D array's (width, 1, layers).
+            Value* size = b().builtin(BuiltinFn::Tex2DArraySize, 0, rt, {a[0], t});
+            Value* w = lane(size, 0);
+            r.map(inst, vec({w, lane(size, 2), constLike(w, 0)}));
+            return true;
+        }
+        default:
+            // tex1DARRAYcmpbias / cmplod: no 2D array form on GLSL ES 3.00 (the GLSL check
+            // refuses them).
+            return false;
+        }
+    }
+
     Module& m_;
     TypeTable& T_;
     TypeRewriter types_;
@@ -120,7 +187,7 @@ private:
 } // namespace
 
 bool Sampler1DAs2D(Module& m, const Sampler1DAs2DConfig& config) {
-    return Rewriter(m).run(config);
+    return Rewriter(m, config.arrays).run(config);
 }
 
 } // namespace cgc::ir::passes

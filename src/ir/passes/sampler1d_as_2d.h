@@ -27,8 +27,19 @@
 // Run after ShadowSamplers: it must classify the Cg 1D forms (tex1Dproj(s, float3) always
 // compares, while its 2D image tex2Dproj(s, float4) is ambiguous), and the GLSL check judges
 // the program before any pass (glsl_check.cpp treats an ES 1D lookup as its 2D image).
-// sampler1DARRAY is not touched (the GLSL check refuses it on ES). Returns true if the module
-// changed.
+// With `arrays` (GLSL ES 3.00, which has sampler2DArray), sampler1DARRAY becomes sampler2DArray
+// the same way, the layer after v = 0.5:
+//       tex1DARRAY(s, (x, l[, c])[, dx, dy]) -> tex2DARRAY(s, (x, 0.5, l[, c])[, (dx, 0), (dy, 0)])
+//       tex1DARRAYproj(s, (x, l, q))       -> tex2DARRAYproj(s, (x, 0.5 * q, l, q))
+//       tex1DARRAYproj(s, (x, l, c, q))    -> tex2DARRAY(s, (x / q, 0.5, l, c / q)) (2D arrays
+//                                             have no projective compare; the layer is not
+//                                             divided, as in Cg)
+//       tex1DARRAYlod/bias(s, t)           -> tex2DARRAYlod/bias(s, (t.x, 0.5, t.y, t.w))
+//       tex1DARRAYfetch(s, t)              -> tex2DARRAYfetch(s, int4(t.x, 0, t.y, t.w))
+//       tex1DARRAYsize(s, l)               -> (w, layers, 0) from tex2DARRAYsize's (w, 1, layers)
+// tex1DARRAYcmpbias / cmplod have no ES 3.00 form (no bias or level with sampler2DArrayShadow):
+// the GLSL check refuses them (C3004), as it refuses sampler1DARRAY on ES 1.00 (C3501).
+// Without `arrays` 1D array samplers are not touched. Returns true if the module changed.
 #pragma once
 
 #include "rebuild.h"
@@ -40,6 +51,7 @@ namespace cgc::ir::passes {
 struct Sampler1DAs2DConfig {
     // optional: retyped module-scope variable -> its old (Cg) type, e.g. sampler1D[4]
     std::map<const Instruction*, const Type*>* cgTypes = nullptr;
+    bool arrays = false; // sampler1DARRAY too, as sampler2DArray (GLSL ES 3.00)
 };
 
 bool Sampler1DAs2D(Module& m, const Sampler1DAs2DConfig& config = {});
