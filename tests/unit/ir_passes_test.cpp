@@ -960,6 +960,76 @@ TEST(IrPasses, Sampler1DAs2DReadsATextureOfHeightOneAtItsRowCentre) {
     EXPECT_FALSE(passes::Sampler1DAs2D(m)); // nothing left to rewrite
 }
 
+// With `arrays` (GLSL ES 3.00) sampler1DARRAY becomes sampler2DArray, the layer after v = 0.5;
+// without, 1D array samplers are left alone.
+TEST(IrPasses, Sampler1DAs2DMakesOneDArraysTwoDArraysOnRequest) {
+    auto build = [](Module& m) {
+        TypeTable& T = m.types();
+        const Type* s1a = T.sampler(SamplerDim::Dim1DArray);
+        const Type* f4 = T.vector(SK::Float, 4);
+        Instruction* layers = m.addGlobal("layers", s1a, AddressSpace::Uniform);
+        m.uniformOf(layers).cgName = "layers";
+        Instruction* in = interfaceVar(m, "in_TEXCOORD0", f4, AddressSpace::Input, "TEXCOORD0", 0);
+        Instruction* out = interfaceVar(m, "out_COLOR0", f4, AddressSpace::Output, "COLOR0", 0);
+        Function* main = m.createFunction("main", T.voidType(), {}, {});
+        m.setEntryPoint(main);
+        Builder b(m);
+        b.setInsertBlock(main->body());
+        Value* a = b.load(in);
+        // tex1DARRAYproj(s, (x, layer, compare, q)) and tex1DARRAYsize(s, 0).
+        Value* p = b.builtin(BuiltinFn::Tex1DArrayProj, 1, f4, {b.load(layers), a});
+        Value* size = b.builtin(BuiltinFn::Tex1DArraySize, 0, T.vector(SK::Int, 3),
+                                {b.load(layers), b.constInt(0)});
+        b.store(out, b.binary(BinaryOp::Add, f4, p,
+                              b.construct(
+                                  f4, {b.convert(T.vector(SK::Float, 3), size), b.constFloat(0)})));
+        b.ret();
+    };
+    Module plain(Stage::Fragment);
+    build(plain);
+    EXPECT_FALSE(passes::Sampler1DAs2D(plain)); // ES 1.00: refused by the GLSL check instead
+
+    Module m(Stage::Fragment);
+    build(m);
+    passes::Sampler1DAs2DConfig config;
+    config.arrays = true;
+    EXPECT_TRUE(passes::Sampler1DAs2D(m, config));
+    EXPECT_VALID(m);
+    EXPECT_EQ(printModule(m),
+              "stage fragment\n"
+              "\n"
+              "%layers = var uniform sampler2DARRAY @cgname(\"layers\")\n"
+              "%in_TEXCOORD0 = var in float4 @semantic(TEXCOORD0) @location(0)\n"
+              "%out_COLOR0 = var out float4 @semantic(COLOR0) @location(0)\n"
+              "\n"
+              "func main() -> void {\n"
+              "  %1:float4 = load %in_TEXCOORD0\n"
+              "  %2:sampler2DARRAY = load %layers\n"
+              // No projective compare of 2D arrays: x / q, 0.5, the layer, compare / q.
+              "  %3:float = swizzle %1 .x\n"
+              "  %4:float = swizzle %1 .w\n"
+              "  %5:float = div %3, %4\n"
+              "  %6:float = swizzle %1 .y\n"
+              "  %7:float = swizzle %1 .z\n"
+              "  %8:float = div %7, %4\n"
+              "  %9:float4 = construct %5, 0.5f, %6, %8\n"
+              "  %10:float4 = builtin tex2DARRAY#1 %2, %9\n"
+              "  %11:sampler2DARRAY = load %layers\n"
+              // (width, layers, 0) from (width, 1, layers).
+              "  %12:int3 = builtin tex2DARRAYsize#0 %11, 0i\n"
+              "  %13:int = swizzle %12 .x\n"
+              "  %14:int = swizzle %12 .z\n"
+              "  %15:int3 = construct %13, %14, 0i\n"
+              "  %16:float3 = convert %15\n"
+              "  %17:float4 = construct %16, 0.0f\n"
+              "  %18:float4 = add %10, %17\n"
+              "  store %out_COLOR0, %18\n"
+              "  return\n"
+              "}\n"
+              "\n"
+              "entry main\n");
+}
+
 TEST(IrPasses, SplitInterfaceSlotsGivesEachRowAndElementASemantic) {
     // A float3x3 output at TEXCOORD1 and a float4[2] input at TEXCOORD4 (location 6): one
     // variable per row / element on TEXCOORD1..3 / TEXCOORD4..5, copied through a private

@@ -116,7 +116,7 @@ private:
         }
     }
 
-    Value* div(Value* a, Value* b) { return b_->binary(BinaryOp::Div, a->type(), a, b); }
+    Value* div(Value* num, Value* den) { return b().binary(BinaryOp::Div, num->type(), num, den); }
 
     // 1D array lookups (layer after x, then the compare value) as 2D array ones at
     // (x, 0.5, layer).
