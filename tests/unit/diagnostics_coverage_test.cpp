@@ -41,6 +41,13 @@ const char* const kMixedCompare =
     "  float4 lit = tex2D(sm, float3(uv, 0.5));\n"
     "  return lit * tex2D(sm, uv); }\n";
 
+// A sampler array indexed by a loop counter whose bound is a uniform (line 4): the loop has no
+// compile-time trip count, so it is not unrolled.
+const char* const kDynamicSamplerIndex =
+    "uniform sampler2D layers[4];\nuniform int n;\n"
+    "float4 main_f(float2 uv : TEXCOORD0) : COLOR { float4 c = 0;\n"
+    "  for (int i = 0; i < n; i++) c += tex2D(layers[i], uv);\n  return c; }\n";
+
 #define F "float4 main_f() : COLOR { return 1; }\n"
 #define V "float4 main_v(float4 p : POSITION) : POSITION { return p; }\n"
 
@@ -146,6 +153,8 @@ const Case kCases[] = {
      "x.f()"},
     {"C3509", "glslf", "main_f", "", kMixedCompare, 3, "uv)"},
     {"C3613", "spirvf", "main_f", "", kMixedCompare, 3, "uv)"},
+    {"C3510", "glslf", "main_f", "version=330", kDynamicSamplerIndex, 4, "layers[i]"},
+    {"C3614", "spirvf", "main_f", "", kDynamicSamplerIndex, 4, "layers[i]"},
     {"C1115", "glslf", "main_f", "", "float4 main_f() : COLOR {\n  return float4(1, 2); }\n", 2,
      "float4(1"},
     {"C1200", "glslf", "main_f", "",

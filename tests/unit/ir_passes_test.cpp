@@ -9,6 +9,7 @@
 #include "ir/passes/retype_interface.h"
 #include "ir/passes/shadow_samplers.h"
 #include "ir/passes/split_interface.h"
+#include "ir/passes/unroll_loops.h"
 #include "ir/passes/widen_varyings.h"
 #include "ir/printer.h"
 #include "ir/verifier.h"
@@ -801,6 +802,171 @@ TEST(IrPasses, ShadowSamplersReportAMixedGroupAndLeaveItAlone) {
     EXPECT_EQ(passes::builtinSamplerUse(BuiltinFn::Tex2DProj, 1), passes::SamplerUse::Either);
     EXPECT_EQ(passes::builtinSamplerUse(BuiltinFn::Tex2DFetch, 0), passes::SamplerUse::Plain);
     EXPECT_EQ(passes::builtinSamplerUse(BuiltinFn::Dot, 0), passes::SamplerUse::None);
+}
+
+// `uniform sampler2D layers[N]`, a float4 local `c`, and loops over the layers in main:
+// open() starts `for (int i = start; i op bound; i += step)` and leaves the builder in its
+// body, lookup(index) adds tex2D(layers[index], 0.5), finish() writes c to COLOR0.
+struct SamplerLoopFixture {
+    Module m{Stage::Fragment};
+    Builder b{m};
+    Instruction* layers = nullptr;
+    Instruction* out = nullptr;
+    Instruction* c = nullptr;
+    Function* main = nullptr;
+    explicit SamplerLoopFixture(int n = 4) {
+        TypeTable& T = m.types();
+        layers =
+            m.addGlobal("layers", T.array(T.sampler(SamplerDim::Dim2D), n), AddressSpace::Uniform);
+        out = interfaceVar(m, "out_COLOR0", f4(), AddressSpace::Output, "COLOR0", 0);
+        main = m.createFunction("main", T.voidType(), {}, {});
+        m.setEntryPoint(main);
+        b.setInsertBlock(main->body());
+        c = b.var("c", f4(), m.splatConstant(f4(), 0));
+    }
+    const Type* f4() { return m.types().vector(SK::Float, 4); }
+    Instruction* open(int start, BinaryOp op, Value* bound, int step, Instruction*& i) {
+        TypeTable& T = m.types();
+        Instruction* loop = b.loop();
+        b.setInsertBlock(loop->block(0));
+        i = b.var("i", T.intType(), b.constInt(start));
+        b.setInsertBlock(loop->block(1));
+        b.setLoopCondition(loop, b.binary(op, T.boolType(), b.load(i), bound));
+        b.setInsertBlock(loop->block(3));
+        b.store(i, b.binary(BinaryOp::Add, T.intType(), b.load(i), b.constInt(step)));
+        b.setInsertBlock(loop->block(2));
+        return loop;
+    }
+    void lookup(Value* index) {
+        const Type* s2 = m.types().sampler(SamplerDim::Dim2D);
+        Value* uv = m.splatConstant(m.types().vector(SK::Float, 2), 0.5);
+        Value* t =
+            b.builtin(BuiltinFn::Tex2D, 0, f4(), {b.load(b.access(layers, {index}, s2)), uv});
+        b.store(c, b.binary(BinaryOp::Add, f4(), b.load(c), t));
+    }
+    void finish() {
+        b.setInsertBlock(main->body());
+        b.store(out, b.load(c));
+        b.ret();
+    }
+};
+
+TEST(IrPasses, UnrollLoopsGivesEachCopyItsCounter) {
+    // for (int i = 0; i < 3; i++) c += tex2D(layers[i], 0.5): three copies reading layers[0],
+    // layers[1], layers[2]; the loop, its counter and its step are gone.
+    SamplerLoopFixture f;
+    Instruction* i = nullptr;
+    Instruction* loop = f.open(0, BinaryOp::Less, f.b.constInt(3), 1, i);
+    f.lookup(f.b.load(i));
+    f.finish();
+    EXPECT_VALID(f.m);
+    EXPECT_TRUE(passes::indexesSamplerArray(loop));
+    EXPECT_TRUE(passes::analyzeDynamicSamplerIndices(f.m, passes::samplerIndexUnrolling()).empty());
+    EXPECT_TRUE(passes::UnrollLoops(f.m, passes::samplerIndexUnrolling()));
+    EXPECT_VALID(f.m);
+    EXPECT_EQ(printModule(f.m), "SIMPLE");
+}
+
+TEST(IrPasses, UnrollLoopsContinueLeavesARunOnceLoop) {
+    // for (int i = 0; i < 2; i++) { if (i == 0) continue; c += tex2D(layers[i + 3]); }: each
+    // copy is a loop that runs once, continue is its break; i == 0 folds; the index i + 3 folds
+    // to 3 and, in the last copy, to 4, clamped to 3 (the array has 4 elements).
+    SamplerLoopFixture f;
+    TypeTable& T = f.m.types();
+    Instruction* i = nullptr;
+    f.open(0, BinaryOp::Less, f.b.constInt(2), 1, i);
+    Instruction* skip =
+        f.b.ifElse(f.b.binary(BinaryOp::Equal, T.boolType(), f.b.load(i), f.b.constInt(0)));
+    Block* body = f.b.insertBlock();
+    f.b.setInsertBlock(skip->block(0));
+    f.b.continueLoop();
+    f.b.setInsertBlock(body);
+    f.lookup(f.b.binary(BinaryOp::Add, T.intType(), f.b.load(i), f.b.constInt(3)));
+    f.finish();
+    EXPECT_VALID(f.m);
+    EXPECT_TRUE(passes::UnrollLoops(f.m, passes::samplerIndexUnrolling()));
+    EXPECT_VALID(f.m);
+    EXPECT_EQ(printModule(f.m), "CONTINUE");
+}
+
+TEST(IrPasses, UnrollLoopsBreakAndContinueUseAFlag) {
+    // for (int i = 3; i > 0; i += -1) { if (i == 2) continue; if (i == 1) break; c +=
+    // tex2D(layers[3 - i]); }: a flag set by the break guards the copies after the first.
+    SamplerLoopFixture f;
+    TypeTable& T = f.m.types();
+    Instruction* i = nullptr;
+    f.open(3, BinaryOp::Greater, f.b.constInt(0), -1, i);
+    Block* body = f.b.insertBlock();
+    Instruction* skip =
+        f.b.ifElse(f.b.binary(BinaryOp::Equal, T.boolType(), f.b.load(i), f.b.constInt(2)));
+    f.b.setInsertBlock(skip->block(0));
+    f.b.continueLoop();
+    f.b.setInsertBlock(body);
+    Instruction* stop =
+        f.b.ifElse(f.b.binary(BinaryOp::Equal, T.boolType(), f.b.load(i), f.b.constInt(1)));
+    f.b.setInsertBlock(stop->block(0));
+    f.b.breakLoop();
+    f.b.setInsertBlock(body);
+    f.lookup(f.b.binary(BinaryOp::Sub, T.intType(), f.b.constInt(3), f.b.load(i)));
+    f.finish();
+    EXPECT_VALID(f.m);
+    EXPECT_TRUE(passes::UnrollLoops(f.m, passes::samplerIndexUnrolling()));
+    EXPECT_VALID(f.m);
+    EXPECT_EQ(printModule(f.m), "FLAG");
+}
+
+TEST(IrPasses, UnrollLoopsLeavesLoopsWithoutATripCountAlone) {
+    // Each loop indexes layers[i] but is kept, and the index is reported with the reason:
+    // a uniform bound, a counter written in the body, 2000 iterations, and 4 iterations over
+    // a budget of 8 instructions.
+    struct Case {
+        const char* why;
+        int iterations;
+        bool uniformBound, writesCounter;
+        long long budget;
+    };
+    for (const Case& k :
+         {Case{"its condition does not compare a local counter with a constant", 4, true, false,
+               16384},
+          Case{"its counter is written in the loop body", 4, false, true, 16384},
+          Case{"it runs more than 1024 iterations", 2000, false, false, 16384},
+          Case{"its 4 iterations of 5 instructions exceed the unrolling budget of 8", 4, false,
+               false, 8}}) {
+        SCOPED_TRACE(k.why);
+        SamplerLoopFixture f;
+        TypeTable& T = f.m.types();
+        Instruction* n = f.m.addGlobal("n", T.intType(), AddressSpace::Uniform);
+        f.b.setInsertBlock(f.main->body());
+        Instruction* i = nullptr;
+        Instruction* loop = nullptr;
+        if (k.uniformBound) {
+            loop = f.b.loop();
+            f.b.setInsertBlock(loop->block(0));
+            i = f.b.var("i", T.intType(), f.b.constInt(0));
+            f.b.setInsertBlock(loop->block(1));
+            f.b.setLoopCondition(
+                loop, f.b.binary(BinaryOp::Less, T.boolType(), f.b.load(i), f.b.load(n)));
+            f.b.setInsertBlock(loop->block(3));
+            f.b.store(i, f.b.binary(BinaryOp::Add, T.intType(), f.b.load(i), f.b.constInt(1)));
+            f.b.setInsertBlock(loop->block(2));
+        } else {
+            loop = f.open(0, BinaryOp::Less, f.b.constInt(k.iterations), 1, i);
+        }
+        f.lookup(f.b.load(i));
+        if (k.writesCounter) f.b.store(i, f.b.constInt(3));
+        f.finish();
+        EXPECT_VALID(f.m);
+        passes::UnrollLoopsConfig cfg = passes::samplerIndexUnrolling();
+        cfg.maxInstructions = k.budget;
+        auto dyn = passes::analyzeDynamicSamplerIndices(f.m, cfg);
+        ASSERT_EQ(dyn.size(), 1u);
+        EXPECT_EQ(dyn[0].loop, loop);
+        EXPECT_EQ(dyn[0].why, k.why);
+        EXPECT_EQ(dyn[0].name, "layers");
+        std::string before = printModule(f.m);
+        EXPECT_FALSE(passes::UnrollLoops(f.m, cfg));
+        EXPECT_EQ(printModule(f.m), before);
+    }
 }
 
 TEST(IrPasses, SplitInterfaceSlotsGivesEachRowAndElementASemantic) {

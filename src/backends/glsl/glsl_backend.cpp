@@ -1,6 +1,9 @@
 // GLSL backend driver: Raise (IR passes) then Print (see glsl_backend.h).
 //
 // Design: generate() first runs the IR passes that shape the module for GLSL:
+//   -. before GLSL 4.00 and on ES, UnrollLoops (ir/passes/unroll_loops.h) first: loops
+//      indexing an array of samplers with a compile-time trip count are unrolled, so the
+//      index is a literal (canGenerate reports C3510 for one that stays non-constant);
 //   -. before GLSL 1.20 / ES 3.00, ReturnThroughOutParam (ir/passes/return_out_param.h):
 //      a function returning a struct that holds an array returns it through an `out`
 //      parameter instead;
@@ -46,6 +49,7 @@
 #include "ir/passes/retype_interface.h"
 #include "ir/passes/shadow_samplers.h"
 #include "ir/passes/split_interface.h"
+#include "ir/passes/unroll_loops.h"
 #include "ir/passes/widen_varyings.h"
 
 #include <functional>
@@ -125,6 +129,7 @@ GlslOutput generate(Module& m, const Profile& profile) {
     // ---- Raise
     passes::GlobalReplacements flattened, widened, retyped;
     passes::GlobalReplacements rowArrays, split;
+    if (!t.dynamicSamplerIndexing()) passes::UnrollLoops(m, passes::samplerIndexUnrolling());
     if (!t.arrayReturn()) {
         // Structs holding an array (canGenerate refuses returning arrays themselves).
         passes::ReturnThroughOutParamConfig rc;

@@ -26,6 +26,8 @@
 //   C3507  a stage input/output whose type cannot be an attribute/varying (struct)
 //   C3509  a sampler read by shadow-compare lookups and by plain ones (one GLSL sampler is
 //          either sampler*Shadow or not), or a compared sampler inside a struct/array
+//   C3510  before 4.00 and on ES, an array of samplers indexed by an expression that is
+//          not constant once loops are unrolled (ir/passes/unroll_loops.h)
 // Choices that need no diagnostic: sampler3D / tex3D on ES 1.00 use GL_OES_texture_3D;
 // derivatives on ES 1.00 use GL_OES_standard_derivatives; DEPTH on ES 1.00 uses
 // GL_EXT_frag_depth; tex2Dlod in 1.10/1.20 / ES 1.00 fragment programs uses
@@ -37,9 +39,11 @@
 #include "ir/passes/flatten_arrays.h"
 #include "ir/passes/matrix_rows.h"
 #include "ir/passes/shadow_samplers.h"
+#include "ir/passes/unroll_loops.h"
 
 #include <cctype>
 #include <set>
+#include <unordered_map>
 #include <unordered_set>
 
 namespace cgc::glsl {
@@ -64,6 +68,10 @@ public:
                       " profile");
         for (const Instruction* g : m_.globals()) global(g);
         shadowSamplers();
+        if (!t_.dynamicSamplerIndexing())
+            for (passes::DynamicSamplerIndex& d :
+                 passes::analyzeDynamicSamplerIndices(m_, passes::samplerIndexUnrolling()))
+                dynamicIndex_.emplace(d.access, std::move(d));
         const Function* entry = m_.entryPoint();
         if (!entry) {
             error("C3500", {}, "the program has no entry point");
@@ -351,6 +359,20 @@ private:
         case Op::Call:
             if (inst->callee()) reach(inst->callee());
             break;
+        case Op::Access:
+            if (auto it = dynamicIndex_.find(inst); it != dynamicIndex_.end()) {
+                const passes::DynamicSamplerIndex& d = it->second;
+                error("C3510", loc,
+                      "array of samplers" + (d.name.empty() ? "" : " '" + d.name + "'") +
+                          " indexed by a non-constant expression: " + versionName() +
+                          " only allows constant indices into arrays of samplers (GLSL 4.00 "
+                          "needed)" +
+                          (d.loop ? "; the enclosing loop (line " +
+                                        std::to_string(d.loop->loc().line) +
+                                        ") is not unrolled: " + d.why
+                                  : ""));
+            }
+            break;
         default:
             break;
         }
@@ -363,6 +385,7 @@ private:
     std::unordered_set<const Type*> checked_;
     std::unordered_set<const Function*> functions_;
     std::unordered_set<const Instruction*> compared_;
+    std::unordered_map<const Instruction*, passes::DynamicSamplerIndex> dynamicIndex_;
 };
 
 } // namespace

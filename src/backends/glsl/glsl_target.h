@@ -72,6 +72,9 @@ struct Target {
     // Explicit-gradient lookups: 1.30+ / ES 3.00, else an extension.
     bool gradFns() const { return modern(); }
     bool derivativesNeedExtension() const { return es && version < 300; }
+    // Arrays of samplers indexed by non-constant (dynamically uniform) expressions: 4.00;
+    // before, and on ES, loops are unrolled (ir/passes/unroll_loops.h).
+    bool dynamicSamplerIndexing() const { return desktopAtLeast(400); }
 
     // Fragment outputs.
     bool fragDepthNeedsExtension() const { return es && version < 300; }

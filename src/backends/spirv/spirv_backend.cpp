@@ -1,6 +1,9 @@
 // SPIR-V backend driver: canGenerate, generate (Raise + Emit), disassemble, validate.
 //
-// Design: generate() first runs WidenVaryings exactly as the GLSL backend does (COLOR/
+// Design: generate() first runs UnrollLoops as the GLSL backend does below 4.00 (a loop
+// indexing an array of samplers with a compile-time trip count is unrolled, so the index is
+// a constant and Vulkan's shaderSampledImageArrayDynamicIndexing is not needed; canGenerate
+// warns, C3614, about an index that stays dynamic), then WidenVaryings as GLSL does (COLOR/
 // TEXCOORD/FOG varyings become float4), so the SPIR-V and GLSL interfaces match, and
 // ShadowSamplers (samplers read by shadow-compare lookups get Depth = 1 images). Then:
 //   - every non-sampler uniform becomes a member (Cg name, OpMemberName) of one std140
@@ -16,6 +19,7 @@
 #include "spirv_internal.h"
 
 #include "ir/passes/shadow_samplers.h"
+#include "ir/passes/unroll_loops.h"
 #include "ir/passes/widen_varyings.h"
 #include "profiles/semantics.h"
 
@@ -288,6 +292,17 @@ bool canGenerate(const Module& m, const Profile& profile, DiagnosticEngine& diag
                     "shadow comparison (\"" + cmp +
                         "\") of a sampler in a struct or array is not supported");
     }
+    // Sampler indices that stay dynamic after unrolling: valid, but they need a device feature.
+    for (const passes::DynamicSamplerIndex& d :
+         passes::analyzeDynamicSamplerIndices(m, passes::samplerIndexUnrolling()))
+        diags.warning("C3614", d.access->loc(),
+                      "SPIR-V: array of samplers" + (d.name.empty() ? "" : " '" + d.name + "'") +
+                          " indexed by a non-constant expression needs Vulkan's "
+                          "shaderSampledImageArrayDynamicIndexing feature" +
+                          (d.loop ? " (the enclosing loop, line " +
+                                        std::to_string(d.loop->loc().line) +
+                                        ", is not unrolled: " + d.why + ")"
+                                  : ""));
     for (const Function* f : m.functions()) {
         c.type(f->returnType(), {});
         for (const Param* p : f->params()) c.type(p->type(), {});
@@ -316,6 +331,7 @@ bool canGenerate(const Module& m, const Profile& profile, DiagnosticEngine& diag
 
 SpirvOutput generate(Module& m, const Profile& profile) {
     // ---- Raise
+    passes::UnrollLoops(m, passes::samplerIndexUnrolling());
     passes::GlobalReplacements widened;
     passes::WidenVaryingsConfig wc;
     wc.scalarFog = false;

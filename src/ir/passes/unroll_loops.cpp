@@ -1,0 +1,717 @@
+// UnrollLoops (see unroll_loops.h).
+#include "unroll_loops.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <unordered_map>
+#include <unordered_set>
+
+namespace cgc::ir::passes {
+
+namespace {
+
+const Instruction* asInst(const Value* v) {
+    return v && v->valueKind() == Value::Kind::Instruction ? static_cast<const Instruction*>(v)
+                                                           : nullptr;
+}
+
+const Constant* asConst(const Value* v) {
+    return v && v->valueKind() == Value::Kind::Constant ? static_cast<const Constant*>(v) : nullptr;
+}
+
+bool holdsSampler(const Type* t) {
+    while (t->isArray()) t = t->element();
+    if (t->isSampler()) return true;
+    if (t->isStruct())
+        for (const StructMember& m : t->members())
+            if (holdsSampler(m.type)) return true;
+    return false;
+}
+
+// Operators without side effects (allowed in the cond and continuing blocks, which are dropped).
+bool isPure(Op op) {
+    switch (op) {
+    case Op::Load:
+    case Op::Access:
+    case Op::Swizzle:
+    case Op::Construct:
+    case Op::Convert:
+    case Op::Splat:
+    case Op::Unary:
+    case Op::Binary:
+    case Op::Select:
+        return true;
+    default:
+        return false;
+    }
+}
+
+bool isScalarKindOk(const Type* t) {
+    return t && t->isScalar();
+}
+
+// Scalar operators a copy folds when their operands are constants (float / and % are not:
+// their results may be non-finite).
+bool foldableOp(const Instruction* i) {
+    if (i->op() != Op::Binary && i->op() != Op::Unary && i->op() != Op::Convert) return false;
+    if (!isScalarKindOk(i->type())) return false;
+    for (const Value* v : i->operands())
+        if (!isScalarKindOk(v->type())) return false;
+    if (i->op() == Op::Binary && isFloatKind(i->operand(0)->type()->scalarKind()) &&
+        (i->binaryOp() == BinaryOp::Div || i->binaryOp() == BinaryOp::Mod))
+        return false;
+    return true;
+}
+
+double wrapInt(long long v) {
+    return static_cast<double>(static_cast<int32_t>(static_cast<uint32_t>(v)));
+}
+double wrapUInt(long long v) {
+    return static_cast<double>(static_cast<uint32_t>(v));
+}
+
+long long toInteger(double d) {
+    if (std::isnan(d)) return 0;
+    if (d >= 9.0e18) return static_cast<long long>(9.0e18);
+    if (d <= -9.0e18) return static_cast<long long>(-9.0e18);
+    return static_cast<long long>(d); // truncates toward zero
+}
+
+// Rounds a computed value to the representation of kind k.
+double inKind(ScalarKind k, double d) {
+    switch (k) {
+    case ScalarKind::Bool:
+        return d != 0 ? 1 : 0;
+    case ScalarKind::Int:
+        return wrapInt(toInteger(d));
+    case ScalarKind::UInt:
+        return wrapUInt(toInteger(d));
+    default:
+        return static_cast<double>(static_cast<float>(d));
+    }
+}
+
+// The folded value of a foldableOp instruction whose operands have the values `v`.
+double foldValue(const Instruction* i, const std::vector<double>& v) {
+    ScalarKind rk = i->type()->scalarKind();
+    if (i->op() == Op::Convert) {
+        ScalarKind from = i->operand(0)->type()->scalarKind();
+        if (rk == ScalarKind::Bool) return v[0] != 0 ? 1 : 0;
+        if ((rk == ScalarKind::Int || rk == ScalarKind::UInt) && isFloatKind(from))
+            return inKind(rk, std::trunc(v[0]));
+        return inKind(rk, v[0]);
+    }
+    ScalarKind k = i->operand(0)->type()->scalarKind();
+    bool integer = k == ScalarKind::Int || k == ScalarKind::UInt;
+    if (i->op() == Op::Unary) {
+        switch (i->unaryOp()) {
+        case UnaryOp::Negate:
+            return inKind(k, -v[0]);
+        case UnaryOp::LogicalNot:
+            return v[0] != 0 ? 0 : 1;
+        case UnaryOp::BitNot:
+            return inKind(k, static_cast<double>(~static_cast<uint32_t>(toInteger(v[0]))));
+        }
+        return 0;
+    }
+    double a = v[0], b = v[1];
+    long long ia = toInteger(a), ib = toInteger(b);
+    uint32_t ua = static_cast<uint32_t>(ia), ub = static_cast<uint32_t>(ib);
+    switch (i->binaryOp()) {
+    case BinaryOp::Add:
+        return integer ? inKind(k, static_cast<double>(ia + ib)) : inKind(k, a + b);
+    case BinaryOp::Sub:
+        return integer ? inKind(k, static_cast<double>(ia - ib)) : inKind(k, a - b);
+    case BinaryOp::Mul:
+        return integer ? inKind(k, static_cast<double>(ia * ib)) : inKind(k, a * b);
+    case BinaryOp::Div: // integers only (foldableOp); by zero: undefined, 0
+        if (ib == 0) return 0;
+        return k == ScalarKind::UInt ? inKind(k, ua / ub) : inKind(k, static_cast<double>(ia / ib));
+    case BinaryOp::Mod:
+        if (ib == 0) return 0;
+        return k == ScalarKind::UInt ? inKind(k, ua % ub) : inKind(k, static_cast<double>(ia % ib));
+    case BinaryOp::Less:
+        return a < b;
+    case BinaryOp::LessEqual:
+        return a <= b;
+    case BinaryOp::Greater:
+        return a > b;
+    case BinaryOp::GreaterEqual:
+        return a >= b;
+    case BinaryOp::Equal:
+        return a == b;
+    case BinaryOp::NotEqual:
+        return a != b;
+    case BinaryOp::LogicalAnd:
+        return a != 0 && b != 0;
+    case BinaryOp::LogicalOr:
+        return a != 0 || b != 0;
+    case BinaryOp::BitAnd:
+        return inKind(k, ua & ub);
+    case BinaryOp::BitOr:
+        return inKind(k, ua | ub);
+    case BinaryOp::BitXor:
+        return inKind(k, ua ^ ub);
+    case BinaryOp::Shl:
+        return inKind(k, static_cast<uint32_t>(ua << (ub & 31u)));
+    case BinaryOp::Shr:
+        if (k == ScalarKind::UInt) return inKind(k, ua >> (ub & 31u));
+        return inKind(k, static_cast<double>(static_cast<int32_t>(ua) >> (ub & 31u)));
+    }
+    return 0;
+}
+
+bool compare(BinaryOp op, double a, double b) {
+    switch (op) {
+    case BinaryOp::Less:
+        return a < b;
+    case BinaryOp::LessEqual:
+        return a <= b;
+    case BinaryOp::Greater:
+        return a > b;
+    case BinaryOp::GreaterEqual:
+        return a >= b;
+    case BinaryOp::Equal:
+        return a == b;
+    default:
+        return a != b;
+    }
+}
+
+// What a loop is, and whether it is unrolled.
+struct LoopPlan {
+    bool unroll = false;
+    std::string why;
+    const Instruction* counter = nullptr;
+    bool counterLocal = false;              // declared in the init block
+    const Instruction* initStore = nullptr; // dropped
+    std::vector<double> values;             // the counter in each iteration
+    double exit = 0;                        // its value after the loop
+    bool hasBreak = false, hasContinue = false;
+    long long size = 0; // instructions it becomes
+};
+
+void findJumps(const Block* b, LoopPlan& p) {
+    for (const Instruction* i : b->instructions()) {
+        if (i->op() == Op::Break) p.hasBreak = true;
+        if (i->op() == Op::Continue) p.hasContinue = true;
+        if (i->op() == Op::Loop) continue; // its own
+        for (const Block* c : i->blocks()) findJumps(c, p);
+    }
+}
+
+// The trip count analysis (unroll_loops.h), without the size budget.
+LoopPlan analyzeLoop(const Instruction* loop, int maxIterations) {
+    LoopPlan p;
+    const Instruction* cond = asInst(loop->loopCondition());
+    if (!cond || cond->op() != Op::Binary || !isComparison(cond->binaryOp())) {
+        p.why = "its condition is not a comparison";
+        return p;
+    }
+    const Instruction* lhs = asInst(cond->operand(0));
+    const Instruction* rhs = asInst(cond->operand(1));
+    const Constant* bound = nullptr;
+    const Instruction* load = nullptr;
+    bool reversed = false;
+    if (lhs && lhs->op() == Op::Load && asConst(cond->operand(1))) {
+        load = lhs, bound = asConst(cond->operand(1));
+    } else if (rhs && rhs->op() == Op::Load && asConst(cond->operand(0))) {
+        load = rhs, bound = asConst(cond->operand(0)), reversed = true;
+    }
+    const Instruction* var = load ? asInst(load->operand(0)) : nullptr;
+    if (!var || var->op() != Op::Var || var->space() != AddressSpace::Function ||
+        !var->type()->element()->isScalar() ||
+        var->type()->element()->scalarKind() == ScalarKind::Bool) {
+        p.why = "its condition does not compare a local counter with a constant";
+        return p;
+    }
+    p.counter = var;
+    ScalarKind kind = var->type()->element()->scalarKind();
+    for (const Instruction* i : loop->block(1)->instructions())
+        if (!isPure(i->op())) {
+            p.why = "its condition has side effects";
+            return p;
+        }
+
+    // Every use of the counter in the loop.
+    const Block* init = loop->block(0);
+    const Block* continuing = loop->block(3);
+    std::optional<double> start;
+    const Instruction* step = nullptr;
+    std::string bad;
+    std::function<void(const Block*)> uses = [&](const Block* b) {
+        for (const Instruction* i : b->instructions()) {
+            if (i == var) {
+                p.counterLocal = true;
+                if (!i->operands().empty()) {
+                    if (const Constant* c = asConst(i->operand(0)))
+                        start = c->components()[0];
+                    else
+                        bad = "its counter is not initialised to a constant";
+                }
+            }
+            for (size_t k = 0; k < i->operands().size(); ++k) {
+                if (i->operand(k) != var) continue;
+                if (i->op() == Op::Load) continue;
+                if (i->op() == Op::Store && k == 0 && b == init && asConst(i->operand(1))) {
+                    start = asConst(i->operand(1))->components()[0];
+                    p.initStore = i;
+                } else if (i->op() == Op::Store && k == 0 && b == continuing && !step) {
+                    step = i;
+                } else if (i->op() == Op::Store || i->op() == Op::StoreSwizzle) {
+                    bad = "its counter is written in the loop body";
+                } else {
+                    bad = "its counter is passed by reference";
+                }
+            }
+            for (const Block* c : i->blocks()) uses(c);
+        }
+    };
+    for (const Block* b : loop->blocks()) uses(b);
+    if (!bad.empty()) {
+        p.why = bad;
+        return p;
+    }
+    if (!start) {
+        p.why = "its counter is not initialised to a constant by the loop";
+        return p;
+    }
+    // The step: counter + c, c + counter, counter - c.
+    const Instruction* add = step ? asInst(step->operand(1)) : nullptr;
+    std::optional<double> delta;
+    if (add && add->op() == Op::Binary &&
+        (add->binaryOp() == BinaryOp::Add || add->binaryOp() == BinaryOp::Sub)) {
+        const Instruction* a = asInst(add->operand(0));
+        const Instruction* b = asInst(add->operand(1));
+        bool aLoad = a && a->op() == Op::Load && a->operand(0) == var;
+        bool bLoad = b && b->op() == Op::Load && b->operand(0) == var;
+        double sign = add->binaryOp() == BinaryOp::Sub ? -1 : 1;
+        if (aLoad && asConst(add->operand(1)))
+            delta = sign * asConst(add->operand(1))->components()[0];
+        else if (bLoad && asConst(add->operand(0)) && add->binaryOp() == BinaryOp::Add)
+            delta = asConst(add->operand(0))->components()[0];
+    }
+    if (!delta) {
+        p.why = "its counter is not stepped by a constant";
+        return p;
+    }
+    for (const Instruction* i : continuing->instructions())
+        if (i != step && !isPure(i->op())) {
+            p.why = "its step does more than change the counter";
+            return p;
+        }
+    findJumps(loop->block(2), p);
+    if (p.hasBreak && !p.counterLocal) {
+        p.why = "its counter is declared outside the loop, which has a break";
+        return p;
+    }
+
+    // Simulate.
+    double v = *start, b = bound->components()[0];
+    bool integer = kind == ScalarKind::Int || kind == ScalarKind::UInt;
+    double lo = kind == ScalarKind::Int ? -2147483648.0 : 0.0;
+    double hi = kind == ScalarKind::Int ? 2147483647.0 : 4294967295.0;
+    while (reversed ? compare(cond->binaryOp(), b, v) : compare(cond->binaryOp(), v, b)) {
+        if (static_cast<int>(p.values.size()) >= maxIterations) {
+            p.values.clear();
+            p.why = "it runs more than " + std::to_string(maxIterations) + " iterations";
+            return p;
+        }
+        p.values.push_back(v);
+        double next = integer ? v + *delta : inKind(kind, v + *delta);
+        if (integer && (next < lo || next > hi)) {
+            p.values.clear();
+            p.why = "its counter overflows";
+            return p;
+        }
+        v = next;
+    }
+    p.exit = v;
+    p.unroll = true;
+    return p;
+}
+
+// Plans every loop of the module (inner loops first), memoised.
+class Planner {
+public:
+    explicit Planner(const UnrollLoopsConfig& c) : c_(c) {}
+
+    const LoopPlan& plan(const Instruction* loop) {
+        auto it = plans_.find(loop);
+        if (it != plans_.end()) return it->second;
+        LoopPlan p;
+        if (c_.select && !c_.select(loop)) {
+            p.why = "not selected";
+        } else {
+            p = analyzeLoop(loop, c_.maxIterations);
+        }
+        long long body = size(loop->block(2));
+        if (p.unroll) {
+            long long trips = static_cast<long long>(p.values.size());
+            long long total = trips * body;
+            if (total > c_.maxInstructions) {
+                p.unroll = false;
+                p.why = "its " + std::to_string(trips) + " iterations of " + std::to_string(body) +
+                        " instructions exceed the unrolling budget of " +
+                        std::to_string(c_.maxInstructions);
+                p.values.clear();
+            } else {
+                p.size = total + size(loop->block(0)) + 2;
+            }
+        }
+        if (!p.unroll)
+            p.size = 1 + size(loop->block(0)) + size(loop->block(1)) + body + size(loop->block(3));
+        return plans_[loop] = std::move(p);
+    }
+
+    long long size(const Block* b) {
+        long long n = 0;
+        for (const Instruction* i : b->instructions()) {
+            if (i->op() == Op::Loop) {
+                n += plan(i).size;
+                continue;
+            }
+            n += 1;
+            for (const Block* c : i->blocks()) n += size(c);
+        }
+        return n;
+    }
+
+    void planAll(const Module& m) {
+        for (const Function* f : m.functions()) size(f->body());
+    }
+
+    bool anyUnrolled() const {
+        for (const auto& [l, p] : plans_)
+            if (p.unroll) return true;
+        return false;
+    }
+
+private:
+    const UnrollLoopsConfig& c_;
+    std::unordered_map<const Instruction*, LoopPlan> plans_;
+};
+
+// Whether v is a constant once the counters in `counters` are.
+bool folds(const Value* v, const std::unordered_set<const Value*>& counters) {
+    if (asConst(v)) return true;
+    const Instruction* i = asInst(v);
+    if (!i) return false;
+    if (i->op() == Op::Load) return counters.count(i->operand(0)) > 0;
+    if (!foldableOp(i)) return false;
+    for (const Value* o : i->operands())
+        if (!folds(o, counters)) return false;
+    return true;
+}
+
+// The indices of an Access that select array elements holding samplers.
+template <typename F> void samplerIndices(const Instruction* access, F&& f) {
+    const Type* t = access->operand(0)->type();
+    if (t->isPointer()) t = t->element();
+    for (size_t k = 1; k < access->operands().size(); ++k) {
+        if (t->isArray()) {
+            if (holdsSampler(t->element())) f(access->operand(k));
+            t = t->element();
+        } else if (t->isStruct()) {
+            const Constant* c = asConst(access->operand(k));
+            if (!c) return;
+            int idx = static_cast<int>(c->components()[0]);
+            if (idx < 0 || idx >= static_cast<int>(t->members().size())) return;
+            t = t->members()[idx].type;
+        } else {
+            return;
+        }
+    }
+}
+
+bool dynamicIn(const Block* b) {
+    for (const Instruction* i : b->instructions()) {
+        if (i->op() == Op::Access) {
+            bool dynamic = false;
+            samplerIndices(i, [&](const Value* idx) { dynamic = dynamic || !asConst(idx); });
+            if (dynamic) return true;
+        }
+        for (const Block* c : i->blocks())
+            if (dynamicIn(c)) return true;
+    }
+    return false;
+}
+
+std::string baseName(const Instruction* access) {
+    const Value* v = access->operand(0);
+    while (const Instruction* i = asInst(v)) {
+        if (i->op() == Op::Var) return i->name();
+        if (i->op() != Op::Access && i->op() != Op::Load) break;
+        v = i->operand(0);
+    }
+    return v->name();
+}
+
+class Predictor {
+public:
+    Predictor(Planner& p, std::vector<DynamicSamplerIndex>& out) : p_(p), out_(out) {}
+
+    void block(const Block* b, const Instruction* loop) {
+        for (const Instruction* i : b->instructions()) {
+            if (i->op() == Op::Access) {
+                bool dynamic = false;
+                samplerIndices(
+                    i, [&](const Value* idx) { dynamic = dynamic || !folds(idx, counters_); });
+                if (dynamic) {
+                    DynamicSamplerIndex d;
+                    d.access = i;
+                    d.loop = loop;
+                    d.why = loop ? p_.plan(loop).why : "";
+                    d.name = baseName(i);
+                    out_.push_back(std::move(d));
+                }
+            }
+            if (i->op() == Op::Loop && p_.plan(i).unroll) {
+                const LoopPlan& plan = p_.plan(i);
+                block(i->block(0), loop);
+                counters_.insert(plan.counter);
+                block(i->block(2), loop);
+                counters_.erase(plan.counter);
+                continue;
+            }
+            for (const Block* c : i->blocks()) block(c, i->op() == Op::Loop ? i : loop);
+        }
+    }
+
+private:
+    Planner& p_;
+    std::vector<DynamicSamplerIndex>& out_;
+    std::unordered_set<const Value*> counters_;
+};
+
+// The loop a break/continue belongs to.
+const Instruction* owningLoop(const Instruction* jump) {
+    for (const Block* b = jump->parent(); b && b->parentInstruction();
+         b = b->parentInstruction()->parent())
+        if (b->parentInstruction()->op() == Op::Loop) return b->parentInstruction();
+    return nullptr;
+}
+
+class Unroller {
+public:
+    Unroller(Module& m, Planner& p) : m_(m), p_(p) {}
+
+    bool hook(Instruction* old, ModuleRebuilder& r) {
+        Builder& b = r.builder();
+        switch (old->op()) {
+        case Op::Loop:
+            if (!p_.plan(old).unroll) return false;
+            expand(old, r);
+            return true;
+        case Op::Load: {
+            auto it = counters_.find(old->operand(0));
+            if (it == counters_.end()) return false;
+            r.map(old, it->second);
+            return true;
+        }
+        case Op::Break:
+        case Op::Continue: {
+            auto it = active_.find(owningLoop(old));
+            if (it == active_.end()) return false;
+            const Active& a = it->second;
+            if (old->op() == Op::Break && a.flag) b.store(a.flag, b.constBool(true));
+            b.breakLoop(); // run-once loop of the copy, or of all copies
+            return true;
+        }
+        case Op::Binary:
+        case Op::Unary:
+        case Op::Convert: {
+            if (active_.empty() || !foldableOp(old)) return false;
+            std::vector<double> vals;
+            for (Value* o : old->operands()) {
+                const Constant* c = asConst(r.lookup(o));
+                if (!c) return false;
+                vals.push_back(c->components()[0]);
+            }
+            r.map(old, m_.constant(old->type(), {foldValue(old, vals)}));
+            return true;
+        }
+        case Op::Access:
+            return active_.empty() ? false : clampedAccess(old, r);
+        default:
+            return false;
+        }
+    }
+
+private:
+    struct Active {
+        Instruction* flag = nullptr; // break + continue: the `unroll_break` local
+    };
+
+    void copyBlock(Block* from, ModuleRebuilder& r) {
+        Builder& b = r.builder();
+        Block* to = b.insertBlock();
+        for (Instruction* inst : from->instructions()) {
+            b.setInsertBlock(to);
+            b.setLoc(inst->loc());
+            if (!hook(inst, r)) r.copyInstruction(inst);
+        }
+        b.setInsertBlock(to);
+    }
+
+    // The body once, with the counter at v.
+    void copyBody(Instruction* loop, const LoopPlan& p, double v, ModuleRebuilder& r) {
+        counters_[p.counter] = m_.constant(p.counter->type()->element(), {v});
+        copyBlock(loop->block(2), r);
+        counters_.erase(p.counter);
+    }
+
+    // A run-once loop in the current block; the builder is left in its body.
+    Instruction* runOnce(Builder& b) {
+        Instruction* once = b.loop();
+        b.setInsertBlock(once->block(2));
+        return once;
+    }
+
+    void expand(Instruction* loop, ModuleRebuilder& r) {
+        const LoopPlan& p = p_.plan(loop);
+        Builder& b = r.builder();
+        Block* outer = b.insertBlock();
+        SourceLoc loc = loop->loc();
+        for (Instruction* inst : loop->block(0)->instructions()) {
+            if (inst == p.counter || inst == p.initStore) continue;
+            b.setInsertBlock(outer);
+            b.setLoc(inst->loc());
+            if (!hook(inst, r)) r.copyInstruction(inst);
+        }
+        b.setInsertBlock(outer);
+        b.setLoc(loc);
+        Active a;
+        if (p.hasBreak && p.hasContinue)
+            a.flag = b.var("unroll_break", m_.types().boolType(), b.constBool(false));
+        active_[loop] = a;
+        if (p.hasBreak && !p.hasContinue) {
+            Block* all = runOnce(b)->block(2);
+            for (double v : p.values) {
+                b.setInsertBlock(all);
+                copyBody(loop, p, v, r);
+                if (b.blockTerminated()) break;
+            }
+            b.setInsertBlock(all);
+            if (!b.blockTerminated()) b.breakLoop();
+        } else if (p.hasContinue) {
+            for (size_t k = 0; k < p.values.size(); ++k) {
+                b.setInsertBlock(outer);
+                b.setLoc(loc);
+                if (a.flag && k > 0) {
+                    Instruction* guard = b.ifElse(b.unary(UnaryOp::LogicalNot, b.load(a.flag)));
+                    b.setInsertBlock(guard->block(0));
+                }
+                Block* once = runOnce(b)->block(2);
+                copyBody(loop, p, p.values[k], r);
+                b.setInsertBlock(once);
+                if (!b.blockTerminated()) b.breakLoop();
+            }
+        } else {
+            for (double v : p.values) {
+                b.setInsertBlock(outer);
+                copyBody(loop, p, v, r);
+                if (b.blockTerminated()) break;
+            }
+        }
+        active_.erase(loop);
+        b.setInsertBlock(outer);
+        b.setLoc(loc);
+        if (!p.counterLocal && !b.blockTerminated())
+            b.store(r.lookup(const_cast<Instruction*>(p.counter)),
+                    m_.constant(p.counter->type()->element(), {p.exit}));
+    }
+
+    // An Access in a copy whose constant indices are clamped into their array / vector /
+    // matrix; false (default copy) if none needs it.
+    bool clampedAccess(Instruction* old, ModuleRebuilder& r) {
+        std::vector<Value*> ops;
+        for (Value* v : old->operands()) ops.push_back(r.lookup(v));
+        const Type* t = ops[0]->type();
+        if (t->isPointer()) t = t->element();
+        bool changed = false;
+        for (size_t k = 1; k < ops.size(); ++k) {
+            int n = 0;
+            const Type* next = nullptr;
+            if (t->isArray()) {
+                n = t->arrayLength();
+                next = t->element();
+            } else if (t->isVector()) {
+                n = t->vectorSize();
+                next = m_.types().scalar(t->scalarKind());
+            } else if (t->isMatrix()) {
+                n = t->rows();
+                next = m_.types().vector(t->scalarKind(), t->cols());
+            } else if (t->isStruct()) {
+                const Constant* c = asConst(ops[k]);
+                if (!c) return false;
+                t = t->members().at(static_cast<size_t>(c->components()[0])).type;
+                continue;
+            } else {
+                return false;
+            }
+            const Constant* c = asConst(ops[k]);
+            if (c && n > 0) {
+                double i = c->components()[0];
+                double clamped = std::min(std::max(i, 0.0), static_cast<double>(n - 1));
+                if (clamped != i) {
+                    ops[k] = m_.constant(ops[k]->type(), {clamped});
+                    changed = true;
+                }
+            }
+            t = next;
+        }
+        if (!changed) return false;
+        const Type* element = old->type()->isPointer() ? old->type()->element() : old->type();
+        std::vector<Value*> indices(ops.begin() + 1, ops.end());
+        Builder& b = r.builder();
+        Value* result = b.access(ops[0], indices, r.newType(element));
+        if (!old->name().empty() && result->name().empty()) result->setName(old->name());
+        r.map(old, result);
+        return true;
+    }
+
+    Module& m_;
+    Planner& p_;
+    std::unordered_map<const Value*, Constant*> counters_;
+    std::unordered_map<const Instruction*, Active> active_;
+};
+
+} // namespace
+
+bool indexesSamplerArray(const Instruction* loop) {
+    for (const Block* b : loop->blocks())
+        if (dynamicIn(b)) return true;
+    return false;
+}
+
+UnrollLoopsConfig samplerIndexUnrolling() {
+    UnrollLoopsConfig c;
+    c.select = indexesSamplerArray;
+    return c;
+}
+
+std::vector<DynamicSamplerIndex> analyzeDynamicSamplerIndices(const Module& m,
+                                                              const UnrollLoopsConfig& config) {
+    Planner planner(config);
+    std::vector<DynamicSamplerIndex> out;
+    Predictor pred(planner, out);
+    for (const Function* f : m.functions()) pred.block(f->body(), nullptr);
+    return out;
+}
+
+bool UnrollLoops(Module& m, const UnrollLoopsConfig& config) {
+    Planner planner(config);
+    planner.planAll(m);
+    if (!planner.anyUnrolled()) return false;
+    Unroller u(m, planner);
+    ModuleRebuilder rb(m);
+    rb.instruction = [&](Instruction* old, ModuleRebuilder& r) { return u.hook(old, r); };
+    rb.run();
+    return true;
+}
+
+} // namespace cgc::ir::passes

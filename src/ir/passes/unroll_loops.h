@@ -1,0 +1,84 @@
+// UnrollLoops: loops with a compile-time trip count become one copy of their body per
+// iteration, with the counter a constant in each copy.
+//
+// Design: GLSL before 4.00 and GLSL ES only allow constant-expression indices into arrays of
+// samplers, and Vulkan needs shaderSampledImageArrayDynamicIndexing for any other index; Cg
+// programs walk such arrays with a loop counter (`for (int i = 0; i < 4; i++) c +=
+// tex2D(layers[i], uv);`). Unrolling makes every such index a literal.
+//
+// A loop has a compile-time trip count when
+//   - its condition (in the cond block, which holds nothing but loads and pure operators)
+//     compares a load of a local scalar int/uint/float variable, the counter, with a
+//     constant: < <= > >= != == (either side);
+//   - the init block sets the counter to a constant (the Var's initializer, or a Store);
+//   - the continuing block holds one Store to the counter of counter + c or counter - c for a
+//     constant c (i++, i--, i += c, i = i - c) and otherwise only pure operators;
+//   - the counter is only loaded anywhere else in the loop (never stored, never passed by
+//     reference), and is declared in the init block unless the body has no break (then the
+//     value it has after the loop is stored after the copies).
+// The values are simulated in the counter's type (int and uint exactly, with overflow
+// refused; float in single precision), at most `maxIterations` of them, so a huge or infinite
+// trip count costs no more than that. A loop is unrolled when `select` chooses it, it has a
+// trip count of at most maxIterations, and trip count x body size (instructions, unrolled
+// inner loops counted unrolled) is at most maxInstructions.
+//
+// Each copy maps loads of the counter to its constant and folds scalar integer, bool and
+// float operators (not float / and %) whose operands became constants, so `layers[i]`,
+// `layers[i * 2 + 1]` and `layers[int(f)]` index with a literal; a constant index that folds
+// out of range (`w[i + 1]` in the last copy, typically behind an `if`) is clamped into the
+// array, vector or matrix -- in the loop it was undefined behaviour, as a literal it would be
+// a compile error. Inner loops of a copy are unrolled (or not) by the same rules.
+//
+// break and continue of the unrolled loop:
+//   - neither: the copies follow one another in the enclosing block;
+//   - continue only: each copy is the body of a loop that runs once (`for (;;) { body; break;
+//     }`), and `continue` becomes that loop's `break`;
+//   - break only: all copies are in one loop that runs once, and `break` leaves it;
+//   - both: a local `bool unroll_break = false`; each copy is a run-once loop (continue is its
+//     break, break stores true first) and the copies after the first run only while the flag
+//     is false.
+// A copy that ends in a terminator (an unconditional break/return) ends the sequence.
+//
+// analyzeDynamicSamplerIndices predicts, without changing the module, which indices into
+// arrays of samplers stay non-constant after UnrollLoops with the same config, with the loop
+// that was not unrolled and why: canGenerate reports them (GLSL C3510, SPIR-V C3614).
+#pragma once
+
+#include "rebuild.h"
+
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace cgc::ir::passes {
+
+struct UnrollLoopsConfig {
+    // Which loops to unroll (among those with a compile-time trip count); null: every loop.
+    std::function<bool(const Instruction* loop)> select;
+    int maxIterations = 1024;
+    long long maxInstructions = 16384; // trip count x body size
+};
+
+// True if an index into an array of samplers (or of structs holding samplers) inside the loop
+// (at any depth) is not a constant: the selection the backends use.
+bool indexesSamplerArray(const Instruction* loop);
+
+// The backends' configuration: loops for which indexesSamplerArray holds, default limits.
+UnrollLoopsConfig samplerIndexUnrolling();
+
+struct DynamicSamplerIndex {
+    const Instruction* access = nullptr; // the Access with a non-constant sampler index
+    const Instruction* loop = nullptr;   // innermost enclosing loop left as a loop, or null
+    std::string why;                     // why that loop is not unrolled ("" if no loop)
+    std::string name;                    // the indexed array's name, if it has one
+};
+
+// Accesses into arrays of samplers whose index is still non-constant after
+// UnrollLoops(m, config), in function order.
+std::vector<DynamicSamplerIndex> analyzeDynamicSamplerIndices(const Module& m,
+                                                              const UnrollLoopsConfig& config);
+
+// Returns true if the module changed.
+bool UnrollLoops(Module& m, const UnrollLoopsConfig& config = {});
+
+} // namespace cgc::ir::passes
