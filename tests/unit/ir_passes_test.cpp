@@ -864,7 +864,38 @@ TEST(IrPasses, UnrollLoopsGivesEachCopyItsCounter) {
     EXPECT_TRUE(passes::analyzeDynamicSamplerIndices(f.m, passes::samplerIndexUnrolling()).empty());
     EXPECT_TRUE(passes::UnrollLoops(f.m, passes::samplerIndexUnrolling()));
     EXPECT_VALID(f.m);
-    EXPECT_EQ(printModule(f.m), "SIMPLE");
+    EXPECT_EQ(printModule(f.m), R"(stage fragment
+
+%layers = var uniform sampler2D[4]
+%out_COLOR0 = var out float4 @semantic(COLOR0) @location(0)
+
+func main() -> void {
+  %c = var function float4, float4(0, 0, 0, 0)
+  %1:ptr<uniform, sampler2D> = access %layers, 0i
+  %2:sampler2D = load %1
+  %3:float4 = builtin tex2D#0 %2, float2(0.5, 0.5)
+  %4:float4 = load %c
+  %5:float4 = add %4, %3
+  store %c, %5
+  %6:ptr<uniform, sampler2D> = access %layers, 1i
+  %7:sampler2D = load %6
+  %8:float4 = builtin tex2D#0 %7, float2(0.5, 0.5)
+  %9:float4 = load %c
+  %10:float4 = add %9, %8
+  store %c, %10
+  %11:ptr<uniform, sampler2D> = access %layers, 2i
+  %12:sampler2D = load %11
+  %13:float4 = builtin tex2D#0 %12, float2(0.5, 0.5)
+  %14:float4 = load %c
+  %15:float4 = add %14, %13
+  store %c, %15
+  %16:float4 = load %c
+  store %out_COLOR0, %16
+  return
+}
+
+entry main
+)");
 }
 
 TEST(IrPasses, UnrollLoopsContinueLeavesARunOnceLoop) {
@@ -886,7 +917,54 @@ TEST(IrPasses, UnrollLoopsContinueLeavesARunOnceLoop) {
     EXPECT_VALID(f.m);
     EXPECT_TRUE(passes::UnrollLoops(f.m, passes::samplerIndexUnrolling()));
     EXPECT_VALID(f.m);
-    EXPECT_EQ(printModule(f.m), "CONTINUE");
+    EXPECT_EQ(printModule(f.m), R"(stage fragment
+
+%layers = var uniform sampler2D[4]
+%out_COLOR0 = var out float4 @semantic(COLOR0) @location(0)
+
+func main() -> void {
+  %c = var function float4, float4(0, 0, 0, 0)
+  loop {
+    init {}
+    cond {}
+    body {
+      if true {
+        break
+      } else {}
+      %1:ptr<uniform, sampler2D> = access %layers, 3i
+      %2:sampler2D = load %1
+      %3:float4 = builtin tex2D#0 %2, float2(0.5, 0.5)
+      %4:float4 = load %c
+      %5:float4 = add %4, %3
+      store %c, %5
+      break
+    }
+    continuing {}
+  }
+  loop {
+    init {}
+    cond {}
+    body {
+      if false {
+        break
+      } else {}
+      %6:ptr<uniform, sampler2D> = access %layers, 3i
+      %7:sampler2D = load %6
+      %8:float4 = builtin tex2D#0 %7, float2(0.5, 0.5)
+      %9:float4 = load %c
+      %10:float4 = add %9, %8
+      store %c, %10
+      break
+    }
+    continuing {}
+  }
+  %11:float4 = load %c
+  store %out_COLOR0, %11
+  return
+}
+
+entry main
+)");
 }
 
 TEST(IrPasses, UnrollLoopsBreakAndContinueUseAFlag) {
@@ -912,7 +990,92 @@ TEST(IrPasses, UnrollLoopsBreakAndContinueUseAFlag) {
     EXPECT_VALID(f.m);
     EXPECT_TRUE(passes::UnrollLoops(f.m, passes::samplerIndexUnrolling()));
     EXPECT_VALID(f.m);
-    EXPECT_EQ(printModule(f.m), "FLAG");
+    EXPECT_EQ(printModule(f.m), R"(stage fragment
+
+%layers = var uniform sampler2D[4]
+%out_COLOR0 = var out float4 @semantic(COLOR0) @location(0)
+
+func main() -> void {
+  %c = var function float4, float4(0, 0, 0, 0)
+  %unroll_break = var function bool, false
+  loop {
+    init {}
+    cond {}
+    body {
+      if false {
+        break
+      } else {}
+      if false {
+        store %unroll_break, true
+        break
+      } else {}
+      %1:ptr<uniform, sampler2D> = access %layers, 0i
+      %2:sampler2D = load %1
+      %3:float4 = builtin tex2D#0 %2, float2(0.5, 0.5)
+      %4:float4 = load %c
+      %5:float4 = add %4, %3
+      store %c, %5
+      break
+    }
+    continuing {}
+  }
+  %6:bool = load %unroll_break
+  %7:bool = not %6
+  if %7 {
+    loop {
+      init {}
+      cond {}
+      body {
+        if true {
+          break
+        } else {}
+        if false {
+          store %unroll_break, true
+          break
+        } else {}
+        %8:ptr<uniform, sampler2D> = access %layers, 1i
+        %9:sampler2D = load %8
+        %10:float4 = builtin tex2D#0 %9, float2(0.5, 0.5)
+        %11:float4 = load %c
+        %12:float4 = add %11, %10
+        store %c, %12
+        break
+      }
+      continuing {}
+    }
+  } else {}
+  %13:bool = load %unroll_break
+  %14:bool = not %13
+  if %14 {
+    loop {
+      init {}
+      cond {}
+      body {
+        if false {
+          break
+        } else {}
+        if true {
+          store %unroll_break, true
+          break
+        } else {}
+        %15:ptr<uniform, sampler2D> = access %layers, 2i
+        %16:sampler2D = load %15
+        %17:float4 = builtin tex2D#0 %16, float2(0.5, 0.5)
+        %18:float4 = load %c
+        %19:float4 = add %18, %17
+        store %c, %19
+        break
+      }
+      continuing {}
+    }
+  } else {}
+  %20:float4 = load %c
+  store %out_COLOR0, %20
+  return
+}
+
+entry main
+)");
 }
 
 TEST(IrPasses, UnrollLoopsLeavesLoopsWithoutATripCountAlone) {
@@ -930,7 +1093,7 @@ TEST(IrPasses, UnrollLoopsLeavesLoopsWithoutATripCountAlone) {
                16384},
           Case{"its counter is written in the loop body", 4, false, true, 16384},
           Case{"it runs more than 1024 iterations", 2000, false, false, 16384},
-          Case{"its 4 iterations of 5 instructions exceed the unrolling budget of 8", 4, false,
+          Case{"its 4 iterations of 7 instructions exceed the unrolling budget of 8", 4, false,
                false, 8}}) {
         SCOPED_TRACE(k.why);
         SamplerLoopFixture f;
