@@ -899,17 +899,25 @@ entry main
 }
 
 TEST(IrPasses, UnrollLoopsContinueLeavesARunOnceLoop) {
-    // for (int i = 0; i < 2; i++) { if (i == 0) continue; c += tex2D(layers[i + 3]); }: each
-    // copy is a loop that runs once, continue is its break; i == 0 folds; the index i + 3 folds
-    // to 3 and, in the last copy, to 4, clamped to 3 (the array has 4 elements).
+    // for (int i = 0; i < 2; i++) { if (i == 0) continue; if (u > 0.5) continue;
+    // c += tex2D(layers[i + 3]); }: in the first copy `i == 0` folds to true, so the continue
+    // ends the copy and nothing is left of it; in the second the `if` folds away, and the
+    // continue that depends on u makes the copy a loop that runs once (continue is its break).
+    // The index i + 3 folds to 4, clamped to 3 (the array has 4 elements).
     SamplerLoopFixture f;
     TypeTable& T = f.m.types();
+    Instruction* u = f.m.addGlobal("u", T.floatType(), AddressSpace::Uniform);
     Instruction* i = nullptr;
     f.open(0, BinaryOp::Less, f.b.constInt(2), 1, i);
+    Block* body = f.b.insertBlock();
     Instruction* skip =
         f.b.ifElse(f.b.binary(BinaryOp::Equal, T.boolType(), f.b.load(i), f.b.constInt(0)));
-    Block* body = f.b.insertBlock();
     f.b.setInsertBlock(skip->block(0));
+    f.b.continueLoop();
+    f.b.setInsertBlock(body);
+    Instruction* maybe =
+        f.b.ifElse(f.b.binary(BinaryOp::Greater, T.boolType(), f.b.load(u), f.b.constFloat(0.5)));
+    f.b.setInsertBlock(maybe->block(0));
     f.b.continueLoop();
     f.b.setInsertBlock(body);
     f.lookup(f.b.binary(BinaryOp::Add, T.intType(), f.b.load(i), f.b.constInt(3)));
@@ -921,6 +929,7 @@ TEST(IrPasses, UnrollLoopsContinueLeavesARunOnceLoop) {
 
 %layers = var uniform sampler2D[4]
 %out_COLOR0 = var out float4 @semantic(COLOR0) @location(0)
+%u = var uniform float
 
 func main() -> void {
   %c = var function float4, float4(0, 0, 0, 0)
@@ -928,38 +937,23 @@ func main() -> void {
     init {}
     cond {}
     body {
-      if true {
+      %1:float = load %u
+      %2:bool = gt %1, 0.5f
+      if %2 {
         break
       } else {}
-      %1:ptr<uniform, sampler2D> = access %layers, 3i
-      %2:sampler2D = load %1
-      %3:float4 = builtin tex2D#0 %2, float2(0.5, 0.5)
-      %4:float4 = load %c
-      %5:float4 = add %4, %3
-      store %c, %5
+      %3:ptr<uniform, sampler2D> = access %layers, 3i
+      %4:sampler2D = load %3
+      %5:float4 = builtin tex2D#0 %4, float2(0.5, 0.5)
+      %6:float4 = load %c
+      %7:float4 = add %6, %5
+      store %c, %7
       break
     }
     continuing {}
   }
-  loop {
-    init {}
-    cond {}
-    body {
-      if false {
-        break
-      } else {}
-      %6:ptr<uniform, sampler2D> = access %layers, 3i
-      %7:sampler2D = load %6
-      %8:float4 = builtin tex2D#0 %7, float2(0.5, 0.5)
-      %9:float4 = load %c
-      %10:float4 = add %9, %8
-      store %c, %10
-      break
-    }
-    continuing {}
-  }
-  %11:float4 = load %c
-  store %out_COLOR0, %11
+  %8:float4 = load %c
+  store %out_COLOR0, %8
   return
 }
 
@@ -968,10 +962,12 @@ entry main
 }
 
 TEST(IrPasses, UnrollLoopsBreakAndContinueUseAFlag) {
-    // for (int i = 3; i > 0; i += -1) { if (i == 2) continue; if (i == 1) break; c +=
-    // tex2D(layers[3 - i]); }: a flag set by the break guards the copies after the first.
+    // for (int i = 3; i > 0; i += -1) { if (i == 2) continue; if (u > 0.5) break;
+    // if (u < 0.25) continue; c += tex2D(layers[3 - i]); }: a flag set by the break guards the
+    // copies after the first; the copy for i = 2 is empty.
     SamplerLoopFixture f;
     TypeTable& T = f.m.types();
+    Instruction* u = f.m.addGlobal("u", T.floatType(), AddressSpace::Uniform);
     Instruction* i = nullptr;
     f.open(3, BinaryOp::Greater, f.b.constInt(0), -1, i);
     Block* body = f.b.insertBlock();
@@ -981,9 +977,14 @@ TEST(IrPasses, UnrollLoopsBreakAndContinueUseAFlag) {
     f.b.continueLoop();
     f.b.setInsertBlock(body);
     Instruction* stop =
-        f.b.ifElse(f.b.binary(BinaryOp::Equal, T.boolType(), f.b.load(i), f.b.constInt(1)));
+        f.b.ifElse(f.b.binary(BinaryOp::Greater, T.boolType(), f.b.load(u), f.b.constFloat(0.5)));
     f.b.setInsertBlock(stop->block(0));
     f.b.breakLoop();
+    f.b.setInsertBlock(body);
+    Instruction* next =
+        f.b.ifElse(f.b.binary(BinaryOp::Less, T.boolType(), f.b.load(u), f.b.constFloat(0.25)));
+    f.b.setInsertBlock(next->block(0));
+    f.b.continueLoop();
     f.b.setInsertBlock(body);
     f.lookup(f.b.binary(BinaryOp::Sub, T.intType(), f.b.constInt(3), f.b.load(i)));
     f.finish();
@@ -994,6 +995,7 @@ TEST(IrPasses, UnrollLoopsBreakAndContinueUseAFlag) {
 
 %layers = var uniform sampler2D[4]
 %out_COLOR0 = var out float4 @semantic(COLOR0) @location(0)
+%u = var uniform float
 
 func main() -> void {
   %c = var function float4, float4(0, 0, 0, 0)
@@ -1002,75 +1004,135 @@ func main() -> void {
     init {}
     cond {}
     body {
-      if false {
-        break
-      } else {}
-      if false {
+      %1:float = load %u
+      %2:bool = gt %1, 0.5f
+      if %2 {
         store %unroll_break, true
         break
       } else {}
-      %1:ptr<uniform, sampler2D> = access %layers, 0i
-      %2:sampler2D = load %1
-      %3:float4 = builtin tex2D#0 %2, float2(0.5, 0.5)
-      %4:float4 = load %c
-      %5:float4 = add %4, %3
-      store %c, %5
+      %3:float = load %u
+      %4:bool = lt %3, 0.25f
+      if %4 {
+        break
+      } else {}
+      %5:ptr<uniform, sampler2D> = access %layers, 0i
+      %6:sampler2D = load %5
+      %7:float4 = builtin tex2D#0 %6, float2(0.5, 0.5)
+      %8:float4 = load %c
+      %9:float4 = add %8, %7
+      store %c, %9
       break
     }
     continuing {}
   }
-  %6:bool = load %unroll_break
-  %7:bool = not %6
-  if %7 {
+  %10:bool = load %unroll_break
+  %11:bool = not %10
+  if %11 {
     loop {
       init {}
       cond {}
       body {
-        if true {
-          break
-        } else {}
-        if false {
+        %12:float = load %u
+        %13:bool = gt %12, 0.5f
+        if %13 {
           store %unroll_break, true
           break
         } else {}
-        %8:ptr<uniform, sampler2D> = access %layers, 1i
-        %9:sampler2D = load %8
-        %10:float4 = builtin tex2D#0 %9, float2(0.5, 0.5)
-        %11:float4 = load %c
-        %12:float4 = add %11, %10
-        store %c, %12
+        %14:float = load %u
+        %15:bool = lt %14, 0.25f
+        if %15 {
+          break
+        } else {}
+        %16:ptr<uniform, sampler2D> = access %layers, 2i
+        %17:sampler2D = load %16
+        %18:float4 = builtin tex2D#0 %17, float2(0.5, 0.5)
+        %19:float4 = load %c
+        %20:float4 = add %19, %18
+        store %c, %20
         break
       }
       continuing {}
     }
   } else {}
-  %13:bool = load %unroll_break
-  %14:bool = not %13
-  if %14 {
-    loop {
-      init {}
-      cond {}
-      body {
-        if false {
-          break
-        } else {}
-        if true {
-          store %unroll_break, true
-          break
-        } else {}
-        %15:ptr<uniform, sampler2D> = access %layers, 2i
-        %16:sampler2D = load %15
-        %17:float4 = builtin tex2D#0 %16, float2(0.5, 0.5)
-        %18:float4 = load %c
-        %19:float4 = add %18, %17
-        store %c, %19
+  %21:float4 = load %c
+  store %out_COLOR0, %21
+  return
+}
+
+entry main
+)");
+}
+
+TEST(IrPasses, UnrollLoopsBreakLeavesOneRunOnceLoop) {
+    // for (int i = 0; i < 3; i++) { if (u > 0.5) break; c += tex2D(layers[i]); }: one loop
+    // that runs once holds the three copies, and the break leaves it.
+    SamplerLoopFixture f;
+    TypeTable& T = f.m.types();
+    Instruction* u = f.m.addGlobal("u", T.floatType(), AddressSpace::Uniform);
+    Instruction* i = nullptr;
+    f.open(0, BinaryOp::Less, f.b.constInt(3), 1, i);
+    Block* body = f.b.insertBlock();
+    Instruction* stop =
+        f.b.ifElse(f.b.binary(BinaryOp::Greater, T.boolType(), f.b.load(u), f.b.constFloat(0.5)));
+    f.b.setInsertBlock(stop->block(0));
+    f.b.breakLoop();
+    f.b.setInsertBlock(body);
+    f.lookup(f.b.load(i));
+    f.finish();
+    EXPECT_VALID(f.m);
+    EXPECT_TRUE(passes::UnrollLoops(f.m, passes::samplerIndexUnrolling()));
+    EXPECT_VALID(f.m);
+    EXPECT_EQ(printModule(f.m), R"(stage fragment
+
+%layers = var uniform sampler2D[4]
+%out_COLOR0 = var out float4 @semantic(COLOR0) @location(0)
+%u = var uniform float
+
+func main() -> void {
+  %c = var function float4, float4(0, 0, 0, 0)
+  loop {
+    init {}
+    cond {}
+    body {
+      %1:float = load %u
+      %2:bool = gt %1, 0.5f
+      if %2 {
         break
-      }
-      continuing {}
+      } else {}
+      %3:ptr<uniform, sampler2D> = access %layers, 0i
+      %4:sampler2D = load %3
+      %5:float4 = builtin tex2D#0 %4, float2(0.5, 0.5)
+      %6:float4 = load %c
+      %7:float4 = add %6, %5
+      store %c, %7
+      %8:float = load %u
+      %9:bool = gt %8, 0.5f
+      if %9 {
+        break
+      } else {}
+      %10:ptr<uniform, sampler2D> = access %layers, 1i
+      %11:sampler2D = load %10
+      %12:float4 = builtin tex2D#0 %11, float2(0.5, 0.5)
+      %13:float4 = load %c
+      %14:float4 = add %13, %12
+      store %c, %14
+      %15:float = load %u
+      %16:bool = gt %15, 0.5f
+      if %16 {
+        break
+      } else {}
+      %17:ptr<uniform, sampler2D> = access %layers, 2i
+      %18:sampler2D = load %17
+      %19:float4 = builtin tex2D#0 %18, float2(0.5, 0.5)
+      %20:float4 = load %c
+      %21:float4 = add %20, %19
+      store %c, %21
+      break
     }
-  } else {}
-  %20:float4 = load %c
-  store %out_COLOR0, %20
+    continuing {}
+  }
+  %22:float4 = load %c
+  store %out_COLOR0, %22
   return
 }
 

@@ -495,12 +495,86 @@ const Instruction* owningLoop(const Instruction* jump) {
     return nullptr;
 }
 
+// The jumps of one copy of a loop body (the counter and the enclosing copies' counters at
+// known values), found as the copy will be made: an `if` whose condition folds is walked
+// through its taken block only; a break/continue/return/discard reached at the top level of
+// the copy (not inside an `if` that stays) ends it.
+struct CopyJumps {
+    bool nestedContinue = false; // a continue inside an `if`: the copy needs a run-once loop
+    bool nestedBreak = false;    // a break inside an `if`
+    bool stops = false;          // ends in break/return/discard: no copies after it
+    bool emits = false;          // leaves any instruction (else the copy is left out)
+};
+
+using Env = std::unordered_map<const Value*, double>;
+
+std::optional<double> evaluate(const Value* v, const Env& env) {
+    if (const Constant* c = asConst(v)) return c->components()[0];
+    const Instruction* i = asInst(v);
+    if (!i) return std::nullopt;
+    if (i->op() == Op::Load) {
+        auto it = env.find(i->operand(0));
+        if (it == env.end()) return std::nullopt;
+        return it->second;
+    }
+    if (!foldableOp(i)) return std::nullopt;
+    std::vector<double> vals;
+    for (const Value* o : i->operands()) {
+        std::optional<double> x = evaluate(o, env);
+        if (!x) return std::nullopt;
+        vals.push_back(*x);
+    }
+    return foldValue(i, vals);
+}
+
+// True if the copy ended at the top level of `b`.
+bool scanCopy(const Block* b, bool top, const Env& env, CopyJumps& j) {
+    for (const Instruction* i : b->instructions()) {
+        switch (i->op()) {
+        case Op::Break:
+        case Op::Continue:
+            if (top) {
+                j.stops = j.stops || i->op() == Op::Break;
+                return true;
+            }
+            (i->op() == Op::Break ? j.nestedBreak : j.nestedContinue) = true;
+            j.emits = true;
+            break;
+        case Op::Return:
+        case Op::Discard:
+            j.emits = true;
+            if (top) {
+                j.stops = true;
+                return true;
+            }
+            break;
+        case Op::If:
+            if (std::optional<double> c = evaluate(i->operand(0), env)) {
+                if (scanCopy(i->block(*c != 0 ? 0 : 1), top, env, j) && top) return true;
+            } else {
+                j.emits = true;
+                scanCopy(i->block(0), false, env, j);
+                scanCopy(i->block(1), false, env, j);
+            }
+            break;
+        default: // (a nested loop's jumps are its own) folded operators emit nothing
+            if (!(i->op() == Op::Load && env.count(i->operand(0))) &&
+                !(foldableOp(i) && evaluate(i, env)))
+                j.emits = true;
+            break;
+        }
+    }
+    return false;
+}
+
 class Unroller {
 public:
     Unroller(Module& m, Planner& p) : m_(m), p_(p) {}
 
     bool hook(Instruction* old, ModuleRebuilder& r) {
         Builder& b = r.builder();
+        if (!copies_.empty() && (copies_.back().ended || b.blockTerminated()))
+            return true; // dead: after a jump of the copy
         switch (old->op()) {
         case Op::Loop:
             if (!p_.plan(old).unroll) return false;
@@ -512,19 +586,29 @@ public:
             r.map(old, it->second);
             return true;
         }
+        case Op::If: {
+            const Constant* c = copies_.empty() ? nullptr : asConst(r.lookup(old->operand(0)));
+            if (!c) return false;
+            copyBlock(old->block(c->components()[0] != 0 ? 0 : 1), r); // the taken block, inline
+            return true;
+        }
         case Op::Break:
         case Op::Continue: {
             auto it = active_.find(owningLoop(old));
             if (it == active_.end()) return false;
-            const Active& a = it->second;
-            if (old->op() == Op::Break && a.flag) b.store(a.flag, b.constBool(true));
-            b.breakLoop(); // run-once loop of the copy, or of all copies
+            Copy& copy = copies_.back();
+            if (b.insertBlock() == copy.top) { // ends the copy (break: and the copies)
+                copy.ended = true;
+                return true;
+            }
+            if (old->op() == Op::Break && it->second) b.store(it->second, b.constBool(true));
+            b.breakLoop(); // the copy's run-once loop, or the one around all copies
             return true;
         }
         case Op::Binary:
         case Op::Unary:
         case Op::Convert: {
-            if (active_.empty() || !foldableOp(old)) return false;
+            if (copies_.empty() || !foldableOp(old)) return false;
             std::vector<double> vals;
             for (Value* o : old->operands()) {
                 const Constant* c = asConst(r.lookup(o));
@@ -535,15 +619,16 @@ public:
             return true;
         }
         case Op::Access:
-            return active_.empty() ? false : clampedAccess(old, r);
+            return copies_.empty() ? false : clampedAccess(old, r);
         default:
             return false;
         }
     }
 
 private:
-    struct Active {
-        Instruction* flag = nullptr; // break + continue: the `unroll_break` local
+    struct Copy {
+        Block* top = nullptr; // the block the copy starts in
+        bool ended = false;
     };
 
     void copyBlock(Block* from, ModuleRebuilder& r) {
@@ -557,18 +642,19 @@ private:
         b.setInsertBlock(to);
     }
 
-    // The body once, with the counter at v.
-    void copyBody(Instruction* loop, const LoopPlan& p, double v, ModuleRebuilder& r) {
-        counters_[p.counter] = m_.constant(p.counter->type()->element(), {v});
-        copyBlock(loop->block(2), r);
-        counters_.erase(p.counter);
+    Env env() const {
+        Env e;
+        for (const auto& [var, c] : counters_) e[var] = c->components()[0];
+        return e;
     }
 
-    // A run-once loop in the current block; the builder is left in its body.
-    Instruction* runOnce(Builder& b) {
-        Instruction* once = b.loop();
-        b.setInsertBlock(once->block(2));
-        return once;
+    // The body once, with the counter at v, from the current block.
+    void copyBody(Instruction* loop, const LoopPlan& p, double v, ModuleRebuilder& r) {
+        counters_[p.counter] = m_.constant(p.counter->type()->element(), {v});
+        copies_.push_back({r.builder().insertBlock(), false});
+        copyBlock(loop->block(2), r);
+        copies_.pop_back();
+        counters_.erase(p.counter);
     }
 
     void expand(Instruction* loop, ModuleRebuilder& r) {
@@ -584,38 +670,55 @@ private:
         }
         b.setInsertBlock(outer);
         b.setLoc(loc);
-        Active a;
-        if (p.hasBreak && p.hasContinue)
-            a.flag = b.var("unroll_break", m_.types().boolType(), b.constBool(false));
-        active_[loop] = a;
-        if (p.hasBreak && !p.hasContinue) {
-            Block* all = runOnce(b)->block(2);
-            for (double v : p.values) {
-                b.setInsertBlock(all);
-                copyBody(loop, p, v, r);
-                if (b.blockTerminated()) break;
+
+        // The copies' jumps, up to the first that stops.
+        std::vector<CopyJumps> jumps;
+        bool nestedBreak = false, nestedContinue = false;
+        for (double v : p.values) {
+            Env e = env();
+            e[p.counter] = v;
+            CopyJumps j;
+            scanCopy(loop->block(2), true, e, j);
+            jumps.push_back(j);
+            nestedBreak = nestedBreak || j.nestedBreak;
+            nestedContinue = nestedContinue || j.nestedContinue;
+            if (j.stops) break;
+        }
+        Instruction* flag = nullptr;
+        if (nestedBreak && nestedContinue)
+            flag = b.var("unroll_break", m_.types().boolType(), b.constBool(false));
+        active_[loop] = flag;
+        Block* seq = outer;
+        if (nestedBreak && !nestedContinue) { // one run-once loop around the copies
+            Instruction* once = b.loop();
+            seq = once->block(2);
+        }
+        bool guard = false; // an earlier copy may have set the flag
+        for (size_t k = 0; k < jumps.size(); ++k) {
+            const CopyJumps& j = jumps[k];
+            if (!j.emits) continue; // e.g. `if (i == 2) continue;` in the copy for 2
+            b.setInsertBlock(seq);
+            b.setLoc(loc);
+            if (flag && guard) {
+                Instruction* g = b.ifElse(b.unary(UnaryOp::LogicalNot, b.load(flag)));
+                b.setInsertBlock(g->block(0));
             }
-            b.setInsertBlock(all);
-            if (!b.blockTerminated()) b.breakLoop();
-        } else if (p.hasContinue) {
-            for (size_t k = 0; k < p.values.size(); ++k) {
-                b.setInsertBlock(outer);
-                b.setLoc(loc);
-                if (a.flag && k > 0) {
-                    Instruction* guard = b.ifElse(b.unary(UnaryOp::LogicalNot, b.load(a.flag)));
-                    b.setInsertBlock(guard->block(0));
-                }
-                Block* once = runOnce(b)->block(2);
+            bool wrap = j.nestedContinue || (flag && j.nestedBreak);
+            if (wrap) {
+                Instruction* once = b.loop();
+                Block* body = once->block(2);
+                b.setInsertBlock(body);
                 copyBody(loop, p, p.values[k], r);
-                b.setInsertBlock(once);
+                b.setInsertBlock(body);
                 if (!b.blockTerminated()) b.breakLoop();
+            } else {
+                copyBody(loop, p, p.values[k], r);
             }
-        } else {
-            for (double v : p.values) {
-                b.setInsertBlock(outer);
-                copyBody(loop, p, v, r);
-                if (b.blockTerminated()) break;
-            }
+            guard = guard || j.nestedBreak;
+        }
+        if (seq != outer) {
+            b.setInsertBlock(seq);
+            if (!b.blockTerminated()) b.breakLoop();
         }
         active_.erase(loop);
         b.setInsertBlock(outer);
@@ -677,7 +780,8 @@ private:
     Module& m_;
     Planner& p_;
     std::unordered_map<const Value*, Constant*> counters_;
-    std::unordered_map<const Instruction*, Active> active_;
+    std::unordered_map<const Instruction*, Instruction*> active_; // loop -> its flag, or null
+    std::vector<Copy> copies_;
 };
 
 } // namespace
