@@ -365,8 +365,8 @@ private:
                 error("C3510", loc,
                       "array of samplers" + (d.name.empty() ? "" : " '" + d.name + "'") +
                           " indexed by a non-constant expression: " + versionName() +
-                          " only allows constant indices into arrays of samplers (GLSL 4.00 "
-                          "needed)" +
+                          " only allows constant indices into arrays of samplers" +
+                          (t_.es ? "" : " (GLSL 4.00 allows dynamically uniform ones)") +
                           (d.loop ? "; the enclosing loop (line " +
                                         std::to_string(d.loop->loc().line) +
                                         ") is not unrolled: " + d.why

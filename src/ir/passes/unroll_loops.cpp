@@ -242,6 +242,7 @@ LoopPlan analyzeLoop(const Instruction* loop, int maxIterations) {
     std::optional<double> start;
     const Instruction* step = nullptr;
     std::string bad;
+    bool inInit = false;
     std::function<void(const Block*)> uses = [&](const Block* b) {
         for (const Instruction* i : b->instructions()) {
             if (i == var) {
@@ -255,6 +256,7 @@ LoopPlan analyzeLoop(const Instruction* loop, int maxIterations) {
             }
             for (size_t k = 0; k < i->operands().size(); ++k) {
                 if (i->operand(k) != var) continue;
+                if (i->op() == Op::Load && inInit) bad = "its init reads the counter";
                 if (i->op() == Op::Load) continue;
                 if (i->op() == Op::Store && k == 0 && b == init && asConst(i->operand(1))) {
                     start = asConst(i->operand(1))->components()[0];
@@ -270,7 +272,10 @@ LoopPlan analyzeLoop(const Instruction* loop, int maxIterations) {
             for (const Block* c : i->blocks()) uses(c);
         }
     };
-    for (const Block* b : loop->blocks()) uses(b);
+    for (const Block* b : loop->blocks()) {
+        inInit = b == init;
+        uses(b);
+    }
     if (!bad.empty()) {
         p.why = bad;
         return p;
@@ -652,6 +657,7 @@ private:
     void copyBody(Instruction* loop, const LoopPlan& p, double v, ModuleRebuilder& r) {
         counters_[p.counter] = m_.constant(p.counter->type()->element(), {v});
         copies_.push_back({r.builder().insertBlock(), false});
+        copyBlock(loop->block(1), r); // pure: folds away, unless the body uses its values
         copyBlock(loop->block(2), r);
         copies_.pop_back();
         counters_.erase(p.counter);

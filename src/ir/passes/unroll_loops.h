@@ -24,20 +24,28 @@
 //
 // Each copy maps loads of the counter to its constant and folds scalar integer, bool and
 // float operators (not float / and %) whose operands became constants, so `layers[i]`,
-// `layers[i * 2 + 1]` and `layers[int(f)]` index with a literal; a constant index that folds
-// out of range (`w[i + 1]` in the last copy, typically behind an `if`) is clamped into the
-// array, vector or matrix -- in the loop it was undefined behaviour, as a literal it would be
-// a compile error. Inner loops of a copy are unrolled (or not) by the same rules.
+// `layers[i * 2 + 1]` and `layers[int(f)]` index with a literal; an `if` whose condition
+// folds is replaced by its taken block (`if (i == 2) continue;` disappears from the other
+// copies). A constant index that folds out of range (`w[i + 1]` in the last copy, typically
+// behind an `if`) is clamped into the array, vector or matrix -- in the loop it was undefined
+// behaviour, as a literal it would be a compile error. Inner loops of a copy are unrolled (or
+// not) by the same rules.
 //
-// break and continue of the unrolled loop:
-//   - neither: the copies follow one another in the enclosing block;
-//   - continue only: each copy is the body of a loop that runs once (`for (;;) { body; break;
-//     }`), and `continue` becomes that loop's `break`;
+// break and continue of the unrolled loop. One reached at the top level of a copy (not inside
+// an `if` that stays) ends the copy there -- continue: the next copy follows; break: no copies
+// follow. Conditional ones (found per copy before it is made, with the same folding):
+//   - continue only: that copy is the body of a loop that runs once (`while (true) { body;
+//     break; }`), and `continue` is that loop's `break`;
 //   - break only: all copies are in one loop that runs once, and `break` leaves it;
-//   - both: a local `bool unroll_break = false`; each copy is a run-once loop (continue is its
-//     break, break stores true first) and the copies after the first run only while the flag
-//     is false.
-// A copy that ends in a terminator (an unconditional break/return) ends the sequence.
+//   - both: a local `bool unroll_break = false`; copies with a conditional jump run once in
+//     a loop (continue is its break, break sets the flag first) and copies after one that may
+//     break run only while the flag is false.
+// A copy that leaves nothing (it ends before any instruction) is left out; one that ends in a
+// return or discard ends the sequence.
+//
+// Not handled: an index that reaches the array through a function parameter (a helper taking
+// the whole array and an int) -- there is no inlining; such an index is reported. A helper
+// taking one sampler, called with `layers[i]` in the loop, is fine: the index is in the loop.
 //
 // analyzeDynamicSamplerIndices predicts, without changing the module, which indices into
 // arrays of samplers stay non-constant after UnrollLoops with the same config, with the loop
