@@ -3,9 +3,11 @@
 // Design: generate() first runs UnrollLoops as the GLSL backend does below 4.00 (a loop
 // indexing an array of samplers with a compile-time trip count is unrolled, so the index is
 // a constant and Vulkan's shaderSampledImageArrayDynamicIndexing is not needed; canGenerate
-// warns, C3614, about an index that stays dynamic), then WidenVaryings as GLSL does (COLOR/
-// TEXCOORD/FOG varyings become float4), so the SPIR-V and GLSL interfaces match, and
-// ShadowSamplers (samplers read by shadow-compare lookups get Depth = 1 images). Then:
+// warns, C3614, about an index that stays dynamic), then WidenVaryings exactly as the GLSL
+// backend does (COLOR/TEXCOORD/FOG varyings become float4), so the SPIR-V and GLSL interfaces
+// match, ClipDistances (CLP0..CLP5 and the clip vertex CLPV become the ClipDistance built-in,
+// CLPV against the glstate.clip[i].plane uniforms) and ShadowSamplers (samplers read by
+// shadow-compare lookups get Depth = 1 images). Then:
 //   - every non-sampler uniform becomes a member (Cg name, OpMemberName) of one std140
 //     block `cgc_Uniforms` (variable `cgc_uniforms`, Binding 0 of the stage's set:
 //     DescriptorSet 0 for vertex programs, 1 for fragment programs);
@@ -18,6 +20,7 @@
 // so generate() never produces a module that fails validation.
 #include "spirv_internal.h"
 
+#include "ir/passes/clip_distances.h"
 #include "ir/passes/shadow_samplers.h"
 #include "ir/passes/unroll_loops.h"
 #include "ir/passes/widen_varyings.h"
@@ -149,8 +152,17 @@ public:
         case BuiltinVar::FrontFacing:
             want(in && m.stage() == Stage::Fragment && t->isScalar(), "a scalar fragment input");
             return;
+        case BuiltinVar::ClipDistance: // made by ClipDistances, after this check
+            return;
         case BuiltinVar::None:
             break;
+        }
+        // CLPn / CLPV: one element of the ClipDistance built-in (ClipDistances pass).
+        if (!in && m.stage() == Stage::Vertex &&
+            (clipDistanceIndex(info.semantic) >= 0 || info.semantic == "CLPV")) {
+            want(t->isScalar() || t->isVector(),
+                 info.semantic == "CLPV" ? "a float4 vertex output" : "a float vertex output");
+            return;
         }
         if (t->isStruct() || containsBool(t)) {
             want(false, "numeric (struct and bool interface variables are not supported)");
@@ -336,6 +348,9 @@ SpirvOutput generate(Module& m, const Profile& profile) {
     passes::WidenVaryingsConfig wc;
     wc.scalarFog = false;
     wc.replaced = &widened;
+    passes::ClipDistancesConfig cc;
+    cc.clipVertex = true; // SPIR-V has no clip vertex
+    passes::ClipDistances(m, cc);
     passes::WidenVaryings(m, wc);
     passes::ShadowSamplers(m);
 
@@ -413,8 +428,7 @@ SpirvOutput generate(Module& m, const Profile& profile) {
             if (w.relaxedPrecision && ModuleWriter::isRelaxedType(t))
                 w.memberDecorate(st, uint32_t(i), spv::DecorationRelaxedPrecision);
             w.uniformMember[g] = uint32_t(i);
-            const std::string& cg = g->uniform().cgName;
-            out.uniforms[g] = {cg.empty() ? g->name() : cg, int(descriptorSet), 0, int(off)};
+            out.uniforms[g] = {g->name(), int(descriptorSet), 0, int(off)}; // the member name
             off += l.size;
         }
         uint32_t var = w.id();
@@ -501,6 +515,10 @@ SpirvOutput generate(Module& m, const Profile& profile) {
         case BuiltinVar::FragDepth:
             bi = spv::BuiltInFragDepth;
             depthReplacing = true;
+            break;
+        case BuiltinVar::ClipDistance:
+            bi = spv::BuiltInClipDistance;
+            w.capabilities.insert(spv::CapabilityClipDistance);
             break;
         case BuiltinVar::None:
             break;
