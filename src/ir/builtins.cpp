@@ -1,6 +1,8 @@
 // Parses the signature strings of builtins.def once, at first use.
 #include "builtins.h"
 
+#include "ir.h"
+
 #include <cstdlib>
 #include <map>
 #include <mutex>
@@ -32,6 +34,10 @@ TypePattern parsePattern(std::string_view s) {
     size_t i = 0;
     if (i < s.size() && s[i] == 'o') {
         p.isOut = true;
+        ++i;
+    }
+    if (i < s.size() && s[i] == 'k') {
+        p.texelOffset = true;
         ++i;
     }
     char base = i < s.size() ? s[i++] : 'v';
@@ -88,6 +94,31 @@ BuiltinSignature parseSignature(std::string_view s) {
     return sig;
 }
 
+bool samePattern(const TypePattern& a, const TypePattern& b) {
+    return a.base == b.base && a.dims == b.dims && a.dim[0] == b.dim[0] && a.dim[1] == b.dim[1] &&
+           a.sampler == b.sampler && a.isOut == b.isOut && a.texelOffset == b.texelOffset &&
+           a.floatKind == b.floatKind;
+}
+
+// Links each overload ending in a texel offset to its twin without one (builtins.def lists
+// both; a missing twin is a table bug, caught at first use).
+void linkTexelOffsets(BuiltinInfo& info) {
+    for (BuiltinSignature& sig : info.overloads) {
+        if (sig.params.empty() || !sig.params.back().texelOffset) continue;
+        for (size_t j = 0; j < info.overloads.size(); ++j) {
+            const BuiltinSignature& base = info.overloads[j];
+            if (base.params.size() + 1 != sig.params.size() ||
+                !samePattern(base.result, sig.result))
+                continue;
+            bool same = true;
+            for (size_t k = 0; k < base.params.size() && same; ++k)
+                same = samePattern(base.params[k], sig.params[k]);
+            if (same) sig.texelOffsetBase = static_cast<int>(j);
+        }
+        if (sig.texelOffsetBase < 0) std::abort();
+    }
+}
+
 struct Tables {
     std::vector<BuiltinInfo> infos;
     std::map<std::string, size_t, std::less<>> byName;
@@ -106,6 +137,7 @@ const Tables& tables() {
                 if (sp == std::string_view::npos) break;
                 sigs.remove_prefix(sp + 1);
             }
+            linkTexelOffsets(info);
             t.byName.emplace(r.name, t.infos.size());
             t.infos.push_back(std::move(info));
         }
@@ -147,6 +179,33 @@ BuiltinAlias findBuiltinAlias(std::string_view name) {
 
 const char* builtinName(BuiltinFn fn) {
     return builtinInfo(fn).name;
+}
+
+int withoutTexelOffset(BuiltinFn fn, int overload) {
+    const BuiltinInfo& info = builtinInfo(fn);
+    if (overload < 0 || size_t(overload) >= info.overloads.size()) return overload;
+    int base = info.overloads[size_t(overload)].texelOffsetBase;
+    return base < 0 ? overload : base;
+}
+
+std::string texelOffsetProblem(const Instruction& inst) {
+    int i = texelOffsetOperand(inst.builtin(), inst.overload());
+    if (i < 0 || size_t(i) >= inst.operands().size()) return {};
+    const Value* v = inst.operand(size_t(i));
+    if (v->valueKind() != Value::Kind::Constant)
+        return "its texel offset is not a compile-time constant";
+    for (double d : static_cast<const Constant*>(v)->components())
+        if (d < kMinTexelOffset || d > kMaxTexelOffset)
+            return "its texel offset is outside " + std::to_string(kMinTexelOffset) + ".." +
+                   std::to_string(kMaxTexelOffset);
+    return {};
+}
+
+int texelOffsetOperand(BuiltinFn fn, int overload) {
+    const BuiltinInfo& info = builtinInfo(fn);
+    if (overload < 0 || size_t(overload) >= info.overloads.size()) return -1;
+    const BuiltinSignature& sig = info.overloads[size_t(overload)];
+    return sig.texelOffsetBase < 0 ? -1 : static_cast<int>(sig.params.size()) - 1;
 }
 
 } // namespace cgc::ir

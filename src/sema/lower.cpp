@@ -84,6 +84,7 @@ private:
     std::vector<double> uniformDefault(Expr* init, const ir::Type* t);
     bool flattenConstant(Expr* e, const ir::Type* t, std::vector<double>& out, int depth);
     std::optional<std::vector<double>> constantValue(Expr* e, int depth);
+    ir::Value* texelOffset(Expr* e, const std::string& callee);
     ir::Value* one(const ir::Type* t) { return m_.splatConstant(t, 1.0); }
 
     TranslationUnit& tu_;
@@ -970,6 +971,30 @@ Lowerer::callArgs(const std::vector<Expr*>& args, const std::vector<bool>& isOut
     return out;
 }
 
+// The texel offset argument of a texture lookup as an IR constant: GLSL's *Offset functions
+// and SPIR-V's ConstOffset take a constant expression, and only -8..7 is guaranteed by every
+// implementation (C1073 otherwise).
+ir::Value* Lowerer::texelOffset(Expr* e, const std::string& callee) {
+    auto v = constantValue(e, 0);
+    if (!v || v->size() != size_t(e->type->componentCount())) {
+        diags_.error("C1073", e->loc,
+                     "texel offset of \"" + callee +
+                         "\" must be a compile-time constant (literals, const variables and "
+                         "their arithmetic)");
+        return zeroValue(e->type);
+    }
+    for (double d : *v)
+        if (d < ir::kMinTexelOffset || d > ir::kMaxTexelOffset) {
+            diags_.error("C1073", e->loc,
+                         "texel offset " + std::to_string(static_cast<long long>(d)) + " of \"" +
+                             callee + "\" is outside " + std::to_string(ir::kMinTexelOffset) +
+                             ".." + std::to_string(ir::kMaxTexelOffset) +
+                             ", the range every GLSL and Vulkan implementation supports");
+            return zeroValue(e->type);
+        }
+    return m_.constant(e->type, *v);
+}
+
 ir::Value* Lowerer::lowerCall(CallExpr* e) {
     std::vector<bool> isOut;
     std::vector<std::pair<LValue, ir::Instruction*>> writeBacks;
@@ -993,7 +1018,16 @@ ir::Value* Lowerer::lowerCall(CallExpr* e) {
         auto fn = static_cast<ir::BuiltinFn>(e->builtin);
         const ir::BuiltinSignature& sig = ir::builtinInfo(fn).overloads.at(e->builtinOverload);
         for (const auto& p : sig.params) isOut.push_back(p.isOut);
-        std::vector<ir::Value*> args = callArgs(e->args, isOut, writeBacks);
+        // A texel offset is an immediate of the lookup: folded here, never a computed value.
+        int offset = ir::texelOffsetOperand(fn, e->builtinOverload);
+        std::vector<Expr*> values = e->args;
+        if (offset >= 0) {
+            values.erase(values.begin() + offset);
+            isOut.erase(isOut.begin() + offset);
+        }
+        std::vector<ir::Value*> args = callArgs(values, isOut, writeBacks);
+        if (offset >= 0)
+            args.insert(args.begin() + offset, texelOffset(e->args[size_t(offset)], e->callee));
         result = b_.builtin(fn, e->builtinOverload, e->type, args);
     }
     for (auto& [lv, tmp] : writeBacks) storeLValue(lv, b_.load(tmp));

@@ -910,6 +910,13 @@ const ir::Type* Checker::checkBuiltinCall(CallExpr* e, const ir::BuiltinInfo& in
                 sig.params[i].isOut
                     ? (e->args[i]->type == pt ? ConversionRank::Exact : ConversionRank::None)
                     : conversionRank(e->args[i]->type, pt, isUntypedConstant(e->args[i]));
+            // A texel offset: an int, smeared, or an int vector of the offset's size.
+            if (sig.params[i].texelOffset) {
+                const ir::Type* a = e->args[i]->type;
+                bool intArg = a->isNumeric() && a->scalarKind() == ScalarKind::Int &&
+                              (a->isScalar() || a == pt);
+                if (!intArg) r = ConversionRank::None;
+            }
             // Narrowing a vector argument is legal Cg but never the intended overload.
             if (r == ConversionRank::Implicit &&
                 e->args[i]->type->componentCount() > pt->componentCount() &&

@@ -144,6 +144,14 @@ const Case kCases[] = {
     {"C1072", "glslf", "main_f", "",
      "interface I { float f(); };\nfloat4 main_f() : COLOR {\n  I x;\n  return x.f(); }\n", 4,
      "x.f()"},
+    {"C1073", "glslf", "main_f", "",
+     "float4 main_f(float2 uv : TEXCOORD0, uniform sampler2D s, uniform int2 k) : COLOR {\n"
+     "  return tex2D(s, uv, k); }\n",
+     2, "k)"},
+    {"C1073", "spirvf", "main_f", "",
+     "float4 main_f(float2 uv : TEXCOORD0, uniform sampler2D s) : COLOR {\n"
+     "  return tex2D(s, uv, int2(0, 8)); }\n",
+     2, "int2(0, 8)"},
     {"C3509", "glslf", "main_f", "", kMixedCompare, 3, "uv)"},
     {"C3613", "spirvf", "main_f", "", kMixedCompare, 3, "uv)"},
     {"C1115", "glslf", "main_f", "", "float4 main_f() : COLOR {\n  return float4(1, 2); }\n", 2,

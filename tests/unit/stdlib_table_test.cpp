@@ -94,6 +94,15 @@ std::vector<Generated> generatePrograms() {
                 for (size_t i = 0; i < sig.params.size(); ++i) {
                     std::string t = spell(sig.params[i], sizes);
                     std::string a = "a" + std::to_string(i);
+                    if (sig.params[i].texelOffset) {
+                        // A constant: a smeared scalar, then a vector of the offset's size.
+                        const char* lit = variant == 0  ? "-1"
+                                          : t == "int2" ? "int2(1, -2)"
+                                          : t == "int3" ? "int3(1, -2, 3)"
+                                                        : "7";
+                        args += std::string(i ? ", " : "") + lit;
+                        continue;
+                    }
                     if (sig.params[i].isOut)
                         outs += "    " + t + " " + a + ";\n";
                     else

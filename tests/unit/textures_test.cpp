@@ -1,5 +1,5 @@
 // The texture library through the whole compiler (docs/textures.md): shadow-compare lookups,
-// their diagnostics (code, line, column), and both backends' spelling of them.
+// texel offsets, their diagnostics (code, line, column), and both backends' spelling of them.
 #include "cgc/compiler.h"
 
 #include "glslang_check.h"
@@ -115,6 +115,141 @@ TEST(Textures, SpirvShadowLookupsUseDrefInstructions) {
     EXPECT_NE(r.output.find("OpImageSampleProjDrefImplicitLod"), std::string::npos) << r.output;
     EXPECT_NE(r.output.find("OpImageSampleDrefImplicitLod"), std::string::npos) << r.output;
     EXPECT_NE(r.output.find("OpImageSampleDrefExplicitLod"), std::string::npos) << r.output;
+}
+
+// ---- texel offsets (the texelOff overloads of the reference pages)
+
+const char* kOffsets =
+    "float4 main_f(float4 t : TEXCOORD0, uniform sampler2D s, uniform sampler3D v) : COLOR {\n"
+    "    const int2 o = int2(-2, 3);\n"
+    "    float4 a = tex2D(s, t.xy, int2(1, -1));\n"
+    "    float4 b = tex2D(s, t.xy, 2);\n"
+    "    float4 c = tex2Dlod(s, t, int2(-8, 7));\n"
+    "    float4 d = tex2Dfetch(s, int4(t), int2(0, 1));\n"
+    "    float4 e = tex2Dproj(s, t, o);\n"
+    "    float4 f = tex2Dbias(s, t, int2(1, 0) * 2);\n"
+    "    float4 g = tex2D(s, t.xy, t.zw, t.wz, -1);\n"
+    "    float4 h = tex3D(v, t.xyz, int3(1, 2, 3));\n"
+    "    return a + b + c + d + e + f + g + h;\n"
+    "}\n";
+
+TEST(Textures, TexelOffsetsBecomeGlslOffsetFunctions) {
+    for (const char* version : {"330", "300es"}) {
+        cgc::CompileResult r = compile(kOffsets, "glslf", version);
+        ASSERT_TRUE(r.success) << version << "\n" << r.diagnosticText;
+        for (const char* want :
+             {"textureOffset(s, t.xy, ivec2(1, -1))", "textureOffset(s, t.xy, ivec2(2))",
+              "textureLodOffset(s, t.xy, t.w, ivec2(-8, 7))", "texelFetchOffset(s, ",
+              "ivec2(0, 1))", "textureProjOffset(s, t, ivec2(-2, 3))",
+              "textureOffset(s, t.xy, ivec2(2, 0), t.w)",
+              "textureGradOffset(s, t.xy, t.zw, t.wz, ivec2(-1))",
+              "textureOffset(v, t.xyz, ivec3(1, 2, 3))"})
+            EXPECT_NE(r.output.find(want), std::string::npos) << want << "\n" << r.output;
+        auto v = cgc::test::compileGlsl(cgc::test::GlslStage::Fragment, r.output);
+        EXPECT_TRUE(v.ok) << v.log << r.output;
+    }
+}
+
+TEST(Textures, TexelOffsetsOf1DAndRectAndShadowLookups) {
+    const char* src =
+        "float4 main_f(float4 t : TEXCOORD0, uniform sampler1D l, uniform samplerRECT r,\n"
+        "              uniform sampler2D sm) : COLOR {\n"
+        "    return tex1D(l, t.x, 3) + tex1Dlod(l, t, -4) + texRECT(r, t.xy, int2(1, 1))\n"
+        "         + texRECTfetch(r, int4(t), 2) + tex2D(sm, t.xyz, int2(0, -1))\n"
+        "         + tex2Dcmplod(sm, t, 1);\n"
+        "}\n";
+    cgc::CompileResult r = compile(src, "glslf", "330");
+    ASSERT_TRUE(r.success) << r.diagnosticText;
+    for (const char* want :
+         {"textureOffset(l, t.x, 3)", "textureLodOffset(l, t.x, t.w, -4)",
+          "textureOffset(r, t.xy, ivec2(1))", "texelFetchOffset(r, ", "uniform sampler2DShadow sm;",
+          "textureOffset(sm, t.xyz, ivec2(0, -1))", "textureLodOffset(sm, t.xyz, t.w, ivec2(1))"})
+        EXPECT_NE(r.output.find(want), std::string::npos) << want << "\n" << r.output;
+    auto v = cgc::test::compileGlsl(cgc::test::GlslStage::Fragment, r.output);
+    EXPECT_TRUE(v.ok) << v.log << r.output;
+    EXPECT_TRUE(compile(src, "spirvf").success);
+}
+
+TEST(Textures, TexelOffsetsAreConstOffsetInSpirv) {
+    cgc::CompileOptions o;
+    o.profile = "spirvf";
+    o.entry = "main_f";
+    o.profileOptions = {"text"};
+    cgc::CompileResult r = cgc::compileSource(kOffsets, "offsets.cg", o);
+    ASSERT_TRUE(r.success) << r.diagnosticText;
+    size_t n = 0;
+    for (size_t p = r.output.find("ConstOffset"); p != std::string::npos;
+         p = r.output.find("ConstOffset", p + 1))
+        ++n;
+    EXPECT_EQ(n, 8u) << r.output; // every lookup of kOffsets
+    EXPECT_NE(r.output.find("Lod|ConstOffset"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("Bias|ConstOffset"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("Grad|ConstOffset"), std::string::npos) << r.output;
+}
+
+TEST(Textures, TexelOffsetsNeedGlsl130OrEs300) {
+    for (const char* version : {"110", "120", "100"}) {
+        cgc::CompileResult r = compile(kOffsets, "glslf", version);
+        EXPECT_FALSE(r.success) << version;
+        const cgc::Diagnostic* d = findCode(r, "C3004");
+        ASSERT_TRUE(d) << version << "\n" << r.diagnosticText;
+        EXPECT_EQ(d->loc.line, 3u) << r.diagnosticText;
+        EXPECT_NE(d->message.find("texel offsets"), std::string::npos) << d->message;
+    }
+}
+
+TEST(Textures, TexelOffsetMustBeAConstantInRange) {
+    struct Bad {
+        const char* call;
+        const char* at; // the argument the caret is under
+        const char* says;
+    };
+    const Bad bad[] = {
+        {"tex2D(s, uv, k)", "k)", "compile-time constant"},
+        {"tex2D(s, uv, int2(k.x, 1))", "int2(k.x", "compile-time constant"},
+        {"tex2Dlod(s, uv.xyxy, int2(8, 0))", "int2(8", "outside -8..7"},
+        {"tex2Dfetch(s, int4(0), -9)", "-9", "outside -8..7"},
+    };
+    for (const Bad& b : bad) {
+        std::string line = std::string("    return ") + b.call + ";\n";
+        std::string src = "float4 main_f(float2 uv : TEXCOORD0, uniform sampler2D s,\n"
+                          "              uniform int2 k) : COLOR {\n" +
+                          line + "}\n";
+        for (const char* profile : {"glslf", "spirvf"}) {
+            cgc::CompileResult r = compile(src, profile, "");
+            EXPECT_FALSE(r.success) << b.call;
+            const cgc::Diagnostic* d = findCode(r, "C1073");
+            ASSERT_TRUE(d) << b.call << "\n" << r.diagnosticText;
+            EXPECT_EQ(d->loc.line, 3u);
+            EXPECT_EQ(d->loc.column, line.find(b.at) + 1) << b.call << "\n" << r.diagnosticText;
+            EXPECT_NE(d->message.find(b.says), std::string::npos) << d->message;
+        }
+    }
+}
+
+TEST(Textures, TexelOffsetOverloadsTakeIntOfTheTexturesDimension) {
+    // A scalar int smears; an int vector must match the coordinate dimension; floats do not
+    // convert (no overload).
+    const char* good[] = {"tex2D(s, uv, 1)", "tex2D(s, uv, int2(1, 2))", "tex1D(l, uv.x, 1)",
+                          "tex3D(v, uv.xyy, int3(1, 0, -1))", "tex3D(v, uv.xyy, 1)"};
+    const char* bad[] = {"tex2D(s, uv, 1.0)",          "tex2D(s, uv, int3(1, 2, 3))",
+                         "tex1D(l, uv.x, int2(1, 2))", "tex3D(v, uv.xyy, int2(1, 1))",
+                         "texCUBE(c, uv.xyy, 1)",      "tex2D(s, uv, float2(1, 1))"};
+    auto program = [](const char* call) {
+        return std::string("float4 main_f(float2 uv : TEXCOORD0, uniform sampler2D s, uniform "
+                           "sampler1D l,\n  uniform sampler3D v, uniform samplerCUBE c) : COLOR "
+                           "{\n    return ") +
+               call + ";\n}\n";
+    };
+    for (const char* call : good) {
+        cgc::CompileResult r = compile(program(call), "glslf", "330");
+        EXPECT_TRUE(r.success) << call << "\n" << r.diagnosticText;
+    }
+    for (const char* call : bad) {
+        cgc::CompileResult r = compile(program(call), "glslf", "330");
+        EXPECT_FALSE(r.success) << call;
+        EXPECT_TRUE(findCode(r, "C1013")) << call << "\n" << r.diagnosticText;
+    }
 }
 
 } // namespace

@@ -72,6 +72,11 @@
 //     (+Proj, Lod, GradARB) before, shadow2DEXT / shadow2DProjEXT on ES 1.00
 //     (GL_EXT_shadow_samplers); 1D coordinates become vec3(x, 0, compare); the result is
 //     smeared to vec4 (legacy: .r of the vec4 result). Cube shadows need 1.30 / ES 3.00.
+//   texel-offset overloads (a trailing int / int2 / int3, builtins.def `k`): lowered as the
+//   form without the offset, whose lookup becomes textureOffset / textureProjOffset /
+//   textureLodOffset / textureGradOffset / texelFetchOffset with the constant offset (after
+//   the coordinate, before a bias, for textureOffset / textureProjOffset; last otherwise);
+//   1.30+ / ES 3.00 only (C3004 before: the legacy functions have no offsets)
 #include "glsl_builtins.h"
 
 #include <iterator>
@@ -88,14 +93,16 @@ namespace {
 class Call {
 public:
     Call(FunctionPrinter& fp, const Instruction& inst)
-        : fp(fp), inst(inst), ctx(fp.ctx()), t(ctx.target), args_(inst.operands().size()) {}
+        : fp(fp), inst(inst), ctx(fp.ctx()), t(ctx.target), args_(inst.operands().size()),
+          offset_(texelOffsetOperand(inst.builtin(), inst.overload())) {}
 
     FunctionPrinter& fp;
     const Instruction& inst;
     EmitContext& ctx;
     const Target& t;
 
-    int overload() const { return inst.overload(); }
+    // A texel-offset overload is lowered as its offset-less twin (see fn()).
+    int overload() const { return withoutTexelOffset(inst.builtin(), inst.overload()); }
     size_t size() const { return inst.operands().size(); }
     const Type* type(size_t i) const { return inst.operand(i)->type(); }
     const Type* result() const { return inst.type(); }
@@ -137,7 +144,20 @@ public:
         consumed_[i] = true;
         return p;
     }
-    Expr fn(const std::string& name, const std::vector<Expr>& a) { return callExpr(name, a); }
+    // With a texel offset, the lookup itself (texture, textureProj, textureLod, textureGrad,
+    // texelFetch) becomes its *Offset form: the offset after the coordinate for texture /
+    // textureProj (a bias follows it), last for the others.
+    Expr fn(const std::string& name, const std::vector<Expr>& a) {
+        if (offset_ < 0 || offsetDone_) return callExpr(name, a);
+        bool afterCoord = name == "texture" || name == "textureProj";
+        if (!afterCoord && name != "textureLod" && name != "textureGrad" && name != "texelFetch")
+            return callExpr(name, a);
+        offsetDone_ = true;
+        std::vector<Expr> with = a;
+        Expr off = arg(size_t(offset_));
+        with.insert(afterCoord && with.size() > 2 ? with.begin() + 2 : with.end(), off);
+        return callExpr(name + "Offset", with);
+    }
     Expr all(const std::string& name) {
         std::vector<Expr> a;
         for (size_t i = 0; i < size(); ++i) a.push_back(arg(i));
@@ -172,6 +192,8 @@ public:
 private:
     std::vector<std::optional<Expr>> args_;
     std::map<size_t, bool> consumed_;
+    int offset_ = -1; // operand index of a texel offset
+    bool offsetDone_ = false;
 };
 
 using R = std::optional<Expr>;
@@ -1193,6 +1215,14 @@ std::string builtinUnsupported(const Target& t, const Instruction& inst, bool sh
         return "it is only available in fragment programs";
     if (info.stages == BuiltinStages::Vertex && !t.vertex)
         return "it is only available in vertex programs";
+    int offset = texelOffsetOperand(inst.builtin(), inst.overload());
+    if (offset >= 0) {
+        if (t.legacy()) return "texel offsets (textureOffset & co) need GLSL 1.30 or GLSL ES 3.00";
+        std::string bad = texelOffsetProblem(inst);
+        if (!bad.empty()) return bad;
+    }
+    // Arguments of the offset-less form.
+    size_t args = inst.operands().size() - (offset >= 0 ? 1 : 0);
     switch (inst.builtin()) {
     case BuiltinFn::BitCount:
     case BuiltinFn::BitfieldExtract:
@@ -1227,8 +1257,7 @@ std::string builtinUnsupported(const Target& t, const Instruction& inst, bool sh
         bool cube = fn == BuiltinFn::TexCUBE;
         if (cube && t.legacy())
             return "shadow-compare lookups of cube textures need GLSL 1.30 or GLSL ES 3.00";
-        bool plain2D =
-            (fn == BuiltinFn::Tex2D && inst.operands().size() == 2) || fn == BuiltinFn::Tex2DProj;
+        bool plain2D = (fn == BuiltinFn::Tex2D && args == 2) || fn == BuiltinFn::Tex2DProj;
         if (t.es && t.legacy() && !plain2D)
             return "GLSL ES 1.00 (GL_EXT_shadow_samplers) has only shadow2DEXT and "
                    "shadow2DProjEXT; this shadow-compare form needs GLSL ES 3.00";
@@ -1254,7 +1283,7 @@ std::string builtinUnsupported(const Target& t, const Instruction& inst, bool sh
     if ((inst.builtin() == BuiltinFn::TexRECTFetch || inst.builtin() == BuiltinFn::TexRECTSize) &&
         !t.desktopAtLeast(140))
         return "texelFetch and textureSize on rectangle textures need GLSL 1.40";
-    bool grad = inst.operands().size() == 4;
+    bool grad = args == 4;
     switch (inst.builtin()) {
     case BuiltinFn::Tex1D:
     case BuiltinFn::Tex1DProj:

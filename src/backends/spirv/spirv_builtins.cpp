@@ -34,6 +34,8 @@
 //   coordinates (and explicit derivatives) divided by OpImageQuerySizeLod(image, 0);
 //   texRECTproj: Proj lookups of (xy / size, q); texRECTlod/bias: plain lookups (one level);
 //   texRECTfetch: OpImageFetch of the texel, Lod 0; texRECTsize: the level-0 size (docs/spirv.md).
+//   Texel-offset overloads: the form without the offset, its lookup with the ConstOffset image
+//   operand (last, after Bias / Lod / Grad); RECT offsets unchanged (ConstOffset counts texels).
 #include "spirv_internal.h"
 
 namespace cgc::spirv {
@@ -46,7 +48,12 @@ struct B {
     FunctionEmitter& fe;
     const Instruction& inst;
     ModuleWriter& w;
-    B(FunctionEmitter& fe, const Instruction& inst) : fe(fe), inst(inst), w(fe.w) {}
+    B(FunctionEmitter& fe, const Instruction& inst)
+        : fe(fe), inst(inst), w(fe.w), offset(texelOffsetOperand(inst.builtin(), inst.overload())) {
+    }
+    // A texel-offset overload is emitted as its offset-less twin plus ConstOffset (see op()).
+    int overload() const { return withoutTexelOffset(inst.builtin(), inst.overload()); }
+    int offset; // operand index of a texel offset, or -1
     const Type* ty(size_t i) const { return inst.operand(i)->type(); }
     uint32_t a(size_t i) { return fe.value(inst.operand(i)); }
     uint32_t rt() { return w.type(inst.type()); }
@@ -61,7 +68,37 @@ struct B {
     }
     uint32_t c(const Type* t, double v) { return w.splatConst(t, v); }
     uint32_t op(spv::Op o, uint32_t t, std::vector<uint32_t> ops) {
+        if (offset >= 0) addConstOffset(o, ops);
         return fe.op(o, t, std::move(ops));
+    }
+    // The texel offset as the ConstOffset image operand of the lookup: after the sampled
+    // image, the coordinate (and Dref), in the mask's bit order, so after a Bias, Lod or Grad.
+    void addConstOffset(spv::Op o, std::vector<uint32_t>& ops) {
+        size_t fixed = 0;
+        switch (o) {
+        case spv::OpImageSampleImplicitLod:
+        case spv::OpImageSampleExplicitLod:
+        case spv::OpImageSampleProjImplicitLod:
+        case spv::OpImageSampleProjExplicitLod:
+        case spv::OpImageFetch:
+            fixed = 2;
+            break;
+        case spv::OpImageSampleDrefImplicitLod:
+        case spv::OpImageSampleDrefExplicitLod:
+        case spv::OpImageSampleProjDrefImplicitLod:
+        case spv::OpImageSampleProjDrefExplicitLod:
+            fixed = 3;
+            break;
+        default:
+            return;
+        }
+        uint32_t id = fe.value(inst.operand(size_t(offset)));
+        if (ops.size() > fixed)
+            ops[fixed] |= spv::ImageOperandsConstOffsetMask;
+        else
+            ops.push_back(spv::ImageOperandsConstOffsetMask);
+        ops.push_back(id);
+        offset = -1; // one lookup per call
     }
     // Lanes of a vector argument as a new vector (or scalar for one lane).
     uint32_t lanes(uint32_t v, std::vector<uint32_t> l) {
@@ -529,23 +566,23 @@ uint32_t lower(B& b) {
     case BuiltinFn::Unpack4Ubyte:
         return b.unpack(4, 0, 255);
     case BuiltinFn::Tex1D:
-        if (b.shadow() && in.overload() == 1) return b.dref({0}, 1, false);
-        if (b.shadow() && in.overload() == 3) return b.dref({0}, 1, false, B::Extra::Grad);
-        if (in.overload() == 2) return b.grad({});
-        if (in.overload() == 3) return b.grad({0});
-        return b.sample(in.overload() == 1 ? b.lanes(b.a(1), {0}) : b.a(1), false);
+        if (b.shadow() && b.overload() == 1) return b.dref({0}, 1, false);
+        if (b.shadow() && b.overload() == 3) return b.dref({0}, 1, false, B::Extra::Grad);
+        if (b.overload() == 2) return b.grad({});
+        if (b.overload() == 3) return b.grad({0});
+        return b.sample(b.overload() == 1 ? b.lanes(b.a(1), {0}) : b.a(1), false);
     case BuiltinFn::Tex1DProj:
-        if (b.shadow() && in.overload() == 1) return b.dref({0, 2}, 1, true);
-        return b.sample(in.overload() == 1 ? b.lanes(b.a(1), {0, 2}) : b.a(1), true);
+        if (b.shadow() && b.overload() == 1) return b.dref({0, 2}, 1, true);
+        return b.sample(b.overload() == 1 ? b.lanes(b.a(1), {0, 2}) : b.a(1), true);
     case BuiltinFn::Tex2D:
-        if (b.shadow() && in.overload() == 1) return b.dref({0, 1}, 2, false);
-        if (b.shadow() && in.overload() == 3) return b.dref({0, 1}, 2, false, B::Extra::Grad);
-        if (in.overload() == 2) return b.grad({});
-        if (in.overload() == 3) return b.grad({0, 1});
-        return b.sample(in.overload() == 1 ? b.lanes(b.a(1), {0, 1}) : b.a(1), false);
+        if (b.shadow() && b.overload() == 1) return b.dref({0, 1}, 2, false);
+        if (b.shadow() && b.overload() == 3) return b.dref({0, 1}, 2, false, B::Extra::Grad);
+        if (b.overload() == 2) return b.grad({});
+        if (b.overload() == 3) return b.grad({0, 1});
+        return b.sample(b.overload() == 1 ? b.lanes(b.a(1), {0, 1}) : b.a(1), false);
     case BuiltinFn::Tex2DProj:
         if (b.shadow()) return b.dref({0, 1, 3}, 2, true);
-        return b.sample(in.overload() == 1 ? b.lanes(b.a(1), {0, 1, 3}) : b.a(1), true);
+        return b.sample(b.overload() == 1 ? b.lanes(b.a(1), {0, 1, 3}) : b.a(1), true);
     case BuiltinFn::Tex2DLod:
         return b.lod({0, 1});
     case BuiltinFn::Tex2DBias:
@@ -563,14 +600,14 @@ uint32_t lower(B& b) {
     case BuiltinFn::Tex2DCmpLod:
         return b.dref({0, 1}, 2, false, B::Extra::Lod);
     case BuiltinFn::Tex1DArray:
-        if (in.overload() == 1) return b.dref({0, 1}, 2, false);
-        if (in.overload() == 2) return b.grad({});
-        if (in.overload() == 3) return b.dref({0, 1}, 2, false, B::Extra::Grad);
+        if (b.overload() == 1) return b.dref({0, 1}, 2, false);
+        if (b.overload() == 2) return b.grad({});
+        if (b.overload() == 3) return b.dref({0, 1}, 2, false, B::Extra::Grad);
         return b.sample(b.a(1), false);
     case BuiltinFn::Tex1DArrayProj: {
         uint32_t t = b.a(1);
         uint32_t f2 = w.vectorType(w.floatType(), 2);
-        if (in.overload() == 0)
+        if (b.overload() == 0)
             return b.sample(
                 b.op(spv::OpCompositeConstruct, f2, {b.divLane(t, 0, 2), b.lanes(t, {1})}), false);
         uint32_t coord = b.op(spv::OpCompositeConstruct, f2, {b.divLane(t, 0, 3), b.lanes(t, {1})});
@@ -596,9 +633,9 @@ uint32_t lower(B& b) {
     case BuiltinFn::Tex1DArraySize:
         return b.size(2);
     case BuiltinFn::Tex2DArray:
-        if (in.overload() == 1) return b.dref({0, 1, 2}, 3, false);
-        if (in.overload() == 2) return b.grad({});
-        if (in.overload() == 3) return b.dref({0, 1, 2}, 3, false, B::Extra::Grad);
+        if (b.overload() == 1) return b.dref({0, 1, 2}, 3, false);
+        if (b.overload() == 2) return b.grad({});
+        if (b.overload() == 3) return b.dref({0, 1, 2}, 3, false, B::Extra::Grad);
         return b.sample(b.a(1), false);
     case BuiltinFn::Tex2DArrayProj: {
         uint32_t t = b.a(1);
@@ -617,7 +654,7 @@ uint32_t lower(B& b) {
     case BuiltinFn::TexCUBEArraySize:
         return b.size(3);
     case BuiltinFn::TexCUBEArray:
-        if (in.overload() == 1) return b.grad({});
+        if (b.overload() == 1) return b.grad({});
         return b.sample(b.a(1), false);
     case BuiltinFn::TexCUBEArrayLod:
         return b.op(spv::OpImageSampleExplicitLod, b.rt(),
@@ -656,14 +693,14 @@ uint32_t lower(B& b) {
     case BuiltinFn::Tex3DSize:
         return b.size(3);
     case BuiltinFn::Tex3D:
-        if (in.overload() == 1) return b.grad({});
+        if (b.overload() == 1) return b.grad({});
         return b.sample(b.a(1), false);
     case BuiltinFn::TexCUBE:
-        if (b.shadow() && in.overload() == 1) return b.dref({0, 1, 2}, 3, false);
-        if (b.shadow() && in.overload() == 3) return b.dref({0, 1, 2}, 3, false, B::Extra::Grad);
-        if (in.overload() == 1) return b.sample(b.lanes(b.a(1), {0, 1, 2}), false);
-        if (in.overload() == 2) return b.grad({});
-        if (in.overload() == 3) return b.grad({0, 1, 2});
+        if (b.shadow() && b.overload() == 1) return b.dref({0, 1, 2}, 3, false);
+        if (b.shadow() && b.overload() == 3) return b.dref({0, 1, 2}, 3, false, B::Extra::Grad);
+        if (b.overload() == 1) return b.sample(b.lanes(b.a(1), {0, 1, 2}), false);
+        if (b.overload() == 2) return b.grad({});
+        if (b.overload() == 3) return b.grad({0, 1, 2});
         return b.sample(b.a(1), false);
     case BuiltinFn::Tex3DProj:
         return b.sample(b.a(1), true);
@@ -677,22 +714,22 @@ uint32_t lower(B& b) {
     }
     case BuiltinFn::TexRECT: {
         uint32_t xy = b.rectNorm(b.lanes(b.a(1), {0, 1}));
-        if (in.overload() >= 2) {
+        if (b.overload() >= 2) {
             uint32_t size = b.rectSize();
             std::vector<uint32_t> grad{spv::ImageOperandsGradMask,
                                        b.op(spv::OpFDiv, b.f2(), {b.a(2), size}),
                                        b.op(spv::OpFDiv, b.f2(), {b.a(3), size})};
-            if (b.shadow() && in.overload() == 3)
+            if (b.shadow() && b.overload() == 3)
                 return b.drefOp(xy, b.lanes(b.a(1), {2}), false, grad);
             std::vector<uint32_t> ops{b.a(0), xy};
             ops.insert(ops.end(), grad.begin(), grad.end());
             return b.op(spv::OpImageSampleExplicitLod, b.rt(), ops);
         }
-        if (b.shadow() && in.overload() == 1) return b.drefOp(xy, b.lanes(b.a(1), {2}), false, {});
+        if (b.shadow() && b.overload() == 1) return b.drefOp(xy, b.lanes(b.a(1), {2}), false, {});
         return b.sample(xy, false);
     }
     case BuiltinFn::TexRECTProj:
-        if (in.overload() == 0) return b.sample(b.rectProjCoord(2), true);
+        if (b.overload() == 0) return b.sample(b.rectProjCoord(2), true);
         if (b.shadow()) return b.drefOp(b.rectProjCoord(3), b.lanes(b.a(1), {2}), true, {});
         return b.sample(b.rectProjCoord(3), true);
     case BuiltinFn::TexRECTLod: // one level: a plain lookup, as in GLSL
@@ -742,6 +779,11 @@ bool builtinSupported(const Instruction& inst, Stage stage, std::string& why) {
     const BuiltinInfo& info = builtinInfo(inst.builtin());
     if (info.stages == BuiltinStages::Fragment && stage != Stage::Fragment) {
         why = std::string(info.name) + " is only available in fragment programs";
+        return false;
+    }
+    std::string offset = texelOffsetProblem(inst);
+    if (!offset.empty()) {
+        why = std::string(info.name) + ": " + offset;
         return false;
     }
     for (const Value* v : inst.operands()) {

@@ -8,6 +8,7 @@
 namespace cgc::ir::passes {
 
 SamplerUse builtinSamplerUse(BuiltinFn fn, int overload) {
+    overload = withoutTexelOffset(fn, overload); // an offset changes no sampler use
     switch (fn) {
     case BuiltinFn::Tex1D:
     case BuiltinFn::Tex2D:
