@@ -310,12 +310,13 @@ TEST(StdlibTable, PrefixedTextureFunctionsCompileAndReportBadArguments) {
             EXPECT_TRUE(check.ok) << check.log << "\n" << r.output;
         }
     }
-    // Wrong arguments: the base function's overload diagnostic, with a line; a user function of
-    // an alias's name is called instead of the alias.
+    // Wrong arguments (five scalars would smear into tex2D(s, float2, dx, dy, int2 offset); a
+    // float offset matches nothing): the base function's overload diagnostic, with a line; a
+    // user function of an alias's name is called instead of the alias.
     cgc::CompileOptions o;
     o.profile = "glslf";
     cgc::CompileResult bad = cgc::compileSource(
-        "float4 main(uniform sampler2D s) : COLOR {\n    return h4tex2D(s, 1, 2, 3, 4);\n}\n",
+        "float4 main(uniform sampler2D s) : COLOR {\n    return h4tex2D(s, 1, 2, 3, 4.5);\n}\n",
         "bad.cg", o);
     EXPECT_FALSE(bad.success);
     ASSERT_FALSE(bad.diagnostics.empty());

@@ -1262,6 +1262,9 @@ std::string builtinUnsupported(const Target& t, const Instruction& inst, bool sh
             return "GLSL ES 1.00 (GL_EXT_shadow_samplers) has only shadow2DEXT and "
                    "shadow2DProjEXT; this shadow-compare form needs GLSL ES 3.00";
     }
+    if (offset >= 0 && shadow && inst.builtin() == BuiltinFn::Tex2DArray && args == 2 &&
+        !t.desktopAtLeast(430))
+        return "textureOffset on sampler2DArrayShadow needs GLSL 4.30 (GLSL ES has none)";
     bool fetchOrSize = false;
     switch (inst.builtin()) {
     case BuiltinFn::Tex1DFetch:
