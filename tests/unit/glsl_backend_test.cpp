@@ -1932,6 +1932,10 @@ std::unique_ptr<Module> oneBuiltin(BuiltinFn fn, int overload, int n, bool verte
             args.push_back(b.load(uniform(*m, "s" + std::to_string(args.size()), ty)));
         } else if (p.isOut) {
             args.push_back(b.var("out" + std::to_string(args.size()), ty));
+        } else if (p.texelOffset) { // an immediate: a constant within -8..7
+            std::vector<double> off;
+            for (int i = 0; i < ty->componentCount(); ++i) off.push_back(double(i) - 1);
+            args.push_back(m->constant(ty, off));
         } else {
             args.push_back(fromA(ty));
         }

@@ -749,7 +749,10 @@ struct BuiltinCase {
     std::string text, diagnostics;
 };
 
-BuiltinCase buildBuiltinCase(BuiltinFn fn, int overload, int n, Stage stage, uint32_t version) {
+// constOffsets: texel offsets as constants within -8..7 (else loads of a variable, which
+// canGenerate refuses).
+BuiltinCase buildBuiltinCase(BuiltinFn fn, int overload, int n, Stage stage, uint32_t version,
+                             bool constOffsets = true) {
     auto m = std::make_unique<Module>(stage);
     Types t(*m);
     Builder b(*m);
@@ -778,6 +781,13 @@ BuiltinCase buildBuiltinCase(BuiltinFn fn, int overload, int n, Stage stage, uin
         std::vector<double> comps(size_t(pt->componentCount()));
         for (size_t c = 0; c < comps.size(); ++c)
             comps[c] = pt->scalarKind() == SK::Bool ? double(c % 2) : 0.25 + double(c + i);
+        if (sig.params[i].texelOffset) {
+            for (size_t c = 0; c < comps.size(); ++c) comps[c] = double(c) - 1;
+            if (constOffsets) {
+                args.push_back(m->constant(pt, comps));
+                continue;
+            }
+        }
         Instruction* v = b.var("a" + std::to_string(i), pt, m->constant(pt, comps));
         args.push_back(sig.params[i].isOut ? static_cast<Value*>(v) : b.load(v));
     }
@@ -824,6 +834,25 @@ TEST(SpirvBackend, EveryBuiltinOverloadValidates) {
     }
     EXPECT_GT(generated, 300);
     EXPECT_GT(refused, 0);
+}
+
+// Lowering folds texel offsets (C1073 otherwise); a module built through the IR API with a
+// computed one is refused, not emitted with an invalid ConstOffset.
+TEST(SpirvBackend, NonConstantTexelOffsetIsRefused) {
+    const BuiltinInfo& info = builtinInfo(BuiltinFn::Tex2D);
+    int overload = -1;
+    for (size_t o = 0; o < info.overloads.size() && overload < 0; ++o)
+        if (info.overloads[o].texelOffsetBase >= 0) overload = int(o);
+    ASSERT_GE(overload, 0);
+    BuiltinCase c =
+        buildBuiltinCase(BuiltinFn::Tex2D, overload, 1, Stage::Fragment, 0x00010000u, false);
+    EXPECT_FALSE(c.ok);
+    EXPECT_NE(c.diagnostics.find("C3611"), std::string::npos) << c.diagnostics;
+    EXPECT_NE(c.diagnostics.find("texel offset is not a compile-time constant"), std::string::npos)
+        << c.diagnostics;
+    c = buildBuiltinCase(BuiltinFn::Tex2D, overload, 1, Stage::Fragment, 0x00010000u);
+    EXPECT_TRUE(c.ok) << c.diagnostics;
+    expectContains(c.text, "ConstOffset");
 }
 
 TEST(SpirvBackend, BuiltinLoweringsUseCgMeanings) {
