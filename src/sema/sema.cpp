@@ -42,6 +42,8 @@ const ir::Type* builtinNumericType(ir::TypeTable& types, const std::string& name
 
 const ir::Type* samplerType(ir::TypeTable& types, const std::string& name) {
     if (name == "sampler") return types.sampler(ir::SamplerDim::Generic);
+    // NV_explicit_multisample's renderbuffer sampler reads a multisample 2D texture.
+    if (name == "samplerRBUF") return types.sampler(ir::SamplerDim::Dim2DMS);
     if (!name.starts_with("sampler")) return nullptr;
     ir::SamplerDim d = ir::samplerDimFromName(name.substr(7));
     return d == ir::SamplerDim::Generic ? nullptr : types.sampler(d);
@@ -99,6 +101,16 @@ const ir::Type* Checker::resolveStruct(StructDecl* s) {
         if (!ft) continue;
         ft = applyArrayDims(ft, f->arrayDims, f->loc, false, f->typeSpec.isPacked);
         f->type = ft;
+        const ir::Type* element = ft;
+        while (element->isArray()) element = element->element();
+        if (isInterfaceType(element))
+            diags_.error("C1072", f->loc,
+                         "member \"" + f->name + "\" of \"" + s->name + "\" has interface type \"" +
+                             typeName(element) +
+                             "\": cgc resolves calls through interfaces at compile time, from "
+                             "locals and parameters only, and a struct member cannot say which "
+                             "implementation it holds (use a parameter or local of the interface "
+                             "type, or a member of the implementing struct's type)");
         if (std::any_of(members.begin(), members.end(),
                         [&](const ir::StructMember& m) { return m.name == f->name; }))
             diags_.error("C1014", f->loc, "redefinition of member \"" + f->name + "\"");
@@ -330,6 +342,13 @@ void Checker::declareFunctionSignature(FunctionDecl* f) {
         p->scope = VarDecl::Scope::Parameter;
         const ir::Type* pt = resolveType(p->typeSpec);
         if (pt) p->type = applyArrayDims(pt, p->arrayDims, p->loc, true, p->typeSpec.isPacked);
+        if (pt && isInterfaceType(pt) && p->quals.direction != ParamDirection::None &&
+            p->quals.direction != ParamDirection::In)
+            diags_.error("C1072", p->loc,
+                         "parameter \"" + p->name + "\" of interface type \"" + typeName(pt) +
+                             "\" is an out parameter: cgc resolves calls through interfaces at "
+                             "compile time, so the caller must pass the implementation in (an "
+                             "`in` parameter), not receive it");
     }
 }
 
@@ -685,7 +704,7 @@ void Checker::checkEntrySemantics(FunctionDecl* entry) {
                 known = vertexInputSemantic(c).has_value();
             else if (vertex)
                 known = c == "POSITION" || c == "PSIZE" || varyingSemantic(c).has_value() ||
-                        c == "CLPV";
+                        c == "CLPV" || clipDistanceIndex(c) >= 0;
             else if (!output)
                 known = c == "WPOS" || c == "POSITION" || c == "FACE" ||
                         (varyingSemantic(c).has_value() && !isBackColor(c));

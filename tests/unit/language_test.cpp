@@ -119,18 +119,18 @@ TEST(Language, UnsizedParameterIsSpecialisedPerLength) {
 
 TEST(Language, NonSquareMatricesAtGlsl110) {
     // GLSL 1.10 stores non-square matrices as arrays of rows (ir/passes/matrix_rows.h):
-    // everything compiles except what GLSL 1.10 cannot do with arrays: return them from a
-    // function, or pass them between stages.
+    // everything compiles; functions return them through an `out` parameter.
     const char* ok = "uniform float4x3 M;\n"
                      "float3 f(float2x3 a, float3 v) { return mul(v, transpose(a)).xyx; }\n"
                      "float4 main(float3 n : TEXCOORD0) : COLOR {\n"
                      " float2x3 a = float2x3(n, n.zyx) * 2;\n"
                      " return float4(f(a, n), mul(M, n).x); }";
     EXPECT_EQ(errors(ok, "version=110"), "");
+    // Returning one goes through an `out` parameter (ReturnThroughOutParam).
     EXPECT_EQ(errors("float3x2 f(float x) { return float3x2(x, 1, 2, 3, 4, 5); }\n"
                      "float4 main() : COLOR {\n return f(0)[0].xyxy; }",
                      "version=110"),
-              "C3505:1");
+              "");
     EXPECT_EQ(errors("float3x2 f(float x) { return float3x2(x, 1, 2, 3, 4, 5); }\n"
                      "float4 main() : COLOR {\n return f(0)[0].xyxy; }",
                      "version=120"),
@@ -216,6 +216,19 @@ TEST(Language, InterfaceObjectsAreResolvedAtCompileTime) {
     EXPECT_EQ(errors("interface I { float get(); };\nstruct S : I { float get() { return 1; } };\n"
                      "float4 main(I i : TEXCOORD0) : COLOR {\n return i.get(); }"),
               "C1072:3");
+    // A struct member, or an array member, of interface type cannot say what it holds.
+    EXPECT_EQ(errors(d + "struct Holder { float k;\n Op op; };\n"
+                         "float4 main() : COLOR { return 1; }"),
+              "C1072:5");
+    EXPECT_EQ(errors(d + "struct Holder {\n Op ops[2]; };\nfloat4 main() : COLOR { return 1; }"),
+              "C1072:5");
+    // An out / inout parameter of interface type would hand an implementation back.
+    EXPECT_EQ(errors(d + "void pick(\n out Op o) { Twice t; o = t; }\n"
+                         "float4 main() : COLOR { return 1; }"),
+              "C1072:5");
+    EXPECT_EQ(errors(d + "float use(\n inout Op o) { return o.get(1); }\n"
+                         "float4 main() : COLOR { return 1; }"),
+              "C1072:5");
     // A local assigned in both branches of an if, with the same implementation, is fine.
     EXPECT_EQ(errors(d + "float4 main(float2 uv : TEXCOORD0) : COLOR { Half h, g;\n Op o;\n"
                          " if (uv.x > 0) o = h; else o = g;\n return o.get(1); }"),
