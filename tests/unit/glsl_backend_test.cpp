@@ -1892,7 +1892,10 @@ const Type* instantiate(TypeTable& T, const TypePattern& p, int n) {
 }
 
 // float4 main_f(float4 a : TEXCOORD0) { return (float4)builtin(args from a...); }
-std::unique_ptr<Module> oneBuiltin(BuiltinFn fn, int overload, int n, bool vertex) {
+// constOffsets: texel offsets as constants within -8..7 (else read from `a`, which
+// canGenerate refuses).
+std::unique_ptr<Module> oneBuiltin(BuiltinFn fn, int overload, int n, bool vertex,
+                                   bool constOffsets = true) {
     auto m = std::make_unique<Module>(vertex ? Stage::Vertex : Stage::Fragment);
     Types t(*m);
     TypeTable& T = t.T;
@@ -1932,7 +1935,7 @@ std::unique_ptr<Module> oneBuiltin(BuiltinFn fn, int overload, int n, bool verte
             args.push_back(b.load(uniform(*m, "s" + std::to_string(args.size()), ty)));
         } else if (p.isOut) {
             args.push_back(b.var("out" + std::to_string(args.size()), ty));
-        } else if (p.texelOffset) { // an immediate: a constant within -8..7
+        } else if (p.texelOffset && constOffsets) { // an immediate: a constant in -8..7
             std::vector<double> off;
             for (int i = 0; i < ty->componentCount(); ++i) off.push_back(double(i) - 1);
             args.push_back(m->constant(ty, off));
@@ -2013,6 +2016,26 @@ TEST(GlslBackend, EveryBuiltinOverloadCompilesWhereSupported) {
     }
     EXPECT_GT(compiled, 1500);
     EXPECT_GT(rejected, 0);
+}
+
+// Lowering folds texel offsets (C1073 otherwise); a module built through the IR API with a
+// computed one is refused (C3004), not printed as invalid GLSL.
+TEST(GlslBackend, NonConstantTexelOffsetIsRefused) {
+    const BuiltinInfo& info = builtinInfo(BuiltinFn::Tex2D);
+    int overload = -1;
+    for (size_t o = 0; o < info.overloads.size() && overload < 0; ++o)
+        if (info.overloads[o].texelOffsetBase >= 0) overload = int(o);
+    ASSERT_GE(overload, 0);
+    Profile p = profileFor(Stage::Fragment, {330, false});
+    DiagnosticEngine d;
+    EXPECT_FALSE(glsl::canGenerate(*oneBuiltin(BuiltinFn::Tex2D, overload, 1, false, false), p, d));
+    std::string text = diagText(d);
+    EXPECT_NE(text.find("C3004"), std::string::npos) << text;
+    EXPECT_NE(text.find("texel offset is not a compile-time constant"), std::string::npos) << text;
+    DiagnosticEngine ok;
+    auto m = oneBuiltin(BuiltinFn::Tex2D, overload, 1, false);
+    ASSERT_TRUE(glsl::canGenerate(*m, p, ok)) << diagText(ok);
+    EXPECT_NE(glsl::generate(*m, p).code.find("textureOffset("), std::string::npos);
 }
 
 // Lowering copies a Cg in-parameter it assigns into a local of the same name; GLSL
