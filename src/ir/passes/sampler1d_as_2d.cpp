@@ -49,6 +49,34 @@ private:
     // (d, 0): a 1D derivative as a 2D one.
     Value* deriv(Value* d) { return vec({d, constLike(d, 0)}); }
 
+    // A 1D texel offset `off` as the 2D one (off, 0) (texel rows do not move).
+    Value* offset2D(Value* off) {
+        const Type* i2 = T_.vector(ScalarKind::Int, 2);
+        if (off->valueKind() == Value::Kind::Constant)
+            return m_.constant(i2, {static_cast<Constant*>(off)->components()[0], 0});
+        return b().construct(i2, {off, m_.constant(T_.scalar(ScalarKind::Int), {0})});
+    }
+    // The overload of fn that is `overload` with a texel offset appended.
+    static int withTexelOffset(BuiltinFn fn, int overload) {
+        const BuiltinInfo& info = builtinInfo(fn);
+        for (size_t j = 0; j < info.overloads.size(); ++j)
+            if (info.overloads[j].texelOffsetBase == overload) return static_cast<int>(j);
+        return -1;
+    }
+    // The 2D call replacing inst: `args` after the sampler, then the offset if inst had one.
+    bool emit(Instruction* inst, ModuleRebuilder& r, Value* sampler, Value* offset, BuiltinFn fn,
+              int overload, std::vector<Value*> args) {
+        args.insert(args.begin(), sampler);
+        if (offset) {
+            int withOffset = withTexelOffset(fn, overload);
+            if (withOffset < 0) return false; // no 2D form with an offset: left as it was
+            overload = withOffset;
+            args.push_back(offset2D(offset));
+        }
+        r.map(inst, b().builtin(fn, overload, r.newType(inst->type()), args));
+        return true;
+    }
+
     bool visit(Instruction* inst, ModuleRebuilder& r) {
         if (inst->op() != Op::Builtin) return false;
         std::vector<Value*> a;
@@ -57,16 +85,22 @@ private:
         // (sampler2DArray).
         if (a.empty() || !a[0]->type()->isSampler()) return false;
         SamplerDim dim = a[0]->type()->samplerDim();
-        if (dim == SamplerDim::Dim2DArray) return visitArray(inst, r, a);
-        if (dim != SamplerDim::Dim2D) return false;
-        int ov = inst->overload();
+        if (dim != SamplerDim::Dim2DArray && dim != SamplerDim::Dim2D) return false;
+        // A texel-offset overload is handled as its twin without the offset, which is put back
+        // (as (off, 0)) on the 2D call.
+        Value* offset = nullptr;
+        int offsetAt = texelOffsetOperand(inst->builtin(), inst->overload());
+        if (offsetAt >= 0 && offsetAt < static_cast<int>(a.size())) {
+            offset = a[size_t(offsetAt)];
+            a.erase(a.begin() + offsetAt);
+        }
+        int ov = withoutTexelOffset(inst->builtin(), inst->overload());
+        if (dim == SamplerDim::Dim2DArray) return visitArray(inst, r, a, ov, offset);
         const Type* rt = r.newType(inst->type());
         Value* s = a[0];
         Value* t = a.size() > 1 ? a[1] : nullptr;
         auto call = [&](BuiltinFn fn, int overload, std::vector<Value*> args) {
-            args.insert(args.begin(), s);
-            r.map(inst, b().builtin(fn, overload, rt, args));
-            return true;
+            return emit(inst, r, s, offset, fn, overload, std::move(args));
         };
         switch (inst->builtin()) {
         case BuiltinFn::Tex1D: {
@@ -120,14 +154,12 @@ private:
 
     // 1D array lookups (layer after x, then the compare value) as 2D array ones at
     // (x, 0.5, layer).
-    bool visitArray(Instruction* inst, ModuleRebuilder& r, const std::vector<Value*>& a) {
-        int ov = inst->overload();
+    bool visitArray(Instruction* inst, ModuleRebuilder& r, const std::vector<Value*>& a, int ov,
+                    Value* offset) {
         const Type* rt = r.newType(inst->type());
         Value* t = a.size() > 1 ? a[1] : nullptr;
         auto call = [&](BuiltinFn fn, int overload, std::vector<Value*> args) {
-            args.insert(args.begin(), a[0]);
-            r.map(inst, b().builtin(fn, overload, rt, args));
-            return true;
+            return emit(inst, r, a[0], offset, fn, overload, std::move(args));
         };
         switch (inst->builtin()) {
         case BuiltinFn::Tex1DArray: {
