@@ -5,7 +5,9 @@
 #include "cgc/compiler.h"
 
 #include <gtest/gtest.h>
+#include <spirv/unified1/spirv.hpp>
 
+#include <set>
 #include <stdexcept>
 
 namespace cgrender {
@@ -171,6 +173,84 @@ TEST(SpirvLayout, SamplerArraysAreOneBindingWithACount) {
         EXPECT_EQ(s.count, s.name == "layers" ? 3u : 1u) << s.name;
         EXPECT_EQ(s.isArray, s.name == "layers") << s.name;
     }
+}
+
+
+TEST(SpirvLayout, CubeArrayAndBufferSamplers) {
+    // cgc's SPIR-V: a samplerCUBEARRAY is a combined image sampler of a Cube, Arrayed = 1
+    // image; a samplerBUF is the bare Dim Buffer image (Sampled = 1): a uniform texel buffer.
+    ModuleLayout l = readModuleLayout(compileSpirv(
+        "float4 main_f(float2 uv : TEXCOORD0, uniform samplerCUBEARRAY cubes,"
+        " uniform samplerBUF buf, uniform sampler2D plain) : COLOR"
+        " { return texCUBEARRAY(cubes, float4(1, 0, 0, 1)) + texBUF(buf, int(uv.x * 4))"
+        " + tex2D(plain, uv); }",
+        "spirvf", "main_f"));
+    ASSERT_EQ(l.samplers.size(), 3u);
+    std::set<uint32_t> bindings;
+    for (const SamplerBinding& s : l.samplers) {
+        bindings.insert(s.binding);
+        EXPECT_EQ(s.set, 1u) << s.name;
+        EXPECT_FALSE(s.depth) << s.name;
+        EXPECT_FALSE(s.multisampled) << s.name;
+        EXPECT_EQ(s.count, 1u) << s.name;
+        if (s.name == "cubes") {
+            EXPECT_EQ(s.dim, SamplerDim::Cube);
+            EXPECT_TRUE(s.arrayed);
+            EXPECT_FALSE(s.texelBuffer());
+        } else if (s.name == "buf") {
+            EXPECT_EQ(s.dim, SamplerDim::Buffer);
+            EXPECT_FALSE(s.arrayed);
+            EXPECT_TRUE(s.texelBuffer());
+        } else {
+            EXPECT_EQ(s.name, "plain");
+            EXPECT_EQ(s.dim, SamplerDim::Dim2D);
+            EXPECT_FALSE(s.texelBuffer());
+        }
+    }
+    EXPECT_EQ(bindings.size(), 3u); // distinct bindings
+}
+
+// A hand-assembled module: `glslang -V` spells GLSL's samplerBuffer as an OpTypeSampledImage of
+// a Dim Buffer image (SPIR-V 1.0), which is a uniform texel buffer too; a storage texel buffer
+// (imageBuffer: Sampled = 2) is not a sampler and is not reported.
+std::vector<uint32_t> bufferModule(bool wrapInSampledImage, uint32_t sampled) {
+    std::vector<uint32_t> w = {spv::MagicNumber, 0x00010000, 0, 100, 0};
+    auto op = [&w](spv::Op o, std::initializer_list<uint32_t> operands) {
+        w.push_back(uint32_t(operands.size() + 1) << 16 | uint32_t(o));
+        w.insert(w.end(), operands);
+    };
+    const uint32_t kFloat = 1, kImage = 2, kSampled = 3, kPtr = 4, kVar = 5, kLoaded = 6;
+    // OpName %5 "buf" ("buf\0" is one word).
+    op(spv::OpName, {kVar, uint32_t('b') | uint32_t('u') << 8 | uint32_t('f') << 16});
+    op(spv::OpDecorate, {kVar, uint32_t(spv::DecorationDescriptorSet), 1});
+    op(spv::OpDecorate, {kVar, uint32_t(spv::DecorationBinding), 3});
+    op(spv::OpTypeFloat, {kFloat, 32});
+    op(spv::OpTypeImage, {kImage, kFloat, uint32_t(spv::DimBuffer), 0, 0, 0, sampled,
+                          uint32_t(sampled == 2 ? spv::ImageFormatRgba32f
+                                                : spv::ImageFormatUnknown)});
+    uint32_t varType = kImage;
+    if (wrapInSampledImage) {
+        op(spv::OpTypeSampledImage, {kSampled, kImage});
+        varType = kSampled;
+    }
+    op(spv::OpTypePointer, {kPtr, uint32_t(spv::StorageClassUniformConstant), varType});
+    op(spv::OpVariable, {kPtr, kVar, uint32_t(spv::StorageClassUniformConstant)});
+    op(spv::OpLoad, {varType, kLoaded, kVar});
+    return w;
+}
+
+TEST(SpirvLayout, GlslangSamplerBufferIsATexelBuffer) {
+    for (bool wrapped : {true, false}) {
+        ModuleLayout l = readModuleLayout(bufferModule(wrapped, 1));
+        ASSERT_EQ(l.samplers.size(), 1u) << wrapped;
+        const SamplerBinding& s = l.samplers[0];
+        EXPECT_EQ(s.name, "buf");
+        EXPECT_EQ(s.set, 1u);
+        EXPECT_EQ(s.binding, 3u);
+        EXPECT_EQ(s.dim, SamplerDim::Buffer);
+        EXPECT_TRUE(s.texelBuffer());
+    }
+    EXPECT_TRUE(readModuleLayout(bufferModule(false, 2)).samplers.empty());
 }
 
 } // namespace

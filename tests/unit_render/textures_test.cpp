@@ -141,6 +141,56 @@ TEST(Textures, FacesAndLayers) {
     expectRgba(texel(d, 0, 0, 1), 0.75f, 0, 0, 1);
 }
 
+// cubearray: k cubes of 1x1 faces, colour 6c + f at layer 6c + f; buffer: a row of texels.
+TEST(Textures, CubeArray) {
+    std::string spec = "cubearray";
+    for (int c = 0; c < 2; ++c)
+        for (int f = 0; f < 6; ++f)
+            spec += ":" + std::to_string(0.1 * (f + 1)) + "," + std::to_string(0.25 + 0.5 * c) +
+                    ",0,1";
+    TextureData t = make(spec);
+    EXPECT_EQ(t.kind, TextureKind::Cube);
+    EXPECT_TRUE(t.arrayed);
+    EXPECT_EQ(t.width, 1);
+    EXPECT_EQ(t.height, 1);
+    EXPECT_EQ(t.depth, 12);
+    EXPECT_FALSE(t.linearFilter);
+    EXPECT_TRUE(t.clampToEdge);
+    expectConsistent(t);
+    expectRgba(texel(t, 0, 0, 0), 0.1f, 0.25f, 0, 1);  // cube 0 +X
+    expectRgba(texel(t, 0, 0, 3), 0.4f, 0.25f, 0, 1);  // cube 0 -Y
+    expectRgba(texel(t, 0, 0, 6), 0.1f, 0.75f, 0, 1);  // cube 1 +X
+    expectRgba(texel(t, 0, 0, 11), 0.6f, 0.75f, 0, 1); // cube 1 -Z
+    // One cube is the smallest cube array; faces: stays a plain (non-arrayed) cube.
+    TextureData one = make("cubearray:1,0,0,1:0,1,0,1:0,0,1,1:1,1,0,1:1,0,1,1:0,1,1,1");
+    EXPECT_TRUE(one.arrayed);
+    EXPECT_EQ(one.depth, 6);
+    expectRgba(texel(one, 0, 0, 5), 0, 1, 1, 1);
+}
+
+TEST(Textures, Buffer) {
+    TextureData t = make("buffer:0.1,0,0,1:0.2,0.6,0,1:0.3,0,0.25,1:0.4,0,0,0.3");
+    EXPECT_EQ(t.kind, TextureKind::Buffer);
+    EXPECT_FALSE(t.arrayed);
+    EXPECT_EQ(t.width, 4);
+    EXPECT_EQ(t.height, 1);
+    EXPECT_EQ(t.depth, 1);
+    expectConsistent(t);
+    expectRgba(texel(t, 0, 0), 0.1f, 0, 0, 1);
+    expectRgba(texel(t, 1, 0), 0.2f, 0.6f, 0, 1);
+    expectRgba(texel(t, 3, 0), 0.4f, 0, 0, 0.3f);
+    TextureData single = make("buffer:-2,0.5,3,1");
+    EXPECT_EQ(single.width, 1);
+    expectRgba(texel(single, 0, 0), -2, 0.5f, 3, 1); // values pass through unclamped
+    // The largest buffer the spec allows (Vulkan's guaranteed maxTexelBufferElements).
+    std::string big = "buffer";
+    for (int i = 0; i < 65536; ++i) big += ":0,0,0,1";
+    EXPECT_EQ(make(big).width, 65536);
+    std::string error;
+    EXPECT_FALSE(cgrender::makeTexture(big + ":0,0,0,1", error).has_value());
+    EXPECT_NE(error.find("65536"), std::string::npos) << error;
+}
+
 // --- envcube -------------------------------------------------------------------------------
 
 bool isSky(const float* p) {
@@ -522,6 +572,15 @@ TEST(Textures, BadSpecs) {
                          "layers",
                          "layers:1,0,0",
                          "layers1d:x,0,0,1",
+                         "cubearray",
+                         "cubearray:1,0,0,1",
+                         "cubearray:1,0,0,1:1,0,0,1:1,0,0,1:1,0,0,1:1,0,0,1",
+                         "cubearray:1,0,0,1:1,0,0,1:1,0,0,1:1,0,0,1:1,0,0,1:1,0,0,1:1,0,0,1",
+                         "cubearray:1,0,0,1:1,0,0,1:1,0,0,1:1,0,0,1:1,0,0,1:1,0,0",
+                         "buffer",
+                         "buffer:",
+                         "buffer:1,0,0",
+                         "buffer:1,0,0,1:x,0,0,1",
                          "phantom:0",
                          "phantom:100000",
                          "image:",
@@ -542,15 +601,36 @@ TEST(Textures, Defaults) {
     EXPECT_STREQ(cgrender::defaultTextureSpec(TextureKind::Tex2D), "checker");
     EXPECT_STREQ(cgrender::defaultTextureSpec(TextureKind::Tex3D), "phantom");
     EXPECT_STREQ(cgrender::defaultTextureSpec(TextureKind::Cube), "envcube");
-    for (TextureKind k :
-         {TextureKind::Tex1D, TextureKind::Tex2D, TextureKind::Tex3D, TextureKind::Cube}) {
-        TextureData t = cgrender::defaultTexture(k);
-        EXPECT_EQ(t.kind, k);
-        expectConsistent(t);
-        EXPECT_FALSE(t.texels.empty());
-        TextureData bySpec = make(cgrender::defaultTextureSpec(k));
-        EXPECT_EQ(t.texels, bySpec.texels);
-    }
+    for (TextureKind k : {TextureKind::Tex1D, TextureKind::Tex2D, TextureKind::Tex3D,
+                          TextureKind::Cube, TextureKind::Buffer})
+        for (bool arrayed : {false, true}) {
+            TextureData t = cgrender::defaultTexture(k, arrayed);
+            EXPECT_EQ(t.kind, k);
+            // Arrayed defaults exist for the kinds that have arrays (1D, 2D, cube).
+            bool hasArrays = k != TextureKind::Tex3D && k != TextureKind::Buffer;
+            EXPECT_EQ(t.arrayed, arrayed && hasArrays) << int(k);
+            expectConsistent(t);
+            EXPECT_FALSE(t.texels.empty());
+            TextureData bySpec = make(cgrender::defaultTextureSpec(k, arrayed));
+            EXPECT_EQ(t.texels, bySpec.texels);
+        }
+    EXPECT_STREQ(cgrender::defaultTextureSpec(TextureKind::Cube, false), "envcube");
+    // The cube array default: two cubes, the second the first at half intensity.
+    TextureData ca = cgrender::defaultTexture(TextureKind::Cube, true);
+    EXPECT_EQ(ca.depth, 12);
+    expectRgba(texel(ca, 0, 0, 0), 1, 0, 0, 1);    // cube 0 +X red
+    expectRgba(texel(ca, 0, 0, 2), 0, 1, 0, 1);    // cube 0 +Y green
+    expectRgba(texel(ca, 0, 0, 11), 0.5f, 0.5f, 0, 1); // cube 1 -Z half yellow
+    for (int f = 0; f < 6; ++f)
+        for (int ch = 0; ch < 3; ++ch)
+            EXPECT_FLOAT_EQ(texel(ca, 0, 0, 6 + f)[ch], 0.5f * texel(ca, 0, 0, f)[ch]);
+    TextureData buf = cgrender::defaultTexture(TextureKind::Buffer);
+    EXPECT_EQ(buf.width, 4);
+    expectRgba(texel(buf, 2, 0), 0, 0, 1, 1);
+    expectRgba(texel(buf, 3, 0), 1, 1, 1, 1);
+    TextureData l2 = cgrender::defaultTexture(TextureKind::Tex2D, true);
+    EXPECT_EQ(l2.depth, 3);
+    expectRgba(texel(l2, 0, 0, 1), 0, 1, 0, 1);
 }
 
 } // namespace

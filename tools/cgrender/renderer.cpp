@@ -62,6 +62,8 @@ TextureKind kindOf(SamplerDim d) {
         return TextureKind::Tex3D;
     case SamplerDim::Cube:
         return TextureKind::Cube;
+    case SamplerDim::Buffer:
+        return TextureKind::Buffer;
     default:
         return TextureKind::Tex2D;
     }
@@ -77,6 +79,8 @@ const char* kindName(TextureKind k) {
         return "3D";
     case TextureKind::Cube:
         return "cube";
+    case TextureKind::Buffer:
+        return "buffer";
     }
     return "?";
 }
@@ -86,6 +90,7 @@ struct BoundTexture {
     VkSampler sampler = VK_NULL_HANDLE;
     TextureKind kind = TextureKind::Tex2D;
     bool arrayed = false;
+    VkBufferView bufferView = VK_NULL_HANDLE; // kind Buffer: a uniform texel buffer
 };
 
 struct PassTarget {
@@ -211,7 +216,8 @@ private:
                 throw std::runtime_error(spec + ": a shadow-compare sampler needs a depth "
                                                 "texture; pass outputs are colour images");
             if (!passSampler_) passSampler_ = vk_.createSampler(true, true);
-            return {it->second.color->view, passSampler_, TextureKind::Tex2D};
+            return {it->second.color->view, passSampler_, TextureKind::Tex2D, false,
+                    VK_NULL_HANDLE};
         }
         std::string key = depthCompare ? spec + "#depth" : spec;
         auto it = textures_.find(key);
@@ -219,6 +225,16 @@ private:
         std::string error;
         auto data = makeTexture(spec, error);
         if (!data) throw std::runtime_error("texture '" + spec + "': " + error);
+        if (data->kind == TextureKind::Buffer) {
+            // A samplerBUF: a uniform texel buffer (R32G32B32A32_SFLOAT), no image or sampler.
+            if (depthCompare)
+                throw std::runtime_error("texture '" + spec +
+                                         "': a buffer texture cannot be a depth texture");
+            BoundTexture t;
+            t.kind = TextureKind::Buffer;
+            t.bufferView = vk_.createTexelBuffer(data->texels);
+            return textures_.emplace(key, t).first->second;
+        }
         VkFormat format = VK_FORMAT_R32G32B32A32_SFLOAT;
         if (depthCompare) {
             if (data->kind == TextureKind::Tex3D)
@@ -251,7 +267,18 @@ private:
             break;
         case TextureKind::Cube:
             view = VK_IMAGE_VIEW_TYPE_CUBE, layers = 6, flags = VK_IMAGE_CREATE_CUBE_COMPATIBLE_BIT;
+            if (data->arrayed) {
+                // A cube array: 6k layers, face f of cube c at layer 6c + f.
+                if (!vk_.cubeArrays())
+                    throw std::runtime_error("texture '" + spec +
+                                             "': the device has no imageCubeArray feature, so "
+                                             "cube array textures (samplerCUBEARRAY) cannot be "
+                                             "bound");
+                view = VK_IMAGE_VIEW_TYPE_CUBE_ARRAY, layers = uint32_t(data->depth);
+            }
             break;
+        case TextureKind::Buffer:
+            break; // handled above
         }
         GpuImage& img = vk_.createImage(
             type, view, format, uint32_t(data->width), uint32_t(data->height), depth, layers,
@@ -260,7 +287,7 @@ private:
         vk_.uploadImage(img, data->texels);
         BoundTexture t{img.view,
                        vk_.createSampler(data->linearFilter, data->clampToEdge, depthCompare),
-                       data->kind, data->arrayed};
+                       data->kind, data->arrayed, VK_NULL_HANDLE};
         return textures_.emplace(key, t).first->second;
     }
 
@@ -370,8 +397,13 @@ private:
                     }
         TextureKind k = kindOf(s.dim);
         std::string shown = s.isArray ? cgName + "[" + std::to_string(element) + "]" : cgName;
-        warn("sampler '" + shown + "' has no texture; using " + defaultTextureSpec(k));
-        return defaultTextureSpec(k);
+        warn("sampler '" + shown + "' has no texture; using " + defaultTextureSpec(k, s.arrayed));
+        return defaultTextureSpec(k, s.arrayed);
+    }
+
+    static VkDescriptorType descriptorType(const SamplerBinding& s) {
+        return s.texelBuffer() ? VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER
+                               : VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
     }
 
     void recordPass(VkCommandBuffer cmd, const Pass& pass, std::set<std::string>& usedSettings,
@@ -380,9 +412,13 @@ private:
         const CompiledStage& fs = program(pass.fs, false);
         for (const CompiledStage* st : {&vs, &fs})
             for (const SamplerBinding& s : st->layout.samplers)
+                // Multisample textures (sampler2DMS, sampler2DMSARRAY, samplerRBUF) stay
+                // unbound: cgrender has no way to fill a multisample image with chosen
+                // per-sample values short of rendering into it (docs/textures.md).
                 if (s.dim == SamplerDim::Rect || s.dim == SamplerDim::Other || s.multisampled)
                     throw std::runtime_error("sampler " + s.name +
-                                             ": only 1D, 2D, 3D and cube samplers are supported");
+                                             ": only 1D, 2D, 3D, cube and buffer samplers are "
+                                             "supported (not multisample ones)");
 
         // Textures first: uploading submits work of its own.
         std::set<std::string> matched;
@@ -417,8 +453,7 @@ private:
                 bindings.push_back(
                     {b.binding, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, flag, nullptr});
             for (const SamplerBinding& s : stages[i]->layout.samplers)
-                bindings.push_back(
-                    {s.binding, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, s.count, flag, nullptr});
+                bindings.push_back({s.binding, descriptorType(s), s.count, flag, nullptr});
             VkDescriptorSetLayoutCreateInfo li{};
             li.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO;
             li.bindingCount = uint32_t(bindings.size());
@@ -437,16 +472,18 @@ private:
 
         // One descriptor set per stage per draw.
         uint32_t draws = uint32_t(pass.draws.size());
-        uint32_t samplerDescriptors = 32;
+        uint32_t samplerDescriptors = 32, texelBufferDescriptors = 1;
         for (const CompiledStage* st : stages)
-            for (const SamplerBinding& s : st->layout.samplers) samplerDescriptors += s.count;
-        VkDescriptorPoolSize sizes[2] = {
+            for (const SamplerBinding& s : st->layout.samplers)
+                (s.texelBuffer() ? texelBufferDescriptors : samplerDescriptors) += s.count;
+        VkDescriptorPoolSize sizes[3] = {
             {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 2 * draws},
-            {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, samplerDescriptors * draws}};
+            {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, samplerDescriptors * draws},
+            {VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER, texelBufferDescriptors * draws}};
         VkDescriptorPoolCreateInfo pci{};
         pci.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO;
         pci.maxSets = 2 * draws;
-        pci.poolSizeCount = 2;
+        pci.poolSizeCount = 3;
         pci.pPoolSizes = sizes;
         VkDescriptorPool pool;
         CGR_VK(vkCreateDescriptorPool(vk_.device(), &pci, nullptr, &pool));
@@ -518,6 +555,12 @@ private:
                     const std::vector<BoundTexture>& texs = bound.at({s.set, s.binding});
                     for (uint32_t e = 0; e < s.count; ++e) {
                         const BoundTexture& tex = texs.at(e);
+                        if (s.texelBuffer()) {
+                            VkWriteDescriptorSet& w = write(s.binding, descriptorType(s));
+                            w.dstArrayElement = e;
+                            w.pTexelBufferView = &tex.bufferView;
+                            continue;
+                        }
                         imageInfos.push_back(
                             {tex.sampler, tex.view, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL});
                         VkWriteDescriptorSet& w =

@@ -97,6 +97,10 @@ VulkanContext::VulkanContext(const std::string& wanted) {
         supported.shaderSampledImageArrayDynamicIndexing;
     // User clip planes (CLPV, CLP0..CLP5: the ClipDistance built-in).
     enabled.shaderClipDistance = supported.shaderClipDistance;
+    // Cube array textures (samplerCUBEARRAY: SPIR-V SampledCubeArray, CUBE_ARRAY views); the
+    // renderer refuses a cube array texture when the device lacks it.
+    enabled.imageCubeArray = supported.imageCubeArray;
+    cubeArrays_ = supported.imageCubeArray == VK_TRUE;
     dci.pEnabledFeatures = &enabled;
     CGR_VK(vkCreateDevice(phys_, &dci, nullptr, &device_));
     vkGetDeviceQueue(device_, queueFamily_, 0, &queue_);
@@ -122,6 +126,7 @@ VulkanContext::~VulkanContext() {
         for (auto f : framebuffers_) vkDestroyFramebuffer(device_, f, nullptr);
         for (auto rp : renderPasses_) vkDestroyRenderPass(device_, rp, nullptr);
         for (auto s : samplers_) vkDestroySampler(device_, s, nullptr);
+        for (auto v : bufferViews_) vkDestroyBufferView(device_, v, nullptr);
         for (auto& i : images_) {
             if (i.view) vkDestroyImageView(device_, i.view, nullptr);
             if (i.image) vkDestroyImage(device_, i.image, nullptr);
@@ -295,6 +300,35 @@ bool VulkanContext::supportsLinearFilter(VkFormat format) const {
     VkFormatProperties p;
     vkGetPhysicalDeviceFormatProperties(phys_, format, &p);
     return p.optimalTilingFeatures & VK_FORMAT_FEATURE_SAMPLED_IMAGE_FILTER_LINEAR_BIT;
+}
+
+VkBufferView VulkanContext::createTexelBuffer(const std::vector<float>& texels) {
+    const VkFormat format = VK_FORMAT_R32G32B32A32_SFLOAT;
+    VkFormatProperties fp;
+    vkGetPhysicalDeviceFormatProperties(phys_, format, &fp);
+    if (!(fp.bufferFeatures & VK_FORMAT_FEATURE_UNIFORM_TEXEL_BUFFER_BIT))
+        throw std::runtime_error("the device cannot read R32G32B32A32_SFLOAT uniform texel "
+                                 "buffers (samplerBUF)");
+    VkPhysicalDeviceProperties props;
+    vkGetPhysicalDeviceProperties(phys_, &props);
+    size_t count = texels.size() / 4;
+    if (count == 0 || count > props.limits.maxTexelBufferElements)
+        throw std::runtime_error("buffer texture of " + std::to_string(count) +
+                                 " texels: the device allows 1.." +
+                                 std::to_string(props.limits.maxTexelBufferElements));
+    HostBuffer& b = createBuffer(texels.size() * sizeof(float),
+                                 VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT);
+    std::memcpy(b.mapped, texels.data(), texels.size() * sizeof(float));
+    VkBufferViewCreateInfo ci{};
+    ci.sType = VK_STRUCTURE_TYPE_BUFFER_VIEW_CREATE_INFO;
+    ci.buffer = b.buffer;
+    ci.format = format;
+    ci.offset = 0;
+    ci.range = texels.size() * sizeof(float);
+    VkBufferView view;
+    CGR_VK(vkCreateBufferView(device_, &ci, nullptr, &view));
+    bufferViews_.push_back(view);
+    return view;
 }
 
 VkSampler VulkanContext::createSampler(bool linear, bool clampToEdge, bool compare) {

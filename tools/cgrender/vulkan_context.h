@@ -61,6 +61,13 @@ public:
     // compare: a depth-compare sampler (VK_COMPARE_OP_LESS_OR_EQUAL, GL's default GL_LEQUAL).
     VkSampler createSampler(bool linear, bool clampToEdge, bool compare = false);
     bool supportsLinearFilter(VkFormat format) const;
+    // Whether the device's imageCubeArray feature is on (enabled at creation where supported):
+    // cube array image views (samplerCUBEARRAY) need it.
+    bool cubeArrays() const { return cubeArrays_; }
+    // A host-visible buffer holding `texels` (RGBA float) with a VK_FORMAT_R32G32B32A32_SFLOAT
+    // view, for a uniform texel buffer descriptor (samplerBUF). Throws when the device cannot
+    // read that format from a texel buffer or `texels` exceeds maxTexelBufferElements.
+    VkBufferView createTexelBuffer(const std::vector<float>& texels);
 
     // Owned objects of other kinds, destroyed with the context.
     VkRenderPass own(VkRenderPass rp) {
@@ -109,6 +116,8 @@ private:
     VkFence fence_ = VK_NULL_HANDLE;
     std::deque<HostBuffer> buffers_; // deques: references handed out stay valid
     std::deque<GpuImage> images_;
+    std::vector<VkBufferView> bufferViews_;
+    bool cubeArrays_ = false;
     std::vector<VkSampler> samplers_;
     std::vector<VkRenderPass> renderPasses_;
     std::vector<VkFramebuffer> framebuffers_;

@@ -89,11 +89,17 @@ public:
                     t = type(t).operands.at(0);
                 }
                 const TypeInfo& ti = type(t);
-                if (ti.op != spv::OpTypeSampledImage) continue;
+                // A combined image sampler, or a bare image that is a uniform texel buffer
+                // (Dim Buffer, Sampled = 1: samplerBUF in cgc's SPIR-V). Other bare images
+                // and separate samplers are not something cgc emits.
+                bool texelBuffer = ti.op == spv::OpTypeImage && ti.operands.size() > 5 &&
+                                   spv::Dim(ti.operands[1]) == spv::DimBuffer &&
+                                   ti.operands[5] == 1;
+                if (ti.op != spv::OpTypeSampledImage && !texelBuffer) continue;
                 // glslang leaves a sampler the program never reads at binding 0, the uniform
                 // block's: nothing reads it, so there is nothing to bind.
                 if (!loaded_.count(var)) continue;
-                const TypeInfo& image = type(ti.operands.at(0));
+                const TypeInfo& image = texelBuffer ? ti : type(ti.operands.at(0));
                 SamplerBinding s;
                 s.name = name(var);
                 s.set = set;
@@ -115,6 +121,9 @@ public:
                     break;
                 case spv::DimRect:
                     s.dim = SamplerDim::Rect;
+                    break;
+                case spv::DimBuffer:
+                    s.dim = SamplerDim::Buffer;
                     break;
                 default:
                     s.dim = SamplerDim::Other;

@@ -37,7 +37,11 @@ struct UniformBlock {
     std::vector<UniformLeaf> leaves;
 };
 
-enum class SamplerDim { Dim1D, Dim2D, Dim3D, Cube, Rect, Other };
+// Buffer: a samplerBUF -- a Dim Buffer image with Sampled = 1 (cgc's SPIR-V declares the
+// variable as the image itself; glslang's samplerBuffer may wrap it in a sampled image type):
+// bound as a uniform texel buffer (VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER), not a combined
+// image sampler.
+enum class SamplerDim { Dim1D, Dim2D, Dim3D, Cube, Rect, Buffer, Other };
 
 struct SamplerBinding {
     std::string name; // emitted name of the sampler variable
@@ -50,6 +54,8 @@ struct SamplerBinding {
     // (`sampler2D layers[2]`: element k is array element k of the binding).
     uint32_t count = 1;
     bool isArray = false; // declared as an array (count may still be 1)
+    // A uniform texel buffer (dim == Buffer) rather than a combined image sampler.
+    bool texelBuffer() const { return dim == SamplerDim::Buffer; }
 };
 
 struct ModuleLayout {

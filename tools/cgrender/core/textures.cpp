@@ -19,6 +19,17 @@ constexpr int kDefaultEnvSize = 128;
 constexpr int kDefaultPhantomSize = 64;
 constexpr int kMaxEnvSize = 4096;
 constexpr int kMaxPhantomSize = 256;
+constexpr size_t kMaxLayers = 256;
+constexpr size_t kMaxCubes = 64;
+constexpr size_t kMaxBufferTexels = 65536; // Vulkan's minimum maxTexelBufferElements
+
+// Defaults for unbound arrayed and buffer samplers (see defaultTextureSpec in textures.h).
+constexpr const char* kDefaultLayersSpec = "layers:1,0,0,1:0,1,0,1:0,0,1,1";
+constexpr const char* kDefaultLayers1DSpec = "layers1d:1,0,0,1:0,1,0,1:0,0,1,1";
+constexpr const char* kDefaultCubeArraySpec =
+    "cubearray:1,0,0,1:0,1,1,1:0,1,0,1:1,0,1,1:0,0,1,1:1,1,0,1:"
+    "0.5,0,0,1:0,0.5,0.5,1:0,0.5,0,1:0.5,0,0.5,1:0,0,0.5,1:0.5,0.5,0,1";
+constexpr const char* kDefaultBufferSpec = "buffer:1,0,0,1:0,1,0,1:0,0,1,1:1,1,1,1";
 
 struct Rgba {
     float r = 0, g = 0, b = 0, a = 1;
@@ -389,25 +400,41 @@ std::optional<TextureData> makeTexture(const std::string& spec, std::string& err
         }
         return makeSolid(c);
     }
-    if (form == "faces" || form == "layers" || form == "layers1d") {
-        // 1x1 texels, one colour per cube face / array layer; nearest, clamp to edge.
+    if (form == "faces" || form == "layers" || form == "layers1d" || form == "cubearray" ||
+        form == "buffer") {
+        // 1x1 texels, one colour per cube face / array layer / buffer texel; nearest, clamp to
+        // edge (a buffer is fetched by index: neither applies).
         size_t n = parts.size() - 1;
         bool cube = form == "faces";
-        if (cube ? n != 6 : (n < 1 || n > 256)) {
-            error = "texture '" + std::string(form) + "': expected " +
-                    (cube ? "six colours (+X, -X, +Y, -Y, +Z, -Z)" : "1 to 256 colours") +
-                    " r,g,b,a separated by ':', got '" + spec + "'";
+        bool cubeArray = form == "cubearray";
+        bool buffer = form == "buffer";
+        bool countOk = cube        ? n == 6
+                       : cubeArray ? n >= 6 && n % 6 == 0 && n / 6 <= kMaxCubes
+                       : buffer    ? n >= 1 && n <= kMaxBufferTexels
+                                   : n >= 1 && n <= kMaxLayers;
+        if (!countOk) {
+            std::string want =
+                cube        ? "six colours (+X, -X, +Y, -Y, +Z, -Z)"
+                : cubeArray ? "6k colours (k = 1.." + std::to_string(kMaxCubes) +
+                                  " cubes, each +X, -X, +Y, -Y, +Z, -Z)"
+                : buffer    ? "1 to " + std::to_string(kMaxBufferTexels) + " colours"
+                            : "1 to " + std::to_string(kMaxLayers) + " colours";
+            error = "texture '" + std::string(form) + "': expected " + want +
+                    " r,g,b,a separated by ':', got " + std::to_string(n) + " in '" + spec + "'";
             return std::nullopt;
         }
         TextureData t;
-        t.kind = cube               ? TextureKind::Cube
+        t.kind = cube || cubeArray  ? TextureKind::Cube
+                 : buffer           ? TextureKind::Buffer
                  : form == "layers" ? TextureKind::Tex2D
                                     : TextureKind::Tex1D;
-        t.arrayed = !cube;
-        t.width = t.height = 1;
-        t.depth = int(n);
+        t.arrayed = !cube && !buffer;
+        t.width = buffer ? int(n) : 1;
+        t.height = 1;
+        t.depth = buffer ? 1 : int(n);
         t.linearFilter = false;
         t.clampToEdge = true;
+        t.texels.reserve(n * 4);
         for (size_t i = 1; i <= n; ++i) {
             Rgba c;
             if (!parseRgba(parts[i], c)) {
@@ -434,28 +461,30 @@ std::optional<TextureData> makeTexture(const std::string& spec, std::string& err
     error = "unknown texture '" + spec +
             "' (expected checker[:N[:r,g,b,a:r,g,b,a]], gradient, image:PATH, data:PATH, "
             "envcube[:N], "
-            "phantom[:N], solid:r,g,b,a, faces:C:C:C:C:C:C, layers:C:..., layers1d:C:... or "
-            "1d-gradient)";
+            "phantom[:N], solid:r,g,b,a, faces:C:C:C:C:C:C, layers:C:..., layers1d:C:..., "
+            "cubearray:C:... (6k colours), buffer:C:... or 1d-gradient)";
     return std::nullopt;
 }
 
-const char* defaultTextureSpec(TextureKind kind) {
+const char* defaultTextureSpec(TextureKind kind, bool arrayed) {
     switch (kind) {
     case TextureKind::Tex1D:
-        return "1d-gradient";
+        return arrayed ? kDefaultLayers1DSpec : "1d-gradient";
     case TextureKind::Tex2D:
-        return "checker";
+        return arrayed ? kDefaultLayersSpec : "checker";
     case TextureKind::Tex3D:
         return "phantom";
     case TextureKind::Cube:
-        return "envcube";
+        return arrayed ? kDefaultCubeArraySpec : "envcube";
+    case TextureKind::Buffer:
+        return kDefaultBufferSpec;
     }
     return "checker";
 }
 
-TextureData defaultTexture(TextureKind kind) {
+TextureData defaultTexture(TextureKind kind, bool arrayed) {
     std::string error;
-    std::optional<TextureData> t = makeTexture(defaultTextureSpec(kind), error);
+    std::optional<TextureData> t = makeTexture(defaultTextureSpec(kind, arrayed), error);
     return t ? std::move(*t) : makeChecker(kDefaultCheckerSquares, {0, 0, 0, 1}, {1, 1, 1, 1});
 }
 

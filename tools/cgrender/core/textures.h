@@ -5,7 +5,9 @@
 // (OpenGL's convention: texcoord v = 0 is the first row in memory, which is the bottom of the
 // picture). Image files are flipped on load so that a photo appears upright when a quad maps
 // uv (0,0) to its lower-left corner. Cube maps hold six square faces in Vulkan/GL layer order
-// +X, -X, +Y, -Y, +Z, -Z; each face in the layout GL expects for that face.
+// +X, -X, +Y, -Y, +Z, -Z; each face in the layout GL expects for that face; a cube array holds
+// k such cubes one after another (face f of cube c is layer 6c + f). A buffer texture is a
+// row of `width` texels read by index (texelFetch), never filtered.
 #pragma once
 
 #include <optional>
@@ -14,12 +16,13 @@
 
 namespace cgrender {
 
-enum class TextureKind { Tex1D, Tex2D, Tex3D, Cube };
+enum class TextureKind { Tex1D, Tex2D, Tex3D, Cube, Buffer };
 
 struct TextureData {
     TextureKind kind = TextureKind::Tex2D;
     int width = 0, height = 1, depth = 1; // depth: 3D slices, 6 for Cube, or array layers
-    bool arrayed = false;                 // Tex1D / Tex2D array of `depth` layers
+                                          // (6k for a cube array of k cubes)
+    bool arrayed = false;                 // Tex1D / Tex2D / Cube array of `depth` layers
     std::vector<float> texels;            // width * height * depth * 4 floats
     bool linearFilter = true;             // false: nearest (e.g. checker for exact probes)
     bool clampToEdge = false;             // false: repeat
@@ -60,6 +63,12 @@ struct TextureData {
 //                                   order +X, -X, +Y, -Y, +Z, -Z; nearest, clamp to edge
 //   layers:C[:C...]                 2D array, one 1x1 layer per colour (layer 0 first);
 //   layers1d:C[:C...]               1D array, likewise; both nearest, clamp to edge
+//   cubearray:C:C:C:C:C:C[:C...]    cube array of k cubes (6k colours, k = 1..64), 1x1 faces:
+//                                   colour 6c + f is face f (+X, -X, +Y, -Y, +Z, -Z) of cube c
+//                                   (layer 6c + f); nearest, clamp to edge
+//   buffer:C[:C...]                 buffer texture (samplerBUF) of 1 to 65536 texels, texel i
+//                                   the i-th colour; uploaded as R32G32B32A32_SFLOAT and read
+//                                   with texBUF (texelFetch): no filtering or wrapping
 // A shadow-compare sampler (image Depth = 1) gets the texture's red channel as depths in
 // 0..1 (a D32_SFLOAT image; the renderer checks the range).
 // Filtering/wrapping: checker and solid nearest + repeat; image linear + repeat; data nearest +
@@ -69,8 +78,13 @@ struct TextureData {
 std::optional<TextureData> makeTexture(const std::string& spec, std::string& error);
 
 // The texture an unbound sampler of this kind gets (the renderer also prints a warning):
-// Tex1D -> 1d-gradient, Tex2D -> checker, Tex3D -> phantom, Cube -> envcube.
-TextureData defaultTexture(TextureKind kind);
-const char* defaultTextureSpec(TextureKind kind);
+// Tex1D -> 1d-gradient, Tex2D -> checker, Tex3D -> phantom, Cube -> envcube, Buffer -> a
+// buffer of four texels red, green, blue, white (kDefaultBufferSpec). Arrayed samplers:
+// Tex1D / Tex2D -> layers1d: / layers: red, green, blue (three layers); Cube -> a cube array
+// of two cubes of 1x1 faces (kDefaultCubeArraySpec): cube 0 +X red, -X cyan, +Y green,
+// -Y magenta, +Z blue, -Z yellow; cube 1 the same colours at half intensity (alpha 1).
+// (Tex3D and Buffer have no arrays; `arrayed` is ignored for them.)
+TextureData defaultTexture(TextureKind kind, bool arrayed = false);
+const char* defaultTextureSpec(TextureKind kind, bool arrayed = false);
 
 } // namespace cgrender
