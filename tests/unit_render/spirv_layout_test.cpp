@@ -175,7 +175,6 @@ TEST(SpirvLayout, SamplerArraysAreOneBindingWithACount) {
     }
 }
 
-
 TEST(SpirvLayout, CubeArrayAndBufferSamplers) {
     // cgc's SPIR-V: a samplerCUBEARRAY is a combined image sampler of a Cube, Arrayed = 1
     // image; a samplerBUF is the bare Dim Buffer image (Sampled = 1): a uniform texel buffer.
@@ -225,9 +224,9 @@ std::vector<uint32_t> bufferModule(bool wrapInSampledImage, uint32_t sampled) {
     op(spv::OpDecorate, {kVar, uint32_t(spv::DecorationDescriptorSet), 1});
     op(spv::OpDecorate, {kVar, uint32_t(spv::DecorationBinding), 3});
     op(spv::OpTypeFloat, {kFloat, 32});
-    op(spv::OpTypeImage, {kImage, kFloat, uint32_t(spv::DimBuffer), 0, 0, 0, sampled,
-                          uint32_t(sampled == 2 ? spv::ImageFormatRgba32f
-                                                : spv::ImageFormatUnknown)});
+    op(spv::OpTypeImage,
+       {kImage, kFloat, uint32_t(spv::DimBuffer), 0, 0, 0, sampled,
+        uint32_t(sampled == 2 ? spv::ImageFormatRgba32f : spv::ImageFormatUnknown)});
     uint32_t varType = kImage;
     if (wrapInSampledImage) {
         op(spv::OpTypeSampledImage, {kSampled, kImage});

@@ -146,8 +146,8 @@ TEST(Textures, CubeArray) {
     std::string spec = "cubearray";
     for (int c = 0; c < 2; ++c)
         for (int f = 0; f < 6; ++f)
-            spec += ":" + std::to_string(0.1 * (f + 1)) + "," + std::to_string(0.25 + 0.5 * c) +
-                    ",0,1";
+            spec +=
+                ":" + std::to_string(0.1 * (f + 1)) + "," + std::to_string(0.25 + 0.5 * c) + ",0,1";
     TextureData t = make(spec);
     EXPECT_EQ(t.kind, TextureKind::Cube);
     EXPECT_TRUE(t.arrayed);
@@ -618,8 +618,8 @@ TEST(Textures, Defaults) {
     // The cube array default: two cubes, the second the first at half intensity.
     TextureData ca = cgrender::defaultTexture(TextureKind::Cube, true);
     EXPECT_EQ(ca.depth, 12);
-    expectRgba(texel(ca, 0, 0, 0), 1, 0, 0, 1);    // cube 0 +X red
-    expectRgba(texel(ca, 0, 0, 2), 0, 1, 0, 1);    // cube 0 +Y green
+    expectRgba(texel(ca, 0, 0, 0), 1, 0, 0, 1);        // cube 0 +X red
+    expectRgba(texel(ca, 0, 0, 2), 0, 1, 0, 1);        // cube 0 +Y green
     expectRgba(texel(ca, 0, 0, 11), 0.5f, 0.5f, 0, 1); // cube 1 -Z half yellow
     for (int f = 0; f < 6; ++f)
         for (int ch = 0; ch < 3; ++ch)

@@ -316,8 +316,8 @@ VkBufferView VulkanContext::createTexelBuffer(const std::vector<float>& texels) 
         throw std::runtime_error("buffer texture of " + std::to_string(count) +
                                  " texels: the device allows 1.." +
                                  std::to_string(props.limits.maxTexelBufferElements));
-    HostBuffer& b = createBuffer(texels.size() * sizeof(float),
-                                 VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT);
+    HostBuffer& b =
+        createBuffer(texels.size() * sizeof(float), VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT);
     std::memcpy(b.mapped, texels.data(), texels.size() * sizeof(float));
     VkBufferViewCreateInfo ci{};
     ci.sType = VK_STRUCTURE_TYPE_BUFFER_VIEW_CREATE_INFO;

@@ -413,12 +413,11 @@ std::optional<TextureData> makeTexture(const std::string& spec, std::string& err
                        : buffer    ? n >= 1 && n <= kMaxBufferTexels
                                    : n >= 1 && n <= kMaxLayers;
         if (!countOk) {
-            std::string want =
-                cube        ? "six colours (+X, -X, +Y, -Y, +Z, -Z)"
-                : cubeArray ? "6k colours (k = 1.." + std::to_string(kMaxCubes) +
-                                  " cubes, each +X, -X, +Y, -Y, +Z, -Z)"
-                : buffer    ? "1 to " + std::to_string(kMaxBufferTexels) + " colours"
-                            : "1 to " + std::to_string(kMaxLayers) + " colours";
+            std::string want = cube        ? "six colours (+X, -X, +Y, -Y, +Z, -Z)"
+                               : cubeArray ? "6k colours (k = 1.." + std::to_string(kMaxCubes) +
+                                                 " cubes, each +X, -X, +Y, -Y, +Z, -Z)"
+                               : buffer ? "1 to " + std::to_string(kMaxBufferTexels) + " colours"
+                                        : "1 to " + std::to_string(kMaxLayers) + " colours";
             error = "texture '" + std::string(form) + "': expected " + want +
                     " r,g,b,a separated by ':', got " + std::to_string(n) + " in '" + spec + "'";
             return std::nullopt;
