@@ -174,6 +174,36 @@ else
     notok "texture of the wrong kind -> exit 1 (rc=$rc)" "$err"
 fi
 
+# (3b') buffer and cube-array textures of the wrong kind, and a multisample sampler: exit 1
+cat > "$SCRATCH/bufca.cg" <<'CG'
+float4 main_f(float2 uv : TEXCOORD0, uniform samplerBUF buf, uniform samplerCUBEARRAY ca) : COLOR
+{ return texBUF(buf, 0) + texCUBEARRAY(ca, float4(1, 0, 0, 0)); }
+CG
+err=$(timeout 60 "$CGRENDER" --fs "$SCRATCH/bufca.cg:main_f" --size 8x8 --texture buf=solid:1,0,0,1 2>&1 >/dev/null)
+rc=$?
+if [ $rc -eq 1 ] && grep -q "sampler 'buf' is buffer but its texture is 2D" <<<"$err"; then
+    ok "2D texture for a samplerBUF -> exit 1"
+else
+    notok "2D texture for a samplerBUF -> exit 1 (rc=$rc)" "$err"
+fi
+err=$(timeout 60 "$CGRENDER" --fs "$SCRATCH/bufca.cg:main_f" --size 8x8 --texture ca=envcube:4 2>&1 >/dev/null)
+rc=$?
+if [ $rc -eq 1 ] && grep -q "sampler 'ca' is cube array but its texture is cube" <<<"$err"; then
+    ok "cube texture for a samplerCUBEARRAY -> exit 1"
+else
+    notok "cube texture for a samplerCUBEARRAY -> exit 1 (rc=$rc)" "$err"
+fi
+cat > "$SCRATCH/ms.cg" <<'CG'
+float4 main_f(float2 uv : TEXCOORD0, uniform sampler2DMS ms) : COLOR { return tex2DMSfetch(ms, int2(0, 0), 0); }
+CG
+err=$(timeout 60 "$CGRENDER" --fs "$SCRATCH/ms.cg:main_f" --size 8x8 2>&1 >/dev/null)
+rc=$?
+if [ $rc -eq 1 ] && grep -q "sampler ms: .*not multisample" <<<"$err"; then
+    ok "multisample sampler -> exit 1"
+else
+    notok "multisample sampler -> exit 1 (rc=$rc)" "$err"
+fi
+
 # (3c) bad scene file -> exit 1 naming file and line; unknown device -> exit 1 listing devices
 printf 'pass a\nfs x.cg:main_f\ndraw teapot\n' > "$SCRATCH/bad.scene"
 err=$(timeout 60 "$CGRENDER" "$SCRATCH/bad.scene" 2>&1 >/dev/null)
