@@ -94,6 +94,24 @@ double inKind(ScalarKind k, double d) {
     }
 }
 
+// A comparison of two scalar values (as doubles: ints, uints and floats all fit).
+bool compare(BinaryOp op, double a, double b) {
+    switch (op) {
+    case BinaryOp::Less:
+        return a < b;
+    case BinaryOp::LessEqual:
+        return a <= b;
+    case BinaryOp::Greater:
+        return a > b;
+    case BinaryOp::GreaterEqual:
+        return a >= b;
+    case BinaryOp::Equal:
+        return a == b;
+    default:
+        return a != b;
+    }
+}
+
 // The folded value of a foldableOp instruction whose operands have the values `v`.
 double foldValue(const Instruction* i, const std::vector<double>& v) {
     ScalarKind rk = i->type()->scalarKind();
@@ -134,17 +152,12 @@ double foldValue(const Instruction* i, const std::vector<double>& v) {
         if (ib == 0) return 0;
         return k == ScalarKind::UInt ? inKind(k, ua % ub) : inKind(k, static_cast<double>(ia % ib));
     case BinaryOp::Less:
-        return a < b;
     case BinaryOp::LessEqual:
-        return a <= b;
     case BinaryOp::Greater:
-        return a > b;
     case BinaryOp::GreaterEqual:
-        return a >= b;
     case BinaryOp::Equal:
-        return a == b;
     case BinaryOp::NotEqual:
-        return a != b;
+        return compare(i->binaryOp(), a, b);
     case BinaryOp::LogicalAnd:
         return a != 0 && b != 0;
     case BinaryOp::LogicalOr:
@@ -162,23 +175,6 @@ double foldValue(const Instruction* i, const std::vector<double>& v) {
         return inKind(k, static_cast<double>(static_cast<int32_t>(ua) >> (ub & 31u)));
     }
     return 0;
-}
-
-bool compare(BinaryOp op, double a, double b) {
-    switch (op) {
-    case BinaryOp::Less:
-        return a < b;
-    case BinaryOp::LessEqual:
-        return a <= b;
-    case BinaryOp::Greater:
-        return a > b;
-    case BinaryOp::GreaterEqual:
-        return a >= b;
-    case BinaryOp::Equal:
-        return a == b;
-    default:
-        return a != b;
-    }
 }
 
 // What a loop is, and whether it is unrolled.
