@@ -118,6 +118,17 @@ private:
     std::vector<StructMember> members_;
 };
 
+// True if `match` holds for t or for any type inside it: array elements and struct members,
+// at any depth (e.g. "a struct holding an array", "anything holding a sampler").
+template <typename Match> bool typeHolds(const Type* t, const Match& match) {
+    if (match(t)) return true;
+    if (t->isArray()) return typeHolds(t->element(), match);
+    if (t->isStruct())
+        for (const StructMember& m : t->members())
+            if (typeHolds(m.type, match)) return true;
+    return false;
+}
+
 class TypeTable {
 public:
     TypeTable();

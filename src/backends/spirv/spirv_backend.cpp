@@ -91,13 +91,8 @@ public:
     }
 
     bool containsBool(const Type* t) {
-        if (t->isArray()) return containsBool(t->element());
-        if (t->isStruct()) {
-            for (const StructMember& mem : t->members())
-                if (containsBool(mem.type)) return true;
-            return false;
-        }
-        return t->isNumeric() && t->scalarKind() == ScalarKind::Bool;
+        return typeHolds(
+            t, [](const Type* x) { return x->isNumeric() && x->scalarKind() == ScalarKind::Bool; });
     }
 
     void global(const Instruction* g) {

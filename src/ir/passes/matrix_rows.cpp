@@ -12,12 +12,7 @@ bool isRowArrayMatrix(const Type* t) {
 }
 
 bool holdsRowArrayMatrix(const Type* t) {
-    while (t->isArray()) t = t->element();
-    if (isRowArrayMatrix(t)) return true;
-    if (t->isStruct())
-        for (const StructMember& m : t->members())
-            if (holdsRowArrayMatrix(m.type)) return true;
-    return false;
+    return typeHolds(t, isRowArrayMatrix);
 }
 
 namespace {

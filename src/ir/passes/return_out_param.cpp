@@ -6,11 +6,7 @@
 namespace cgc::ir::passes {
 
 bool holdsArray(const Type* t) {
-    if (t->isArray()) return true;
-    if (t->isStruct())
-        for (const StructMember& m : t->members())
-            if (holdsArray(m.type)) return true;
-    return false;
+    return typeHolds(t, [](const Type* x) { return x->isArray(); });
 }
 
 bool ReturnThroughOutParam(Module& m, const ReturnThroughOutParamConfig& config) {

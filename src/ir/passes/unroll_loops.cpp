@@ -23,12 +23,7 @@ const Constant* asConst(const Value* v) {
 }
 
 bool holdsSampler(const Type* t) {
-    while (t->isArray()) t = t->element();
-    if (t->isSampler()) return true;
-    if (t->isStruct())
-        for (const StructMember& m : t->members())
-            if (holdsSampler(m.type)) return true;
-    return false;
+    return typeHolds(t, [](const Type* x) { return x->isSampler(); });
 }
 
 // Operators without side effects (allowed in the cond and continuing blocks, which are dropped).
@@ -49,17 +44,13 @@ bool isPure(Op op) {
     }
 }
 
-bool isScalarKindOk(const Type* t) {
-    return t && t->isScalar();
-}
-
 // Scalar operators a copy folds when their operands are constants (float / and % are not:
 // their results may be non-finite).
 bool foldableOp(const Instruction* i) {
     if (i->op() != Op::Binary && i->op() != Op::Unary && i->op() != Op::Convert) return false;
-    if (!isScalarKindOk(i->type())) return false;
+    if (!i->type() || !i->type()->isScalar()) return false;
     for (const Value* v : i->operands())
-        if (!isScalarKindOk(v->type())) return false;
+        if (!v->type() || !v->type()->isScalar()) return false;
     if (i->op() == Op::Binary && isFloatKind(i->operand(0)->type()->scalarKind()) &&
         (i->binaryOp() == BinaryOp::Div || i->binaryOp() == BinaryOp::Mod))
         return false;
