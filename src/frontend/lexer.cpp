@@ -353,6 +353,17 @@ private:
         return TokenKind::Unknown;
     }
 
+    // Cg_language.txt's integer suffixes: a size letter (i int, l long, s short, t char), or
+    // u (unsigned) optionally followed by one.
+    void lexIntSuffix() {
+        auto sizeLetter = [](int c) {
+            return c == 'i' || c == 'I' || c == 'l' || c == 'L' || c == 's' || c == 'S' ||
+                   c == 't' || c == 'T';
+        };
+        if (at(p_) == 'u' || at(p_) == 'U') ++p_;
+        if (sizeLetter(at(p_))) ++p_;
+    }
+
     TokenKind lexNumber() {
         bool isFloat = false, bad = false;
         if (at(p_) == '0' && (at(p_ + 1) == 'x' || at(p_ + 1) == 'X')) {
@@ -360,7 +371,7 @@ private:
             size_t digits = p_;
             while (isHexDigit(at(p_))) ++p_;
             if (p_ == digits) bad = true;
-            if (at(p_) == 'u' || at(p_) == 'U') ++p_;
+            lexIntSuffix();
         } else {
             while (isDigit(at(p_))) ++p_;
             if (at(p_) == '.') {
@@ -380,8 +391,8 @@ private:
             if (isFloatSuffix(at(p_))) {
                 isFloat = true;
                 ++p_;
-            } else if (!isFloat && (at(p_) == 'u' || at(p_) == 'U')) {
-                ++p_;
+            } else if (!isFloat) {
+                lexIntSuffix();
             }
         }
         if (isIdentChar(at(p_))) {

@@ -37,9 +37,11 @@
 // nesting too deep.
 #include "parser.h"
 
+#include <algorithm>
 #include <charconv>
 #include <climits>
 #include <cstdlib>
+#include <cstring>
 #include <optional>
 #include <string_view>
 #include <unordered_map>
@@ -93,11 +95,11 @@ enum class Reserved { No, Unsupported, CgFX };
 // Reserved words Cg does not implement: the unsupported statements, the C++ words of the
 // spec's reserved-word list, and CgFX's effect-file syntax.
 Reserved reservedKind(std::string_view w) {
-    static const WordSet unsupported = wordSet(
-        "switch case default goto auto catch char class const_cast delete dynamic_cast enum "
-        "explicit friend long mutable namespace new operator private protected public "
-        "reinterpret_cast short signed sizeof static_cast template this throw try typeid "
-        "typename union unsigned using virtual volatile row_major column_major");
+    static const WordSet unsupported =
+        wordSet("switch case default goto auto catch class const_cast delete dynamic_cast enum "
+                "explicit friend mutable namespace new operator private protected public "
+                "reinterpret_cast signed sizeof static_cast template this throw try typeid "
+                "typename union using virtual volatile row_major column_major");
     static const WordSet cgfx =
         wordSet("technique pass compile sampler_state asm asm_fragment pixelshader vertexshader "
                 "pixelfragment vertexfragment stateblock_state");
@@ -1574,13 +1576,16 @@ unsigned long long parseIntValue(std::string_view s, int base) {
     return v;
 }
 
-// integer-constant := decimal | '0' octal-digits | '0x' hex-digits, optional 'u'/'U'
+// integer-constant := (decimal | '0' octal-digits | '0x' hex-digits) [int-suffix]
+// int-suffix := 'i' | 'l' | 's' | 't' | 'u' ['i' | 'l' | 's' | 't']   (either case)
+// The size letters (int, long, short, char) all mean a 32-bit int here; 'u' makes it unsigned.
 Expr* Parser::makeIntLiteral(const Token& t) {
     IntLiteralExpr* e = make<IntLiteralExpr>(t.userLoc());
     e->spelling = t.text;
     std::string_view s = t.text;
-    while (!s.empty() && (s.back() == 'u' || s.back() == 'U')) {
-        e->isUnsigned = true;
+    auto isSuffix = [](char c) { return std::strchr("uUiIlLsStT", c) != nullptr; };
+    while (!s.empty() && isSuffix(s.back())) {
+        if (s.back() == 'u' || s.back() == 'U') e->isUnsigned = true;
         s.remove_suffix(1);
     }
     unsigned long long v;
@@ -1619,9 +1624,47 @@ Expr* Parser::makeFloatLiteral(const Token& t) {
 
 } // namespace
 
+// Cg's other integer type words (Cg_language.txt, Types): `short`, `char` and `long` are
+// two's complement integers no larger / at least as large as int, `unsigned` (alone or before
+// one of them) an ordinal of that size; every profile cgc targets has 32-bit integers only, so
+// they are int and uint. `unsigned int4` is uint4 (the reference pages' spelling of integer
+// texture results). The words are folded into one type-word token before parsing: the
+// grammar then has a single spelling per type. Null when there is nothing to fold.
+std::unique_ptr<std::vector<Token>> foldIntegerTypeWords(const std::vector<Token>& tokens) {
+    auto isSizeWord = [](const Token& t) {
+        return t.isIdent("short") || t.isIdent("char") || t.isIdent("long");
+    };
+    bool any = std::any_of(tokens.begin(), tokens.end(),
+                           [&](const Token& t) { return isSizeWord(t) || t.isIdent("unsigned"); });
+    if (!any) return nullptr;
+    auto folded = std::make_unique<std::vector<Token>>();
+    folded->reserve(tokens.size());
+    for (size_t i = 0; i < tokens.size(); ++i) {
+        Token t = tokens[i];
+        if (t.isIdent("unsigned")) {
+            std::string suffix;
+            if (i + 1 < tokens.size() && tokens[i + 1].is(TokenKind::Identifier)) {
+                const Token& n = tokens[i + 1];
+                std::string_view w = n.text;
+                bool intWord = w.starts_with("int") && isBuiltinTypeName(w);
+                if (intWord || isSizeWord(n)) {
+                    if (intWord) suffix = w.substr(3);
+                    ++i;
+                }
+            }
+            t.text = "uint" + suffix;
+        } else if (isSizeWord(t)) {
+            t.text = "int";
+        }
+        folded->push_back(std::move(t));
+    }
+    return folded;
+}
+
 std::unique_ptr<TranslationUnit> parse(const std::vector<Token>& tokens, DiagnosticEngine& diags,
                                        const ParserOptions& options) {
-    return Parser(tokens, diags, options).run();
+    std::unique_ptr<std::vector<Token>> folded = foldIntegerTypeWords(tokens);
+    return Parser(folded ? *folded : tokens, diags, options).run();
 }
 
 // Scalars bool int uint float half fixed double, each also with a vector (N) or matrix (RxC)
@@ -1638,6 +1681,9 @@ bool isBuiltinTypeName(std::string_view word) {
                                                     "sampler2DMSARRAY", "samplerRBUF"};
     for (std::string_view w : samplers)
         if (word == w) return true;
+    // The integer samplers of gp4fp.txt: isampler2D, usamplerBUF ... (not plain `sampler`).
+    if ((word.starts_with("isampler") || word.starts_with("usampler")) && word.size() > 8)
+        return isBuiltinTypeName(word.substr(1));
     static constexpr std::string_view scalars[] = {"bool", "int",   "uint",  "float",
                                                    "half", "fixed", "double"};
     auto dim = [](char c) { return c >= '1' && c <= '4'; };

@@ -17,6 +17,7 @@
 #include "token.h"
 
 #include <cstdint>
+#include <cstring>
 #include <optional>
 #include <string>
 #include <vector>
@@ -292,8 +293,9 @@ private:
     PPValue intValue(const Token& t) {
         std::string_view s = t.text;
         bool u = false;
-        if (!s.empty() && (s.back() == 'u' || s.back() == 'U')) {
-            u = true;
+        // Suffixes as the lexer takes them: [u] then a size letter (i l s t), either case.
+        while (!s.empty() && std::strchr("uUiIlLsStT", s.back()) != nullptr) {
+            if (s.back() == 'u' || s.back() == 'U') u = true;
             s.remove_suffix(1);
         }
         unsigned base = 10;

@@ -45,6 +45,10 @@ TypePattern parsePattern(std::string_view s) {
     case 'f':
         p.base = TypePattern::Base::Float;
         break;
+    case 't':
+        p.base = TypePattern::Base::Float;
+        p.texel = true;
+        break;
     case 'F':
     case 'h':
         p.base = TypePattern::Base::Float;
@@ -97,7 +101,7 @@ BuiltinSignature parseSignature(std::string_view s) {
 bool samePattern(const TypePattern& a, const TypePattern& b) {
     return a.base == b.base && a.dims == b.dims && a.dim[0] == b.dim[0] && a.dim[1] == b.dim[1] &&
            a.sampler == b.sampler && a.isOut == b.isOut && a.texelOffset == b.texelOffset &&
-           a.floatKind == b.floatKind;
+           a.floatKind == b.floatKind && a.texel == b.texel;
 }
 
 // Links each overload ending in a texel offset to its twin without one (builtins.def lists

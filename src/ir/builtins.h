@@ -28,6 +28,9 @@ struct TypePattern {
     // A texel offset (prefix `k`, builtins.def): a scalar int or an int vector of this
     // pattern's size, a compile-time constant in kMinTexelOffset..kMaxTexelOffset.
     bool texelOffset = false;
+    // Float only: the result of a texture lookup, int or uint for an integer sampler
+    // (builtins.def `t`).
+    bool texel = false;
     // Float only: 0 = any float kind (instantiated at the arguments' promoted kind),
     // 'F' = float, 'h' = half.
     char floatKind = 0;

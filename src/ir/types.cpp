@@ -100,7 +100,11 @@ std::string Type::str() const {
     case Kind::Struct:
         return name_.empty() ? "<anonymous struct>" : name_;
     case Kind::Sampler:
-        return std::string("sampler") + samplerDimName(dim_); // Cg spelling, shadow or not
+        // Cg spelling, shadow or not
+        return std::string(scalar_ == ScalarKind::Int    ? "isampler"
+                           : scalar_ == ScalarKind::UInt ? "usampler"
+                                                         : "sampler") +
+               samplerDimName(dim_);
     case Kind::Pointer: {
         return std::string("ptr<") + addressSpaceName(space_) + ", " + element_->str() + ">";
     }
@@ -163,13 +167,18 @@ const Type* TypeTable::array(const Type* element, int length) {
     return intern(t);
 }
 
-const Type* TypeTable::sampler(SamplerDim dim, bool shadow) {
+const Type* TypeTable::sampler(SamplerDim dim, bool shadow, ScalarKind texel) {
     Type t;
     t.kind_ = Type::Kind::Sampler;
     t.dim_ = dim;
+    t.scalar_ = texel;
     t.shadow_ = shadow;
     t.length_ = shadow ? 1 : 0; // the intern key's slot for the shadow flag
     return intern(t);
+}
+
+const Type* TypeTable::samplerWithDim(const Type* s, SamplerDim dim) {
+    return sampler(dim, s->isShadowSampler(), s->texelKind());
 }
 
 namespace {

@@ -97,6 +97,8 @@ public:
     int memberIndex(const std::string& name) const; // -1 if absent
 
     SamplerDim samplerDim() const { return dim_; }
+    // What a sampler's lookups return: Float (sampler*), Int (isampler*) or UInt (usampler*).
+    ScalarKind texelKind() const { return scalar_; }
     // A depth-compare sampler (GLSL sampler2DShadow, SPIR-V image Depth=1): not a Cg type of
     // its own; the ShadowSamplers pass gives it to samplers used by shadow-compare lookups.
     bool isShadowSampler() const { return kind_ == Kind::Sampler && shadow_; }
@@ -145,7 +147,9 @@ public:
     const Type* vector(ScalarKind k, int size);
     const Type* matrix(ScalarKind k, int rows, int cols);
     const Type* array(const Type* element, int length);
-    const Type* sampler(SamplerDim dim, bool shadow = false);
+    const Type* sampler(SamplerDim dim, bool shadow = false, ScalarKind texel = ScalarKind::Float);
+    // The same sampler with another dimension (keeps shadow and texel kind).
+    const Type* samplerWithDim(const Type* s, SamplerDim dim);
     const Type* pointer(const Type* pointee, AddressSpace space);
     // A new nominal struct type (never deduplicated).
     Type* createStruct(std::string name);

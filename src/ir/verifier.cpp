@@ -164,7 +164,7 @@ std::string patternStr(const TypePattern& p) {
     std::string s = p.isOut ? "o" : "";
     switch (p.base) {
     case TypePattern::Base::Float:
-        s += p.floatKind ? p.floatKind : 'f';
+        s += p.texel ? 't' : p.floatKind ? p.floatKind : 'f';
         break;
     case TypePattern::Base::Int:
         s += "i";
@@ -1130,7 +1130,23 @@ private:
                              patternStr(p) + "' of builtin " + name);
             }
         }
-        if (!matchPattern(sig.result, i.type(), dims))
+        // An integer sampler returns int/uint texels (builtins.def `t`) and has no other
+        // float-returning overloads.
+        ScalarKind texel = ScalarKind::Float;
+        for (size_t k = 0; k < sig.params.size(); ++k)
+            if (sig.params[k].base == TypePattern::Base::Sampler &&
+                i.operand(k)->type()->isSampler())
+                texel = i.operand(k)->type()->texelKind();
+        TypePattern result = sig.result;
+        if (texel != ScalarKind::Float && result.base == TypePattern::Base::Float) {
+            if (!result.texel)
+                error(i, "builtin " + name + " does not take an integer sampler (" +
+                             typeName(i.operand(0)->type()) + ")");
+            result.base =
+                texel == ScalarKind::Int ? TypePattern::Base::Int : TypePattern::Base::UInt;
+        }
+        if (!matchPattern(result, i.type(), dims) ||
+            (texel == ScalarKind::Int && i.type()->scalarKind() != ScalarKind::Int))
             error(i, "result type " + typeName(i.type()) + " does not match '" +
                          patternStr(sig.result) + "' of builtin " + name);
     }

@@ -40,13 +40,22 @@ const ir::Type* builtinNumericType(ir::TypeTable& types, const std::string& name
     return nullptr;
 }
 
+// sampler, sampler2D ...; isampler2D / usampler2D ... (gp4fp.txt: lookups return int / unsigned
+// int vectors).
 const ir::Type* samplerType(ir::TypeTable& types, const std::string& name) {
     if (name == "sampler") return types.sampler(ir::SamplerDim::Generic);
+    std::string_view word = name;
+    ir::ScalarKind texel = ir::ScalarKind::Float;
+    if (word.starts_with("isampler") || word.starts_with("usampler")) {
+        texel = word[0] == 'i' ? ir::ScalarKind::Int : ir::ScalarKind::UInt;
+        word.remove_prefix(1);
+    }
+    if (!word.starts_with("sampler")) return nullptr;
+    word.remove_prefix(7);
     // NV_explicit_multisample's renderbuffer sampler reads a multisample 2D texture.
-    if (name == "samplerRBUF") return types.sampler(ir::SamplerDim::Dim2DMS);
-    if (!name.starts_with("sampler")) return nullptr;
-    ir::SamplerDim d = ir::samplerDimFromName(name.substr(7));
-    return d == ir::SamplerDim::Generic ? nullptr : types.sampler(d);
+    ir::SamplerDim d =
+        word == "RBUF" ? ir::SamplerDim::Dim2DMS : ir::samplerDimFromName(std::string(word));
+    return d == ir::SamplerDim::Generic ? nullptr : types.sampler(d, false, texel);
 }
 
 } // namespace

@@ -19,6 +19,8 @@ ScalarKind kindOfRank(ArithRank r) {
     case ArithRank::CInt:
     case ArithRank::Int:
         return ScalarKind::Int;
+    case ArithRank::UInt:
+        return ScalarKind::UInt;
     case ArithRank::CFloat:
     case ArithRank::Float:
         return ScalarKind::Float;
@@ -35,8 +37,9 @@ ArithRank rankOfKind(ScalarKind k) {
     case ScalarKind::Bool:
         return ArithRank::Bool;
     case ScalarKind::Int:
-    case ScalarKind::UInt:
         return ArithRank::Int;
+    case ScalarKind::UInt:
+        return ArithRank::UInt;
     case ScalarKind::Fixed:
         return ArithRank::Fixed;
     case ScalarKind::Half:
@@ -93,7 +96,8 @@ bool hasRepeats(const std::vector<int>& v) {
 } // namespace
 
 bool Checker::isUntypedConstant(const Expr* e) const {
-    if (e->kind == ExprKind::IntLiteral) return true;
+    // `7u` is typed (unsigned int); `7`, `7s`, `7l` are cint.
+    if (e->kind == ExprKind::IntLiteral) return !static_cast<const IntLiteralExpr*>(e)->isUnsigned;
     if (e->kind == ExprKind::FloatLiteral)
         return static_cast<const FloatLiteralExpr*>(e)->suffix == 0;
     if (e->kind == ExprKind::Unary) {
@@ -877,13 +881,22 @@ const ir::Type* Checker::checkBuiltinCall(CallExpr* e, const ir::BuiltinInfo& in
             if (sig.params[i].base == TypePattern::Base::Float && !sig.params[i].floatKind)
                 rank = std::max(rank, arithRank(e->args[i]));
         ScalarKind fk = rank >= ArithRank::CFloat ? kindOfRank(rank) : ScalarKind::Float;
+        // An integer sampler (isampler*, usampler*) takes the overloads returning a texel
+        // (builtins.def `t`), which then return int4 / uint4, and those returning no float.
+        ScalarKind texel = ScalarKind::Float;
+        for (size_t i = 0; i < sig.params.size(); ++i)
+            if (sig.params[i].base == TypePattern::Base::Sampler && e->args[i]->type->isSampler())
+                texel = e->args[i]->type->texelKind();
+        if (texel != ScalarKind::Float && sig.result.base == TypePattern::Base::Float &&
+            !sig.result.texel)
+            continue;
         auto make = [&](const TypePattern& p) -> const ir::Type* {
             ScalarKind k = fk;
             switch (p.base) {
             case TypePattern::Base::Void:
                 return types_.voidType();
             case TypePattern::Base::Sampler:
-                return types_.sampler(ir::samplerDimFromName(p.sampler));
+                return types_.sampler(ir::samplerDimFromName(p.sampler), false, texel);
             case TypePattern::Base::Int:
                 k = ScalarKind::Int;
                 break;
@@ -896,6 +909,7 @@ const ir::Type* Checker::checkBuiltinCall(CallExpr* e, const ir::BuiltinInfo& in
             case TypePattern::Base::Float:
                 if (p.floatKind == 'F') k = ScalarKind::Float;
                 if (p.floatKind == 'h') k = ScalarKind::Half;
+                if (p.texel && texel != ScalarKind::Float) k = texel;
                 break;
             }
             if (p.dims == 0) return types_.scalar(k);
@@ -936,10 +950,16 @@ const ir::Type* Checker::checkBuiltinCall(CallExpr* e, const ir::BuiltinInfo& in
     }
     if (viable.empty()) {
         std::string args;
-        for (Expr* a : e->args) args += (args.empty() ? "" : ", ") + typeName(a->type);
-        diags_.error("C1013", e->calleeLoc.valid() ? e->calleeLoc : e->loc,
-                     "no overload of library function \"" + e->callee + "\" matches (" + args +
-                         ")");
+        bool integerSampler = false;
+        for (Expr* a : e->args) {
+            args += (args.empty() ? "" : ", ") + typeName(a->type);
+            if (a->type->isSampler() && a->type->texelKind() != ScalarKind::Float)
+                integerSampler = true;
+        }
+        diags_.error(
+            "C1013", e->calleeLoc.valid() ? e->calleeLoc : e->loc,
+            "no overload of library function \"" + e->callee + "\" matches (" + args + ")" +
+                (integerSampler ? "; an integer sampler has no depth-compare lookups" : ""));
         return nullptr;
     }
     const Instance& inst = viable.front();

@@ -13,7 +13,9 @@ namespace cgc {
 
 // Ranks of Cg's usual arithmetic conversions (Appendix A, Type-Promotion Rules);
 // untyped constants (`2`, `1.5`) rank below typed values so they do not promote.
-enum class ArithRank { Bool, CInt, Int, CFloat, Fixed, Half, Float };
+// Spec (Cg_language.txt, Expressions): an int with an unsigned int of its size converts to
+// unsigned; integers with floats to the float type.
+enum class ArithRank { Bool, CInt, Int, UInt, CFloat, Fixed, Half, Float };
 
 // How an argument converts to a parameter type, best first.
 enum class ConversionRank { Exact, Promotion, Implicit, None };

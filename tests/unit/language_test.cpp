@@ -37,6 +37,30 @@ TEST(Language, ModuloNeedsIntegers) {
               "C1021:3");
 }
 
+TEST(Language, UnsignedShortCharLongAreIntegerTypes) {
+    // Cg_language.txt, Types: unsigned (alone or before int / short / char / long) is an
+    // ordinal, short / char / long two's complement integers; every target has 32-bit ones.
+    const char* src = "float4 main(float4 t : TEXCOORD0) : COLOR {\n"
+                      "    unsigned int a = 7u;\n"
+                      "    unsigned b = 2;\n"
+                      "    unsigned short c = 3us;\n"
+                      "    short d = -4s;\n"
+                      "    char e = 5t;\n"
+                      "    long f = 6l;\n"
+                      "    unsigned int4 v = unsigned int4(1, 2, 3, 4);\n"
+                      "    unsigned long g = (unsigned int)t.x;\n"
+                      "    return float4(a / b + c, d + e + f, v.w + g, 1);\n"
+                      "}\n";
+    cgc::CompileResult r = compile(src);
+    ASSERT_TRUE(r.success) << r.diagnosticText;
+    for (const char* want :
+         {"uint a = 7u;", "uint b = 2u;", "uint c = 3u;", "int d = -4;", "int e = 5;", "int f = 6;",
+          "uvec4 v = uvec4(1u, 2u, 3u, 4u);", "uint g = uint(t.x);", "a / b + c"})
+        EXPECT_NE(r.output.find(want), std::string::npos) << want << "\n" << r.output;
+    // `signed` is not a Cg type word; it stays reserved.
+    EXPECT_EQ(errors("float4 main() : COLOR {\n signed int i = 1;\n return i; }"), "C0502:2");
+}
+
 TEST(Language, SwitchIsReserved) {
     // Spec: switch, case and default are reserved and not supported. One error each, with
     // the file, line and column of the word.

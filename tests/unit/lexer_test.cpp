@@ -81,6 +81,17 @@ TEST(Lexer, IntegerLiterals) {
     for (TokenKind k : l.kinds()) EXPECT_EQ(k, TokenKind::IntLiteral);
 }
 
+TEST(Lexer, IntegerSizeAndUnsignedSuffixes) {
+    // Cg_language.txt: i int, l long, s short, t char, u unsigned (optionally then i l s t).
+    Lexed l("5s 6ul 7t 8i 9l 10us 11UT 0x1Fu 0x10L 012ui");
+    EXPECT_EQ(l.texts(),
+              (Strings{"5s", "6ul", "7t", "8i", "9l", "10us", "11UT", "0x1Fu", "0x10L", "012ui"}));
+    for (TokenKind k : l.kinds()) EXPECT_EQ(k, TokenKind::IntLiteral);
+    // A size letter before u, two size letters, or one after a float are not literals.
+    Lexed bad("2lu 3ss 1.5s 4uis");
+    for (TokenKind k : bad.kinds()) EXPECT_EQ(k, TokenKind::Unknown);
+}
+
 TEST(Lexer, FloatLiterals) {
     Lexed l("1.0 .5 1. 1e3 1.5e-3 2.f 1.0h 3x 3f 2h 1E+2F 0.5H 7X .25e1x");
     EXPECT_EQ(l.texts(), (Strings{"1.0", ".5", "1.", "1e3", "1.5e-3", "2.f", "1.0h", "3x", "3f",

@@ -658,7 +658,7 @@ TEST(Parser, ReservedAndUnsupported) {
     EXPECT_EQ(errors("class C { };"), "C0502 1:1 \"class\" is reserved and not supported");
     EXPECT_EQ(errors("void f() { x = new S; }"),
               "C0502 1:16 \"new\" is reserved and not supported");
-    EXPECT_EQ(errors("unsigned int u;"), "C0502 1:1 \"unsigned\" is reserved and not supported");
+    EXPECT_EQ(errors("signed int u;"), "C0502 1:1 \"signed\" is reserved and not supported");
     EXPECT_EQ(errors("float this;"), "C0502 1:7 \"this\" is reserved and not supported");
     EXPECT_EQ(errors("template<T> float f();"),
               "C0502 1:1 \"template\" is reserved and not supported");
@@ -842,11 +842,14 @@ TEST(Parser, IsBuiltinTypeName) {
                           "double4x4",   "sampler",        "sampler1D",
                           "sampler2D",   "sampler3D",      "samplerCUBE",
                           "samplerRECT", "sampler1DARRAY", "sampler2DARRAY",
-                          "string"})
+                          "string",      "isampler2D",     "usamplerBUF",
+                          "isamplerRBUF"})
         EXPECT_TRUE(isBuiltinTypeName(w)) << w;
-    for (const char* w : {"float5", "float0", "float4x5", "float4x", "float44", "void4", "vec4",
-                          "interface", "inout", "sampler2DShadow", "texture", "Float4", "floatx4",
-                          "", "cint", "cfloat", "int4x4x4"})
+    for (const char* w :
+         {"float5",   "float0",     "float4x5",  "float4x",         "float44",  "void4",
+          "vec4",     "interface",  "inout",     "sampler2DShadow", "texture",  "Float4",
+          "floatx4",  "",           "cint",      "cfloat",          "int4x4x4", "isampler",
+          "usampler", "isampler5D", "fsampler2D"})
         EXPECT_FALSE(isBuiltinTypeName(w)) << w;
 }
 

@@ -446,3 +446,70 @@ TEST(Textures, OneDimensionalOffsetsOnEsMoveAlongTheRow) {
 }
 
 } // namespace
+
+// gp4fp.txt's integer samplers: isampler* lookups return int4, usampler* unsigned int4, in
+// every non-compare form; GLSL spells them isampler2D / usampler3D ... (1.30 / ES 3.00, with a
+// precision on ES), SPIR-V as images of sampled type int / uint.
+const char* kIntegerSamplers =
+    "float4 main_f(float4 t : TEXCOORD0, uniform isampler2D i2, uniform usampler3D u3,\n"
+    "              uniform isamplerCUBE ic, uniform usampler2DARRAY ua) : COLOR {\n"
+    "    int4 a = tex2D(i2, t.xy);\n"
+    "    int4 b = tex2D(i2, t.xy, t.zw, t.wz, int2(1, 0));\n"
+    "    unsigned int4 c = tex3Dlod(u3, t);\n"
+    "    int4 d = texCUBE(ic, t.xyz);\n"
+    "    uint4 e = tex2DARRAYfetch(ua, int4(t), 1);\n"
+    "    int3 n = tex3Dsize(u3, 0);\n"
+    "    return float4(a + b + d) + float4(c + e) + n.x;\n"
+    "}\n";
+
+TEST(Textures, IntegerSamplersReturnIntegerTexels) {
+    for (const char* version : {"330", "300es"}) {
+        cgc::CompileResult r = compile(kIntegerSamplers, "glslf", version);
+        ASSERT_TRUE(r.success) << version << "\n" << r.diagnosticText;
+        for (const char* want :
+             {"uniform isampler2D i2;", "uniform usampler3D u3;", "uniform isamplerCube ic;",
+              "uniform usampler2DArray ua;", "ivec4 a = texture(i2, t.xy);",
+              "ivec4 b = textureGradOffset(i2, ", "uvec4 c = textureLod(u3, ",
+              "ivec4 d = texture(ic, t.xyz);", "uvec4 e = texelFetchOffset(ua, "})
+            EXPECT_NE(r.output.find(want), std::string::npos) << want << "\n" << r.output;
+        bool es = std::string(version) == "300es";
+        for (const char* precision :
+             {"precision highp isampler2D;", "precision highp usampler3D;",
+              "precision highp isamplerCube;", "precision highp usampler2DArray;"})
+            EXPECT_EQ(r.output.find(precision) != std::string::npos, es) << precision;
+        auto v = cgc::test::compileGlsl(cgc::test::GlslStage::Fragment, r.output);
+        EXPECT_TRUE(v.ok) << v.log << r.output;
+    }
+    cgc::CompileResult s = compile(kIntegerSamplers, "spirvf");
+    ASSERT_TRUE(s.success) << s.diagnosticText; // validated inside cgc
+    // GLSL 1.10 has no integer samplers (EXT_gpu_shader4 is not validated): C3501 per sampler.
+    cgc::CompileResult old = compile(kIntegerSamplers, "glslf", "110");
+    EXPECT_FALSE(old.success);
+    const cgc::Diagnostic* d = findCode(old, "C3501");
+    ASSERT_TRUE(d) << old.diagnosticText;
+    EXPECT_EQ(d->loc.line, 1u);
+    EXPECT_NE(d->message.find("isampler2D needs GLSL 1.30"), std::string::npos) << d->message;
+}
+
+TEST(Textures, IntegerSamplersHaveNoCompareForms) {
+    // tex2D(s, float3) compares s.z with the texel: float samplers only (C1013, with why).
+    const char* src = "float4 main_f(float2 uv : TEXCOORD0, uniform usampler2D u) : COLOR {\n"
+                      "    float f = 1;\n"
+                      "    return tex2D(u, float3(uv, 0.5));\n"
+                      "}\n";
+    cgc::CompileResult r = compile(src, "glslf", "330");
+    EXPECT_FALSE(r.success);
+    const cgc::Diagnostic* d = findCode(r, "C1013");
+    ASSERT_TRUE(d) << r.diagnosticText;
+    EXPECT_EQ(d->loc.line, 3u);
+    EXPECT_NE(d->message.find("(usampler2D, float3)"), std::string::npos) << d->message;
+    EXPECT_NE(d->message.find("no depth-compare"), std::string::npos) << d->message;
+    // An integer sampler is not a float sampler (no conversion either way).
+    const char* pass = "float4 g(sampler2D s, float2 c) { return tex2D(s, c); }\n"
+                       "float4 main_f(float2 uv : TEXCOORD0, uniform isampler2D i) : COLOR {\n"
+                       "    return g(i, uv);\n"
+                       "}\n";
+    cgc::CompileResult p = compile(pass, "glslf", "330");
+    EXPECT_FALSE(p.success);
+    EXPECT_NE(p.diagnosticText.find("isampler2D"), std::string::npos) << p.diagnosticText;
+}

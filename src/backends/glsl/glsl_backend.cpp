@@ -114,11 +114,14 @@ void collectBlockTypes(const Block* b, std::vector<const Type*>& structs,
 std::string precisionBlock(const Target& t, const std::set<std::string>& samplers) {
     if (!t.es) return "";
     std::vector<std::string> types{"float", "int"};
-    // ES sampler types that may carry a precision (sampler3D and the shadow/array ones have
-    // no default in fragment shaders), in a fixed order.
+    // ES sampler types that may carry a precision (sampler3D, the shadow/array ones and the
+    // integer ones have no default in fragment shaders), in a fixed order.
     for (const char* s : {"sampler2D", "samplerCube", "sampler3D", "sampler2DShadow",
                           "samplerCubeShadow", "sampler2DArray", "sampler2DArrayShadow"})
         if (samplers.count(s)) types.push_back(s);
+    for (const char* prefix : {"i", "u"})
+        for (const char* s : {"sampler2D", "samplerCube", "sampler3D", "sampler2DArray"})
+            if (samplers.count(prefix + std::string(s))) types.push_back(prefix + std::string(s));
     auto lines = [&](const char* q) {
         std::string s;
         for (const std::string& ty : types) s += std::string("precision ") + q + " " + ty + ";\n";

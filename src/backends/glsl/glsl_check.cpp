@@ -159,6 +159,12 @@ private:
             // global() and reach() refuse the places where arrays cannot go.
             break;
         case Type::Kind::Sampler:
+            // Integer samplers are GLSL 1.30 / ES 3.00 types (before: EXT_gpu_shader4, which
+            // the glslang cgc validates with does not accept).
+            if (ty->texelKind() != ScalarKind::Float && !t_.modern())
+                error("C3501", loc,
+                      ty->str() + " needs GLSL 1.30 or GLSL ES 3.00 (target: " + versionName() +
+                          ")");
             switch (ty->samplerDim()) {
             case SamplerDim::Generic:
                 error("C3501", loc, "untyped sampler is not supported in GLSL output");
@@ -167,7 +173,7 @@ private:
                 break;
             case SamplerDim::Rect:
                 if (!t_.samplerRect())
-                    error("C3501", loc, "samplerRECT is not available in " + versionName());
+                    error("C3501", loc, ty->str() + " is not available in " + versionName());
                 break;
             case SamplerDim::Dim1DArray: // ES 3.00: a sampler2DArray (sampler1d_as_2d.h)
                 if (!t_.modern())

@@ -288,6 +288,8 @@ std::string EmitContext::typeName(const Type* t) {
             n += "Shadow";
             if (target.es && target.version < 300) requireExtension("GL_EXT_shadow_samplers");
         }
+        if (t->texelKind() == ScalarKind::Int) n = "i" + n;
+        if (t->texelKind() == ScalarKind::UInt) n = "u" + n;
         samplersUsed.insert(n);
         return n;
     }

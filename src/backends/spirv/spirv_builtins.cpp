@@ -335,7 +335,8 @@ struct B {
     bool shadow() const { return ty(0)->isShadowSampler(); }
     uint32_t sample(uint32_t coord, bool proj) {
         uint32_t s = a(0);
-        uint32_t f4 = w.vectorType(w.floatType(), 4);
+        // vec4, ivec4 or uvec4: the image's sampled type (isampler / usampler lookups).
+        uint32_t f4 = w.type(w.module.types().vector(ty(0)->texelKind(), 4));
         if (vertex())
             return op(proj ? spv::OpImageSampleProjExplicitLod : spv::OpImageSampleExplicitLod, f4,
                       {s, coord, spv::ImageOperandsLodMask, w.constFloat(0)});

@@ -212,8 +212,12 @@ uint32_t ModuleWriter::type(const Type* t) {
             break;
         }
         uint32_t depth = t->isShadowSampler() ? 1 : 0;
-        uint32_t image = cachedType(spv::OpTypeImage, {floatType(), uint32_t(dim), depth, arrayed,
-                                                       ms, 1, uint32_t(spv::ImageFormatUnknown)});
+        // The sampled type: float, or a 32-bit int / uint for an isampler / usampler.
+        uint32_t sampled = t->texelKind() == ScalarKind::Float
+                               ? floatType()
+                               : intType(t->texelKind() == ScalarKind::Int);
+        uint32_t image = cachedType(spv::OpTypeImage, {sampled, uint32_t(dim), depth, arrayed, ms,
+                                                       1, uint32_t(spv::ImageFormatUnknown)});
         // A samplerBUF is a uniform texel buffer: the image itself, read by OpImageFetch.
         r = dim == spv::DimBuffer ? image : cachedType(spv::OpTypeSampledImage, {image});
         break;

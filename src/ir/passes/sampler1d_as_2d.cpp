@@ -13,9 +13,9 @@ public:
         : m_(m), T_(m.types()),
           types_(m, [this, arrays](const Type* t, TypeRewriter&) -> const Type* {
               if (t->isSampler() && t->samplerDim() == SamplerDim::Dim1D)
-                  return T_.sampler(SamplerDim::Dim2D, t->isShadowSampler());
+                  return T_.samplerWithDim(t, SamplerDim::Dim2D);
               if (arrays && t->isSampler() && t->samplerDim() == SamplerDim::Dim1DArray)
-                  return T_.sampler(SamplerDim::Dim2DArray, t->isShadowSampler());
+                  return T_.samplerWithDim(t, SamplerDim::Dim2DArray);
               return nullptr;
           }) {}
 
