@@ -16,17 +16,20 @@ namespace {
 
 using cgc::ir::TypePattern;
 
-// A concrete Cg spelling for a pattern under a size binding.
-std::string spell(const TypePattern& p, const std::map<char, int>& sizes) {
+// A concrete Cg spelling for a pattern under a size binding; `texel` "i" / "u" spells the
+// samplers as isampler* / usampler* and texel results (builtins.def `t`) as int / uint.
+std::string spell(const TypePattern& p, const std::map<char, int>& sizes,
+                  const std::string& texel = "") {
     auto size = [&](char c) { return c >= '1' && c <= '4' ? c - '0' : sizes.at(c); };
     std::string base;
     switch (p.base) {
     case TypePattern::Base::Void:
         return "void";
     case TypePattern::Base::Sampler:
-        return "sampler" + p.sampler;
+        return texel + "sampler" + p.sampler;
     case TypePattern::Base::Float:
         base = p.floatKind == 'h' ? "half" : "float";
+        if (p.texel && !texel.empty()) base = texel == "i" ? "int" : "uint";
         break;
     case TypePattern::Base::Int:
         base = "int";
@@ -85,18 +88,20 @@ std::vector<Generated> generatePrograms() {
         const auto& info = cgc::ir::builtinInfo(static_cast<cgc::ir::BuiltinFn>(id));
         for (size_t oi = 0; oi < info.overloads.size(); ++oi) {
             const auto& sig = info.overloads[oi];
-            // Two size bindings per overload: small and large.
-            for (int variant = 0; variant < 2; ++variant) {
+            // Two size bindings per overload: small and large; texture lookups returning a
+            // texel also with an isampler (variant 2) and a usampler (variant 3).
+            for (int variant = 0; variant < (sig.result.texel ? 4 : 2); ++variant) {
                 std::map<char, int> sizes =
-                    variant == 0 ? std::map<char, int>{{'N', 1}, {'R', 2}, {'C', 3}, {'K', 4}}
+                    variant != 1 ? std::map<char, int>{{'N', 1}, {'R', 2}, {'C', 3}, {'K', 4}}
                                  : std::map<char, int>{{'N', 3}, {'R', 4}, {'C', 4}, {'K', 2}};
+                std::string texel = variant == 2 ? "i" : variant == 3 ? "u" : "";
                 std::string params, args, outs;
                 for (size_t i = 0; i < sig.params.size(); ++i) {
-                    std::string t = spell(sig.params[i], sizes);
+                    std::string t = spell(sig.params[i], sizes, texel);
                     std::string a = "a" + std::to_string(i);
                     if (sig.params[i].texelOffset) {
                         // A constant: a smeared scalar, then a vector of the offset's size.
-                        const char* lit = variant == 0  ? "-1"
+                        const char* lit = variant != 1  ? "-1"
                                           : t == "int2" ? "int2(1, -2)"
                                           : t == "int3" ? "int3(1, -2, 3)"
                                                         : "7";
@@ -109,7 +114,7 @@ std::vector<Generated> generatePrograms() {
                         params += ", uniform " + t + " " + a;
                     args += (i ? ", " : "") + a;
                 }
-                std::string rt = spell(sig.result, sizes);
+                std::string rt = spell(sig.result, sizes, texel);
                 std::string body = outs;
                 if (rt == "void")
                     body += "    " + std::string(info.name) + "(" + args +

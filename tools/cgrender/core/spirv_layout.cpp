@@ -133,6 +133,9 @@ public:
                 s.depth = image.operands.size() > 2 && image.operands[2] == 1;
                 s.arrayed = image.operands.size() > 3 && image.operands[3] == 1;
                 s.multisampled = image.operands.size() > 4 && image.operands[4] == 1;
+                const TypeInfo& sampled = type(image.operands.at(0));
+                if (sampled.op == spv::OpTypeInt && sampled.operands.size() > 1)
+                    s.texel = sampled.operands[1] ? ScalarKind::Int : ScalarKind::UInt;
                 out.samplers.push_back(s);
             }
         }

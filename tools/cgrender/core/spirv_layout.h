@@ -50,6 +50,9 @@ struct SamplerBinding {
     bool depth = false;        // image Depth = 1: a depth-compare (shadow) lookup
     bool arrayed = false;      // image Arrayed = 1 (sampler1DArray, sampler2DArray, ...)
     bool multisampled = false; // image MS = 1
+    // The image's sampled type: Float, or Int / UInt for an isampler / usampler (bound to an
+    // R32G32B32A32_SINT / _UINT image).
+    ScalarKind texel = ScalarKind::Float;
     // Descriptors in the binding: 1 for a sampler, the length for an array of samplers
     // (`sampler2D layers[2]`: element k is array element k of the binding).
     uint32_t count = 1;
