@@ -634,3 +634,23 @@ TEST(Textures, Defaults) {
 }
 
 } // namespace
+
+TEST(Textures, IntegerTexelsRoundEachChannel) {
+    std::string error;
+    TextureData t = make("buffer:3,-7,100.4,1:2.5,0,-0.4,65536");
+    auto s = cgrender::integerTexels(t, true, error);
+    ASSERT_TRUE(s.has_value()) << error;
+    // Round to nearest, ties to even (nearbyint): 2.5 -> 2, -0.4 -> 0 (as a word, 0).
+    const std::vector<uint32_t> want{3u, uint32_t(-7), 100u, 1u, 2u, 0u, 0u, 65536u};
+    EXPECT_EQ(*s, want);
+    // Unsigned: a negative channel is an error naming the texel and channel.
+    EXPECT_FALSE(cgrender::integerTexels(t, false, error).has_value());
+    EXPECT_NE(error.find("texel 0 channel 1"), std::string::npos) << error;
+    // Spec colours are floats: integers up to 2^24 are exact; 3e9 fits an unsigned int only.
+    auto u = cgrender::integerTexels(make("solid:3e9,16777216,1,2"), false, error);
+    ASSERT_TRUE(u.has_value()) << error;
+    EXPECT_EQ((*u)[0], 3000000000u);
+    EXPECT_EQ((*u)[1], 16777216u);
+    EXPECT_FALSE(cgrender::integerTexels(make("solid:3e9,0,0,0"), true, error).has_value());
+    EXPECT_NE(error.find("32-bit int"), std::string::npos) << error;
+}

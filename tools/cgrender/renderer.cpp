@@ -207,7 +207,11 @@ private:
     // The texture of a spec; `depth`: for a shadow sampler (the image of a depth-compare
     // lookup, Depth = 1 in the SPIR-V): a VK_FORMAT_D32_SFLOAT image holding the texture's
     // red channel, read through a compare sampler (LESS_OR_EQUAL: 1 where ref <= depth).
-    BoundTexture texture(const std::string& spec, bool depthCompare = false) {
+    // `texel` Int / UInt: for an isampler / usampler, an R32G32B32A32_SINT / _UINT image (or
+    // texel buffer) of the texels rounded to integers (integerTexels), never filtered.
+    BoundTexture texture(const std::string& spec, bool depthCompare = false,
+                         ScalarKind texel = ScalarKind::Float) {
+        bool integer = texel != ScalarKind::Float;
         if (spec.rfind("pass:", 0) == 0) {
             auto it = targets_.find(spec.substr(5));
             if (it == targets_.end())
@@ -215,16 +219,30 @@ private:
             if (depthCompare)
                 throw std::runtime_error(spec + ": a shadow-compare sampler needs a depth "
                                                 "texture; pass outputs are colour images");
+            if (integer)
+                throw std::runtime_error(spec + ": an integer sampler needs an integer texture; "
+                                                "pass outputs are float images");
             if (!passSampler_) passSampler_ = vk_.createSampler(true, true);
             return {it->second.color->view, passSampler_, TextureKind::Tex2D, false,
                     VK_NULL_HANDLE};
         }
-        std::string key = depthCompare ? spec + "#depth" : spec;
+        std::string key = depthCompare ? spec + "#depth"
+                          : integer    ? spec + (texel == ScalarKind::Int ? "#int" : "#uint")
+                                       : spec;
         auto it = textures_.find(key);
         if (it != textures_.end()) return it->second;
         std::string error;
         auto data = makeTexture(spec, error);
         if (!data) throw std::runtime_error("texture '" + spec + "': " + error);
+        std::vector<uint32_t> words;
+        VkFormat intFormat =
+            texel == ScalarKind::Int ? VK_FORMAT_R32G32B32A32_SINT : VK_FORMAT_R32G32B32A32_UINT;
+        if (integer) {
+            auto w = integerTexels(*data, texel == ScalarKind::Int, error);
+            if (!w) throw std::runtime_error("texture '" + spec + "': " + error);
+            words = std::move(*w);
+            data->linearFilter = false;
+        }
         if (data->kind == TextureKind::Buffer) {
             // A samplerBUF: a uniform texel buffer (R32G32B32A32_SFLOAT), no image or sampler.
             if (depthCompare)
@@ -232,10 +250,11 @@ private:
                                          "': a buffer texture cannot be a depth texture");
             BoundTexture t;
             t.kind = TextureKind::Buffer;
-            t.bufferView = vk_.createTexelBuffer(data->texels);
+            t.bufferView = integer ? vk_.createTexelBuffer(words, intFormat)
+                                   : vk_.createTexelBuffer(data->texels);
             return textures_.emplace(key, t).first->second;
         }
-        VkFormat format = VK_FORMAT_R32G32B32A32_SFLOAT;
+        VkFormat format = integer ? intFormat : VK_FORMAT_R32G32B32A32_SFLOAT;
         if (depthCompare) {
             if (data->kind == TextureKind::Tex3D)
                 throw std::runtime_error("texture '" + spec +
@@ -284,7 +303,10 @@ private:
             type, view, format, uint32_t(data->width), uint32_t(data->height), depth, layers,
             VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT,
             depthCompare ? VK_IMAGE_ASPECT_DEPTH_BIT : VK_IMAGE_ASPECT_COLOR_BIT, flags);
-        vk_.uploadImage(img, data->texels);
+        if (integer)
+            vk_.uploadImage(img, words);
+        else
+            vk_.uploadImage(img, data->texels);
         BoundTexture t{img.view,
                        vk_.createSampler(data->linearFilter, data->clampToEdge, depthCompare),
                        data->kind, data->arrayed, VK_NULL_HANDLE};
@@ -426,7 +448,8 @@ private:
         for (const CompiledStage* st : {&vs, &fs})
             for (const SamplerBinding& s : st->layout.samplers)
                 for (uint32_t e = 0; e < s.count; ++e) {
-                    BoundTexture t = texture(textureSpecFor(pass, *st, s, e, matched), s.depth);
+                    BoundTexture t =
+                        texture(textureSpecFor(pass, *st, s, e, matched), s.depth, s.texel);
                     if (t.kind != kindOf(s.dim) || t.arrayed != s.arrayed)
                         throw std::runtime_error("pass " + pass.name + ": sampler '" + s.name +
                                                  "' is " + kindName(kindOf(s.dim)) +

@@ -232,6 +232,13 @@ GpuImage& VulkanContext::createImage(VkImageType type, VkImageViewType viewType,
     return img;
 }
 
+void VulkanContext::uploadImage(GpuImage& img, const std::vector<uint32_t>& words) {
+    // The float path copies RGBA32 texels as they are: hand it the words' bits.
+    std::vector<float> bits(words.size());
+    std::memcpy(bits.data(), words.data(), words.size() * 4);
+    uploadImage(img, bits);
+}
+
 void VulkanContext::uploadImage(GpuImage& img, const std::vector<float>& texels) {
     size_t count = size_t(img.width) * img.height * img.depth * img.layers;
     if (texels.size() != count * 4) throw std::runtime_error("texture data has the wrong size");
@@ -303,12 +310,18 @@ bool VulkanContext::supportsLinearFilter(VkFormat format) const {
 }
 
 VkBufferView VulkanContext::createTexelBuffer(const std::vector<float>& texels) {
-    const VkFormat format = VK_FORMAT_R32G32B32A32_SFLOAT;
+    std::vector<uint32_t> words(texels.size());
+    std::memcpy(words.data(), texels.data(), texels.size() * 4);
+    return createTexelBuffer(words, VK_FORMAT_R32G32B32A32_SFLOAT);
+}
+
+VkBufferView VulkanContext::createTexelBuffer(const std::vector<uint32_t>& texels,
+                                              VkFormat format) {
     VkFormatProperties fp;
     vkGetPhysicalDeviceFormatProperties(phys_, format, &fp);
     if (!(fp.bufferFeatures & VK_FORMAT_FEATURE_UNIFORM_TEXEL_BUFFER_BIT))
-        throw std::runtime_error("the device cannot read R32G32B32A32_SFLOAT uniform texel "
-                                 "buffers (samplerBUF)");
+        throw std::runtime_error("the device cannot read uniform texel buffers of format " +
+                                 std::to_string(int(format)) + " (samplerBUF)");
     VkPhysicalDeviceProperties props;
     vkGetPhysicalDeviceProperties(phys_, &props);
     size_t count = texels.size() / 4;
@@ -316,15 +329,14 @@ VkBufferView VulkanContext::createTexelBuffer(const std::vector<float>& texels) 
         throw std::runtime_error("buffer texture of " + std::to_string(count) +
                                  " texels: the device allows 1.." +
                                  std::to_string(props.limits.maxTexelBufferElements));
-    HostBuffer& b =
-        createBuffer(texels.size() * sizeof(float), VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT);
-    std::memcpy(b.mapped, texels.data(), texels.size() * sizeof(float));
+    HostBuffer& b = createBuffer(texels.size() * 4, VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT);
+    std::memcpy(b.mapped, texels.data(), texels.size() * 4);
     VkBufferViewCreateInfo ci{};
     ci.sType = VK_STRUCTURE_TYPE_BUFFER_VIEW_CREATE_INFO;
     ci.buffer = b.buffer;
     ci.format = format;
     ci.offset = 0;
-    ci.range = texels.size() * sizeof(float);
+    ci.range = texels.size() * 4;
     VkBufferView view;
     CGR_VK(vkCreateBufferView(device_, &ci, nullptr, &view));
     bufferViews_.push_back(view);

@@ -58,6 +58,8 @@ public:
     // SHADER_READ_ONLY_OPTIMAL.
     // A VK_FORMAT_D32_SFLOAT image takes the red channel of each texel as its depth.
     void uploadImage(GpuImage& image, const std::vector<float>& texels);
+    // The same for an R32G32B32A32_SINT / _UINT image: four 32-bit words per texel.
+    void uploadImage(GpuImage& image, const std::vector<uint32_t>& words);
     // compare: a depth-compare sampler (VK_COMPARE_OP_LESS_OR_EQUAL, GL's default GL_LEQUAL).
     VkSampler createSampler(bool linear, bool clampToEdge, bool compare = false);
     bool supportsLinearFilter(VkFormat format) const;
@@ -68,6 +70,9 @@ public:
     // view, for a uniform texel buffer descriptor (samplerBUF). Throws when the device cannot
     // read that format from a texel buffer or `texels` exceeds maxTexelBufferElements.
     VkBufferView createTexelBuffer(const std::vector<float>& texels);
+    // The same with four 32-bit words per texel in `format` (R32G32B32A32_SINT / _UINT, for
+    // isamplerBUF / usamplerBUF).
+    VkBufferView createTexelBuffer(const std::vector<uint32_t>& words, VkFormat format);
 
     // Owned objects of other kinds, destroyed with the context.
     VkRenderPass own(VkRenderPass rp) {

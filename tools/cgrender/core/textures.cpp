@@ -481,6 +481,25 @@ const char* defaultTextureSpec(TextureKind kind, bool arrayed) {
     return "checker";
 }
 
+std::optional<std::vector<uint32_t>> integerTexels(const TextureData& data, bool isSigned,
+                                                   std::string& error) {
+    std::vector<uint32_t> words;
+    words.reserve(data.texels.size());
+    const double lo = isSigned ? -2147483648.0 : 0.0;
+    const double hi = isSigned ? 2147483647.0 : 4294967295.0;
+    for (size_t i = 0; i < data.texels.size(); ++i) {
+        double v = std::nearbyint(double(data.texels[i]));
+        if (!(v >= lo && v <= hi)) {
+            error = "texel " + std::to_string(i / 4) + " channel " + std::to_string(i % 4) + " (" +
+                    std::to_string(data.texels[i]) + ") is not " +
+                    (isSigned ? "a 32-bit int" : "a 32-bit unsigned int") + " (integer sampler)";
+            return std::nullopt;
+        }
+        words.push_back(isSigned ? uint32_t(int32_t(v)) : uint32_t(v));
+    }
+    return words;
+}
+
 TextureData defaultTexture(TextureKind kind, bool arrayed) {
     std::string error;
     std::optional<TextureData> t = makeTexture(defaultTextureSpec(kind, arrayed), error);

@@ -10,6 +10,7 @@
 // row of `width` texels read by index (texelFetch), never filtered.
 #pragma once
 
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
@@ -76,6 +77,14 @@ struct TextureData {
 // (Outputs of earlier passes, `pass:NAME`, are resolved by the renderer, not here.)
 // Returns nullopt and sets `error` on a bad spec or unreadable file.
 std::optional<TextureData> makeTexture(const std::string& spec, std::string& error);
+
+// The texels of `data` for an integer sampler (isampler*: R32G32B32A32_SINT, usampler*:
+// _UINT): each channel rounded to the nearest integer, as 32-bit words in texel order. So every
+// SPEC form serves integer samplers too (`solid:3,-7,100,1`, `buffer:...`, `layers:...`); an
+// integer texture is never filtered. Sets `error` and returns nothing for a channel that is
+// not finite, out of the 32-bit range, or negative for an unsigned sampler.
+std::optional<std::vector<uint32_t>> integerTexels(const TextureData& data, bool isSigned,
+                                                   std::string& error);
 
 // The texture an unbound sampler of this kind gets (the renderer also prints a warning):
 // Tex1D -> 1d-gradient, Tex2D -> checker, Tex3D -> phantom, Cube -> envcube, Buffer -> a
