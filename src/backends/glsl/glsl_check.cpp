@@ -160,11 +160,13 @@ private:
             break;
         case Type::Kind::Sampler:
             // Integer samplers are GLSL 1.30 / ES 3.00 types (before: EXT_gpu_shader4, which
-            // the glslang cgc validates with does not accept).
-            if (ty->texelKind() != ScalarKind::Float && !t_.modern())
+            // the glslang cgc validates with does not accept); that comes first.
+            if (ty->texelKind() != ScalarKind::Float && !t_.modern()) {
                 error("C3501", loc,
                       ty->str() + " needs GLSL 1.30 or GLSL ES 3.00 (target: " + versionName() +
                           ")");
+                break;
+            }
             switch (ty->samplerDim()) {
             case SamplerDim::Generic:
                 error("C3501", loc, "untyped sampler is not supported in GLSL output");
