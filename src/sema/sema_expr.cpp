@@ -719,6 +719,15 @@ const ir::Type* Checker::checkCallOrAlias(Expr*& e) {
     bool argsOk = true;
     for (Expr*& a : call->args) argsOk = checkExpr(a) && argsOk;
     if (!argsOk) return nullptr;
+    // The fp30/fp40-era prefixed functions read float textures (those profiles have no
+    // integer ones).
+    for (Expr* a : call->args)
+        if (a->type->isSampler() && a->type->texelKind() != ScalarKind::Float) {
+            diags_.error("C1013", call->calleeLoc.valid() ? call->calleeLoc : call->loc,
+                         "\"" + call->callee + "\" reads float textures; " + a->type->str() +
+                             " is an integer sampler (use " + alias.base->name + ")");
+            return nullptr;
+        }
     const ir::Type* t = checkBuiltinCall(call, *alias.base);
     if (!t) return nullptr;
     call->type = t;

@@ -512,4 +512,14 @@ TEST(Textures, IntegerSamplersHaveNoCompareForms) {
     cgc::CompileResult p = compile(pass, "glslf", "330");
     EXPECT_FALSE(p.success);
     EXPECT_NE(p.diagnosticText.find("isampler2D"), std::string::npos) << p.diagnosticText;
+    // Appendix B's prefixed lookups (h4tex2D ...) read float textures only.
+    const char* alias = "float4 main_f(float2 uv : TEXCOORD0, uniform isampler2D i) : COLOR {\n"
+                        "    return h4tex2D(i, uv);\n"
+                        "}\n";
+    cgc::CompileResult a = compile(alias, "glslf", "330");
+    EXPECT_FALSE(a.success);
+    const cgc::Diagnostic* ad = findCode(a, "C1013");
+    ASSERT_TRUE(ad) << a.diagnosticText;
+    EXPECT_EQ(ad->loc.line, 2u);
+    EXPECT_NE(ad->message.find("use tex2D"), std::string::npos) << ad->message;
 }
