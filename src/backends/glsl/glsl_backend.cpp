@@ -52,6 +52,7 @@
 #include "glsl_printer.h"
 #include "ir/passes/clip_distances.h"
 #include "ir/passes/flatten_arrays.h"
+#include "ir/passes/inline_sampler_array_calls.h"
 #include "ir/passes/matrix_rows.h"
 #include "ir/passes/return_out_param.h"
 #include "ir/passes/retype_interface.h"
@@ -138,6 +139,7 @@ GlslOutput generate(Module& m, const Profile& profile) {
     // ---- Raise
     passes::GlobalReplacements flattened, widened, retyped;
     passes::GlobalReplacements rowArrays, split, clipped;
+    if (!t.dynamicSamplerIndexing()) passes::InlineSamplerArrayCalls(m);
     if (!t.dynamicSamplerIndexing()) passes::UnrollLoops(m, passes::samplerIndexUnrolling());
     if (!t.arrayReturn()) {
         // Structs holding an array (canGenerate refuses returning arrays themselves), and

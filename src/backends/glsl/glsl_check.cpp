@@ -38,6 +38,7 @@
 #include "glsl_interface.h"
 #include "glsl_target.h"
 #include "ir/passes/flatten_arrays.h"
+#include "ir/passes/inline_sampler_array_calls.h"
 #include "ir/passes/matrix_rows.h"
 #include "ir/passes/shadow_samplers.h"
 #include "ir/passes/unroll_loops.h"
@@ -397,6 +398,9 @@ private:
 
 bool canGenerate(const Module& m, const Profile& profile, DiagnosticEngine& diags) {
     int before = diags.errorCount();
+    // What generate() inlines first (C3510 is about the module it unrolls); idempotent.
+    if (!Target::of(profile).dynamicSamplerIndexing())
+        passes::InlineSamplerArrayCalls(const_cast<Module&>(m));
     Checker(m, Target::of(profile), diags).run();
     return diags.errorCount() == before;
 }

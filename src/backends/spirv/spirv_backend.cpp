@@ -21,6 +21,7 @@
 #include "spirv_internal.h"
 
 #include "ir/passes/clip_distances.h"
+#include "ir/passes/inline_sampler_array_calls.h"
 #include "ir/passes/shadow_samplers.h"
 #include "ir/passes/unroll_loops.h"
 #include "ir/passes/widen_varyings.h"
@@ -274,6 +275,8 @@ spv_target_env targetEnvFor(uint32_t version) {
 }
 
 bool canGenerate(const Module& m, const Profile& profile, DiagnosticEngine& diags) {
+    passes::InlineSamplerArrayCalls(const_cast<Module&>(m),
+                                    {.everySamplerAggregate = true}); // as generate() does
     Checker c(m, profile, diags);
     if (profile.spirvVersion < 0x00010000 || profile.spirvVersion > 0x00010600)
         c.error("C3600", {}, "unsupported SPIR-V version");
@@ -338,6 +341,7 @@ bool canGenerate(const Module& m, const Profile& profile, DiagnosticEngine& diag
 
 SpirvOutput generate(Module& m, const Profile& profile) {
     // ---- Raise
+    passes::InlineSamplerArrayCalls(m, {.everySamplerAggregate = true});
     passes::UnrollLoops(m, passes::samplerIndexUnrolling());
     passes::GlobalReplacements widened;
     passes::WidenVaryingsConfig wc;

@@ -442,6 +442,19 @@ std::string baseName(const Instruction* access) {
     return v->name();
 }
 
+// A loop that runs its body once (`loop { ...; break; }`, no condition, step or continue:
+// UnrollLoops' own copies, InlineSamplerArrayCalls' inlined bodies); not the loop to blame.
+bool runsOnce(const Instruction* loop) {
+    if (loop->loopCondition() || !loop->block(0)->instructions().empty() ||
+        !loop->block(1)->instructions().empty() || !loop->block(3)->instructions().empty())
+        return false;
+    const auto& body = loop->block(2)->instructions();
+    if (body.empty() || body.back()->op() != Op::Break) return false;
+    LoopPlan p;
+    findJumps(loop->block(2), p);
+    return !p.hasContinue;
+}
+
 class Predictor {
 public:
     Predictor(Planner& p, std::vector<DynamicSamplerIndex>& out) : p_(p), out_(out) {}
@@ -469,7 +482,8 @@ public:
                 counters_.erase(plan.counter);
                 continue;
             }
-            for (const Block* c : i->blocks()) block(c, i->op() == Op::Loop ? i : loop);
+            bool blame = i->op() == Op::Loop && !runsOnce(i);
+            for (const Block* c : i->blocks()) block(c, blame ? i : loop);
         }
     }
 

@@ -43,9 +43,13 @@
 // A copy that leaves nothing (it ends before any instruction) is left out; one that ends in a
 // return or discard ends the sequence.
 //
-// Not handled: an index that reaches the array through a function parameter (a helper taking
-// the whole array and an int) -- there is no inlining; such an index is reported. A helper
-// taking one sampler, called with `layers[i]` in the loop, is fine: the index is in the loop.
+// An index that reaches the array through a function parameter (a helper taking the whole
+// array and an int) is brought into the loop by InlineSamplerArrayCalls
+// (inline_sampler_array_calls.h), which the backends run first. A helper taking one sampler,
+// called with `layers[i]` in the loop, needs nothing: the index is in the loop. Not handled: an
+// index the helper computes through a local variable (`int k = i; t[k]`) -- only loads of the
+// counter fold; such an index is reported. A loop that runs once (`loop { ...; break; }`) is
+// not blamed for an index inside it: the report names the loop around it.
 //
 // analyzeDynamicSamplerIndices predicts, without changing the module, which indices into
 // arrays of samplers stay non-constant after UnrollLoops with the same config, with the loop
