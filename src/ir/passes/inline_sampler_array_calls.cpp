@@ -175,11 +175,12 @@ public:
                 return true;
             }
             if (old->op() == Op::Loop) {
+                Block* at = b.insertBlock(); // (copying the loop moves into its blocks)
                 ++frames_[top].loops;
                 r.copyInstruction(old);
                 --frames_[top].loops;
+                b.setInsertBlock(at);
                 if (loopHoldsReturn(old)) {
-                    Block* at = b.insertBlock();
                     Instruction* check = b.ifElse(b.load(frames_[top].returned));
                     b.setInsertBlock(check->block(0));
                     b.breakLoop();
