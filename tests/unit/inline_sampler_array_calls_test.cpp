@@ -411,5 +411,61 @@ TEST(InlineSamplerArrayCalls, LeavesHelpersThatNeedNoInliningAlone) {
     EXPECT_EQ(text.find("sampler2D[4] = load"), std::string::npos) << text; // never whole
 }
 
+TEST(InlineSamplerArrayCalls, ChainsLongerThanTheLimitOrRecursiveAreLeftToBeReported) {
+    // outer(t, i) { return pick(t, i); } and pick(t, i) { return tex2D(t[i]); }: two levels,
+    // inlined with the default limit (pick into outer, outer into main); with maxDepth = 1
+    // nothing is inlined, so the index stays in pick where UnrollLoops reports it.
+    auto build = [](Fixture& f) {
+        TypeTable& T = f.m.types();
+        Function* pick = f.m.createFunction(
+            "pick", f.f4(), {{f.samplers(), ParamDirection::In}, {T.intType(), ParamDirection::In}},
+            {"t", "i"});
+        f.b.setInsertBlock(pick->body());
+        f.b.ret(f.lookup(pick->params()[0], pick->params()[1]));
+        Function* outer = f.m.createFunction(
+            "outer", f.f4(),
+            {{f.samplers(), ParamDirection::In}, {T.intType(), ParamDirection::In}}, {"t", "i"});
+        f.b.setInsertBlock(outer->body());
+        f.b.ret(f.b.call(pick, {outer->params()[0], outer->params()[1]}));
+        f.loopCalling(outer);
+    };
+    Fixture limited;
+    build(limited);
+    std::string before = printModule(limited.m);
+    passes::InlineSamplerArrayCallsConfig one;
+    one.maxDepth = 1;
+    EXPECT_FALSE(passes::InlineSamplerArrayCalls(limited.m, one));
+    EXPECT_EQ(printModule(limited.m), before);
+    std::vector<passes::DynamicSamplerIndex> left =
+        passes::analyzeDynamicSamplerIndices(limited.m, passes::samplerIndexUnrolling());
+    ASSERT_EQ(left.size(), 1u);
+    EXPECT_EQ(left[0].name, "t");
+
+    Fixture full;
+    build(full);
+    EXPECT_TRUE(passes::InlineSamplerArrayCalls(full.m));
+    EXPECT_VALID(full.m);
+    std::string text = printModule(full.m);
+    EXPECT_EQ(text.find("func "), text.find("func main")) << text; // only main is left
+    EXPECT_NE(text.find("access %layers, %3"), std::string::npos) << text;
+    EXPECT_TRUE(
+        passes::analyzeDynamicSamplerIndices(full.m, passes::samplerIndexUnrolling()).empty());
+
+    // self(t, i) { return self(t, i); } (no Cg program can say it): not inlined.
+    Fixture rec;
+    TypeTable& T = rec.m.types();
+    Function* self = rec.m.createFunction(
+        "self", rec.f4(), {{rec.samplers(), ParamDirection::In}, {T.intType(), ParamDirection::In}},
+        {"t", "i"});
+    rec.b.setInsertBlock(self->body());
+    Value* s = rec.lookup(self->params()[0], self->params()[1]);
+    Value* again = rec.b.call(self, {self->params()[0], self->params()[1]});
+    rec.b.ret(rec.b.binary(BinaryOp::Add, rec.f4(), s, again));
+    rec.loopCalling(self);
+    std::string recBefore = printModule(rec.m);
+    EXPECT_FALSE(passes::InlineSamplerArrayCalls(rec.m));
+    EXPECT_EQ(printModule(rec.m), recBefore);
+}
+
 } // namespace
 } // namespace cgc::ir

@@ -284,6 +284,9 @@ private:
         }
         Returns rs;
         scanReturns(callee->body(), true, 0, rs);
+        const auto& top = callee->body()->instructions();
+        if (!top.empty() && top.back()->op() != Op::Return)
+            rs.lastOnly = false; // ends in discard: code after the call must not follow it
         Frame f;
         f.callee = callee;
         f.wrapped = !rs.lastOnly;

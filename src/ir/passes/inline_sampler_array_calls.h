@@ -42,7 +42,8 @@
 //     `<f>_result = v; break;`, the call's result a load of `<f>_result`. A return inside a
 //     loop of the callee also sets `<f>_returned = true`, and every loop of the callee that
 //     holds a return is followed by `if (<f>_returned) break;`, up to the run-once loop;
-//   - `discard` stays (it ends the fragment, inlined or not).
+//   - `discard` stays (it ends the fragment, inlined or not); a body that ends in one runs in
+//     the run-once loop too, so that the caller's code after the call is not after it.
 // The pass changes nothing (returns false) when there is no candidate.
 #pragma once
 
