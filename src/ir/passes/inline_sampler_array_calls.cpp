@@ -164,6 +164,9 @@ public:
 
     bool hook(Instruction* old, ModuleRebuilder& r) {
         Builder& b = r.builder();
+        // A candidate's own copy is removed afterwards: a plain copy, which must not see the
+        // values of the calls it was inlined into.
+        if (frames_.empty() && inlined_.count(r.oldFunction())) return false;
         if (deferred_.count(old)) {
             storage_[old] = r.lookup(old->operand(0));
             return true;
