@@ -39,7 +39,14 @@ void expectRgba(const float* p, float r, float g, float b, float a, float eps = 
 }
 
 void expectConsistent(const TextureData& t) {
-    EXPECT_EQ(t.texels.size(), size_t(t.width) * size_t(t.height) * size_t(t.depth) * 4);
+    EXPECT_EQ(t.texels.size(),
+              size_t(t.width) * size_t(t.height) * size_t(t.depth) * size_t(t.samples) * 4);
+}
+
+// Sample s of texel (x, y) of layer z of a multisample texture (sample index fastest).
+const float* sampleAt(const TextureData& t, int x, int y, int z, int s) {
+    size_t texel = (size_t(z) * size_t(t.height) + size_t(y)) * size_t(t.width) + size_t(x);
+    return &t.texels[(texel * size_t(t.samples) + size_t(s)) * 4];
 }
 
 std::filesystem::path tempDir() {
@@ -189,6 +196,112 @@ TEST(Textures, Buffer) {
     std::string error;
     EXPECT_FALSE(cgrender::makeTexture(big + ":0,0,0,1", error).has_value());
     EXPECT_NE(error.find("65536"), std::string::npos) << error;
+}
+
+// ms: / msarray: -- multisample textures, one colour per sample (every texel alike) or one
+// per sample per texel.
+TEST(Textures, Multisample) {
+    TextureData t = make("ms:4:1,0,0,1:0,1,0,1:0,0,1,1:0.25,0.5,0.75,0.125");
+    EXPECT_EQ(t.kind, TextureKind::Tex2DMS);
+    EXPECT_FALSE(t.arrayed);
+    EXPECT_EQ(t.samples, 4);
+    EXPECT_EQ(t.width, 1);
+    EXPECT_EQ(t.height, 1);
+    EXPECT_EQ(t.depth, 1);
+    EXPECT_FALSE(t.linearFilter);
+    expectConsistent(t);
+    expectRgba(sampleAt(t, 0, 0, 0, 0), 1, 0, 0, 1);
+    expectRgba(sampleAt(t, 0, 0, 0, 2), 0, 0, 1, 1);
+    expectRgba(sampleAt(t, 0, 0, 0, 3), 0.25f, 0.5f, 0.75f, 0.125f);
+
+    // 3x2, two colours: every one of the 6 texels has sample 0 = c0, sample 1 = c1.
+    TextureData sized = make("ms:2:3x2:0.1,0.2,0.3,0.4:0.5,0.6,0.7,0.8");
+    EXPECT_EQ(sized.width, 3);
+    EXPECT_EQ(sized.height, 2);
+    EXPECT_EQ(sized.samples, 2);
+    expectConsistent(sized); // 3 * 2 * 1 * 2 * 4 = 48 floats
+    EXPECT_EQ(sized.texels.size(), 48u);
+    expectRgba(sampleAt(sized, 0, 0, 0, 0), 0.1f, 0.2f, 0.3f, 0.4f);
+    expectRgba(sampleAt(sized, 2, 1, 0, 0), 0.1f, 0.2f, 0.3f, 0.4f);
+    expectRgba(sampleAt(sized, 2, 1, 0, 1), 0.5f, 0.6f, 0.7f, 0.8f);
+    expectRgba(sampleAt(sized, 1, 0, 0, 1), 0.5f, 0.6f, 0.7f, 0.8f);
+
+    // 2x1, 2 samples, one colour per sample per texel: colour (y * 2 + x) * 2 + s.
+    TextureData per = make("ms:2:2x1:1,0,0,1:2,0,0,1:3,0,0,1:4,0,0,1");
+    expectRgba(sampleAt(per, 0, 0, 0, 0), 1, 0, 0, 1);
+    expectRgba(sampleAt(per, 0, 0, 0, 1), 2, 0, 0, 1);
+    expectRgba(sampleAt(per, 1, 0, 0, 0), 3, 0, 0, 1);
+    expectRgba(sampleAt(per, 1, 0, 0, 1), 4, 0, 0, 1);
+
+    // Eight samples.
+    std::string eight = "ms:8";
+    for (int s = 0; s < 8; ++s) eight += ":" + std::to_string(s) + ",0,0,1";
+    TextureData e = make(eight);
+    EXPECT_EQ(e.samples, 8);
+    expectRgba(sampleAt(e, 0, 0, 0, 7), 7, 0, 0, 1);
+}
+
+TEST(Textures, MultisampleArray) {
+    // Two 1x1 layers of 2 samples: colour l * 2 + s.
+    TextureData t = make("msarray:2:2:1,0,0,1:0,1,0,1:0,0,1,1:1,1,0,1");
+    EXPECT_EQ(t.kind, TextureKind::Tex2DMS);
+    EXPECT_TRUE(t.arrayed);
+    EXPECT_EQ(t.samples, 2);
+    EXPECT_EQ(t.depth, 2);
+    expectConsistent(t);
+    expectRgba(sampleAt(t, 0, 0, 0, 0), 1, 0, 0, 1);
+    expectRgba(sampleAt(t, 0, 0, 0, 1), 0, 1, 0, 1);
+    expectRgba(sampleAt(t, 0, 0, 1, 0), 0, 0, 1, 1);
+    expectRgba(sampleAt(t, 0, 0, 1, 1), 1, 1, 0, 1);
+    // 2x2 layers, every texel alike per layer; one layer is still an array.
+    TextureData sized = make("msarray:4:1:2x2:1,0,0,1:0,1,0,1:0,0,1,1:1,1,1,1");
+    EXPECT_TRUE(sized.arrayed);
+    EXPECT_EQ(sized.depth, 1);
+    EXPECT_EQ(sized.width, 2);
+    EXPECT_EQ(sized.height, 2);
+    expectConsistent(sized);
+    expectRgba(sampleAt(sized, 1, 1, 0, 2), 0, 0, 1, 1);
+    // Per texel: 2 layers of 2x1 texels of 2 samples = 8 colours, ((l * 1 + y) * 2 + x) * 2 + s.
+    TextureData per = make("msarray:2:2:2x1:0,0,0,1:1,0,0,1:2,0,0,1:3,0,0,1:4,0,0,1:5,0,0,1:"
+                           "6,0,0,1:7,0,0,1");
+    expectRgba(sampleAt(per, 1, 0, 0, 1), 3, 0, 0, 1);
+    expectRgba(sampleAt(per, 0, 0, 1, 0), 4, 0, 0, 1);
+    expectRgba(sampleAt(per, 1, 0, 1, 1), 7, 0, 0, 1);
+}
+
+// Bad multisample specs fail with a message saying what was wrong.
+TEST(Textures, MultisampleErrors) {
+    struct Case {
+        const char* spec;
+        const char* says;
+    } cases[] = {
+        {"ms", "sample count must be 2, 4 or 8"},
+        {"ms:3:1,0,0,1:1,0,0,1:1,0,0,1", "sample count must be 2, 4 or 8, got '3'"},
+        {"ms:1:1,0,0,1", "sample count must be 2, 4 or 8, got '1'"},
+        {"ms:16:1,0,0,1", "got '16'"},
+        {"ms:x:1,0,0,1", "got 'x'"},
+        {"ms:4", "expected 4 colours"},
+        {"ms:4:1,0,0,1:0,1,0,1:0,0,1,1", "expected 4 colours"},
+        {"ms:4:1,0,0,1:0,1,0,1:0,0,1,1:1,1,1,1:1,1,1,1", "got 5"},
+        {"ms:2:2x2:1,0,0,1:0,1,0,1:0,0,1,1", "expected 2 or 8 colours"},
+        {"ms:2:1,0,0,1:0,1,0", "colours must be r,g,b,a, got '0,1,0'"},
+        {"ms:2:0x1:1,0,0,1:0,1,0,1", "size must be WxH"},
+        {"ms:2:17x1:1,0,0,1:0,1,0,1", "size must be WxH"},
+        {"ms:2:2xa:1,0,0,1:0,1,0,1", "size must be WxH"},
+        {"msarray:2", "layer count must be an integer"},
+        {"msarray:2:0:1,0,0,1:0,1,0,1", "layer count must be an integer in 1..16, got '0'"},
+        {"msarray:2:17:1,0,0,1:0,1,0,1", "got '17'"},
+        {"msarray:2:2:1,0,0,1:0,1,0,1", "expected 4 colours"},
+        {"msarray:5:1:1,0,0,1", "sample count must be 2, 4 or 8"},
+    };
+    for (const Case& c : cases) {
+        std::string error;
+        std::optional<TextureData> t = cgrender::makeTexture(c.spec, error);
+        EXPECT_FALSE(t.has_value()) << "'" << c.spec << "' was accepted";
+        EXPECT_NE(error.find(c.says), std::string::npos)
+            << "'" << c.spec << "': " << error << " (want '" << c.says << "')";
+        EXPECT_NE(error.find(c.spec), std::string::npos) << error; // names the spec
+    }
 }
 
 // --- envcube -------------------------------------------------------------------------------
@@ -631,6 +744,25 @@ TEST(Textures, Defaults) {
     TextureData l2 = cgrender::defaultTexture(TextureKind::Tex2D, true);
     EXPECT_EQ(l2.depth, 3);
     expectRgba(texel(l2, 0, 0, 1), 0, 1, 0, 1);
+    // Multisample defaults: 4 samples red, green, blue, white; the array adds a second layer
+    // at half intensity.
+    for (bool arrayed : {false, true}) {
+        TextureData ms = cgrender::defaultTexture(TextureKind::Tex2DMS, arrayed);
+        EXPECT_EQ(ms.kind, TextureKind::Tex2DMS);
+        EXPECT_EQ(ms.arrayed, arrayed);
+        EXPECT_EQ(ms.samples, 4);
+        EXPECT_EQ(ms.depth, arrayed ? 2 : 1);
+        expectConsistent(ms);
+        EXPECT_EQ(ms.texels,
+                  make(cgrender::defaultTextureSpec(TextureKind::Tex2DMS, arrayed)).texels);
+        expectRgba(sampleAt(ms, 0, 0, 0, 0), 1, 0, 0, 1);
+        expectRgba(sampleAt(ms, 0, 0, 0, 1), 0, 1, 0, 1);
+        expectRgba(sampleAt(ms, 0, 0, 0, 3), 1, 1, 1, 1);
+        if (arrayed) {
+            expectRgba(sampleAt(ms, 0, 0, 1, 2), 0, 0, 0.5f, 1);
+            expectRgba(sampleAt(ms, 0, 0, 1, 3), 0.5f, 0.5f, 0.5f, 1);
+        }
+    }
 }
 
 } // namespace

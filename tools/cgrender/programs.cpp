@@ -40,8 +40,10 @@ void initGlslang() {
     (void)done;
 }
 
+// `cgcGlsl`: cgc's GLSL, compiled under glslang's relaxed Vulkan rules into `set` (see the
+// top of this file); otherwise cgrender's own Vulkan GLSL, compiled as written.
 std::vector<uint32_t> glslToSpirv(const std::string& glsl, bool vertex, uint32_t set,
-                                  const std::string& what) {
+                                  const std::string& what, bool cgcGlsl = true) {
     initGlslang();
     EShLanguage stage = vertex ? EShLangVertex : EShLangFragment;
     glslang::TShader shader(stage);
@@ -50,24 +52,27 @@ std::vector<uint32_t> glslToSpirv(const std::string& glsl, bool vertex, uint32_t
     shader.setEnvInput(glslang::EShSourceGlsl, stage, glslang::EShClientVulkan, 100);
     shader.setEnvClient(glslang::EShClientVulkan, glslang::EShTargetVulkan_1_0);
     shader.setEnvTarget(glslang::EShTargetSpv, glslang::EShTargetSpv_1_0);
-    shader.setEnvInputVulkanRulesRelaxed();
-    shader.setGlobalUniformBlockName("cgc_Uniforms");
-    shader.setGlobalUniformSet(set);
-    shader.setGlobalUniformBinding(0);
-    shader.setResourceSetBinding({std::to_string(set)});
-    shader.setAutoMapBindings(true);
-    // Binding 0 is the uniform block's; samplers start at 1 as in cgc's SPIR-V.
-    shader.setShiftBinding(glslang::EResTexture, 1);
-    shader.setShiftBinding(glslang::EResSampler, 1);
-    shader.setAutoMapLocations(true);
+    if (cgcGlsl) {
+        shader.setEnvInputVulkanRulesRelaxed();
+        shader.setGlobalUniformBlockName("cgc_Uniforms");
+        shader.setGlobalUniformSet(set);
+        shader.setGlobalUniformBinding(0);
+        shader.setResourceSetBinding({std::to_string(set)});
+        shader.setAutoMapBindings(true);
+        // Binding 0 is the uniform block's; samplers start at 1 as in cgc's SPIR-V.
+        shader.setShiftBinding(glslang::EResTexture, 1);
+        shader.setShiftBinding(glslang::EResSampler, 1);
+        shader.setAutoMapLocations(true);
+    }
     auto messages = EShMessages(EShMsgSpvRules | EShMsgVulkanRules);
     if (!shader.parse(GetDefaultResources(), 450, false, messages))
-        throw std::runtime_error("glslang rejected cgc's GLSL for " + what + ":\n" +
-                                 shader.getInfoLog() + "\n" + glsl);
+        throw std::runtime_error(std::string("glslang rejected ") + (cgcGlsl ? "cgc's " : "") +
+                                 "GLSL for " + what + ":\n" + shader.getInfoLog() + "\n" + glsl);
     glslang::TProgram program;
     program.addShader(&shader);
     if (!program.link(messages) || !program.mapIO())
-        throw std::runtime_error("glslang could not link cgc's GLSL for " + what + ":\n" +
+        throw std::runtime_error(std::string("glslang could not link ") +
+                                 (cgcGlsl ? "cgc's " : "") + "GLSL for " + what + ":\n" +
                                  program.getInfoLog());
     std::vector<uint32_t> words;
     glslang::SpvOptions options;
@@ -88,6 +93,11 @@ std::vector<uint32_t> glslToSpirv(const std::string& glsl, bool vertex, uint32_t
 }
 
 } // namespace
+
+std::vector<uint32_t> compileVulkanGlsl(const std::string& glsl, bool vertex,
+                                        const std::string& what) {
+    return glslToSpirv(glsl, vertex, 0, what, false);
+}
 
 CompiledStage compileStage(const std::string& file, const std::string& entry, bool vertex,
                            CompilePath path, bool optimize, int glslVersion) {

@@ -28,4 +28,9 @@ struct CompiledStage {
 CompiledStage compileStage(const std::string& file, const std::string& entry, bool vertex,
                            CompilePath path, bool optimize, int glslVersion = 450);
 
+// cgrender's own helper shaders (Vulkan GLSL 4.50, e.g. the multisample texture fill): glslang
+// to SPIR-V 1.0, validated; throws std::runtime_error naming `what` on an error.
+std::vector<uint32_t> compileVulkanGlsl(const std::string& glsl, bool vertex,
+                                        const std::string& what);
+
 } // namespace cgrender

@@ -2,6 +2,7 @@
 #include "renderer.h"
 
 #include "core/textures.h"
+#include "multisample_fill.h"
 #include "vulkan_context.h"
 
 #include <algorithm>
@@ -54,8 +55,11 @@ bool attributeFor(int location, AttributeSource& out) {
     }
 }
 
-TextureKind kindOf(SamplerDim d) {
-    switch (d) {
+// The texture kind a sampler reads: its Dim, and for a 2D image with MS = 1 (sampler2DMS,
+// sampler2DMSARRAY, samplerRBUF) a multisample texture.
+TextureKind kindOf(const SamplerBinding& s) {
+    if (s.multisampled && s.dim == SamplerDim::Dim2D) return TextureKind::Tex2DMS;
+    switch (s.dim) {
     case SamplerDim::Dim1D:
         return TextureKind::Tex1D;
     case SamplerDim::Dim3D:
@@ -81,6 +85,8 @@ const char* kindName(TextureKind k) {
         return "cube";
     case TextureKind::Buffer:
         return "buffer";
+    case TextureKind::Tex2DMS:
+        return "2D multisample";
     }
     return "?";
 }
@@ -235,6 +241,18 @@ private:
             t.bufferView = vk_.createTexelBuffer(data->texels);
             return textures_.emplace(key, t).first->second;
         }
+        if (data->kind == TextureKind::Tex2DMS) {
+            // sampler2DMS / sampler2DMSARRAY / samplerRBUF: a multisample image filled by
+            // drawing into it (multisample_fill.h), read with texelFetch only; the sampler
+            // (nearest, clamp) is never used for filtering.
+            if (depthCompare)
+                throw std::runtime_error("texture '" + spec +
+                                         "': a multisample texture cannot be a depth texture");
+            GpuImage& img = createMultisampleTexture(vk_, *data, spec);
+            BoundTexture t{img.view, vk_.createSampler(false, true), TextureKind::Tex2DMS,
+                           data->arrayed, VK_NULL_HANDLE};
+            return textures_.emplace(key, t).first->second;
+        }
         VkFormat format = VK_FORMAT_R32G32B32A32_SFLOAT;
         if (depthCompare) {
             if (data->kind == TextureKind::Tex3D)
@@ -278,6 +296,7 @@ private:
             }
             break;
         case TextureKind::Buffer:
+        case TextureKind::Tex2DMS:
             break; // handled above
         }
         GpuImage& img = vk_.createImage(
@@ -395,7 +414,7 @@ private:
                         matched.insert(b.sampler);
                         return b.spec;
                     }
-        TextureKind k = kindOf(s.dim);
+        TextureKind k = kindOf(s);
         std::string shown = s.isArray ? cgName + "[" + std::to_string(element) + "]" : cgName;
         warn("sampler '" + shown + "' has no texture; using " + defaultTextureSpec(k, s.arrayed));
         return defaultTextureSpec(k, s.arrayed);
@@ -412,13 +431,12 @@ private:
         const CompiledStage& fs = program(pass.fs, false);
         for (const CompiledStage* st : {&vs, &fs})
             for (const SamplerBinding& s : st->layout.samplers)
-                // Multisample textures (sampler2DMS, sampler2DMSARRAY, samplerRBUF) stay
-                // unbound: cgrender has no way to fill a multisample image with chosen
-                // per-sample values short of rendering into it (docs/textures.md).
-                if (s.dim == SamplerDim::Rect || s.dim == SamplerDim::Other || s.multisampled)
+                // Multisample samplers are 2D ones (sampler2DMS, sampler2DMSARRAY, samplerRBUF).
+                if (s.dim == SamplerDim::Rect || s.dim == SamplerDim::Other ||
+                    (s.multisampled && s.dim != SamplerDim::Dim2D))
                     throw std::runtime_error("sampler " + s.name +
-                                             ": only 1D, 2D, 3D, cube and buffer samplers are "
-                                             "supported (not multisample ones)");
+                                             ": only 1D, 2D, 3D, cube, buffer and 2D multisample "
+                                             "samplers are supported");
 
         // Textures first: uploading submits work of its own.
         std::set<std::string> matched;
@@ -427,9 +445,9 @@ private:
             for (const SamplerBinding& s : st->layout.samplers)
                 for (uint32_t e = 0; e < s.count; ++e) {
                     BoundTexture t = texture(textureSpecFor(pass, *st, s, e, matched), s.depth);
-                    if (t.kind != kindOf(s.dim) || t.arrayed != s.arrayed)
+                    if (t.kind != kindOf(s) || t.arrayed != s.arrayed)
                         throw std::runtime_error("pass " + pass.name + ": sampler '" + s.name +
-                                                 "' is " + kindName(kindOf(s.dim)) +
+                                                 "' is " + kindName(kindOf(s)) +
                                                  (s.arrayed ? " array" : "") +
                                                  " but its texture is " + kindName(t.kind) +
                                                  (t.arrayed ? " array" : ""));

@@ -127,6 +127,7 @@ VulkanContext::~VulkanContext() {
         for (auto rp : renderPasses_) vkDestroyRenderPass(device_, rp, nullptr);
         for (auto s : samplers_) vkDestroySampler(device_, s, nullptr);
         for (auto v : bufferViews_) vkDestroyBufferView(device_, v, nullptr);
+        for (auto v : extraViews_) vkDestroyImageView(device_, v, nullptr);
         for (auto& i : images_) {
             if (i.view) vkDestroyImageView(device_, i.view, nullptr);
             if (i.image) vkDestroyImage(device_, i.image, nullptr);
@@ -197,7 +198,8 @@ HostBuffer& VulkanContext::createBuffer(VkDeviceSize size, VkBufferUsageFlags us
 GpuImage& VulkanContext::createImage(VkImageType type, VkImageViewType viewType, VkFormat format,
                                      uint32_t width, uint32_t height, uint32_t depth,
                                      uint32_t layers, VkImageUsageFlags usage,
-                                     VkImageAspectFlags aspect, VkImageCreateFlags flags) {
+                                     VkImageAspectFlags aspect, VkImageCreateFlags flags,
+                                     VkSampleCountFlagBits samples) {
     images_.emplace_back();
     GpuImage& img = images_.back();
     img.format = format;
@@ -205,6 +207,7 @@ GpuImage& VulkanContext::createImage(VkImageType type, VkImageViewType viewType,
     img.height = height;
     img.depth = depth;
     img.layers = layers;
+    img.samples = samples;
     VkImageCreateInfo ci{};
     ci.sType = VK_STRUCTURE_TYPE_IMAGE_CREATE_INFO;
     ci.flags = flags;
@@ -213,7 +216,7 @@ GpuImage& VulkanContext::createImage(VkImageType type, VkImageViewType viewType,
     ci.extent = {width, height, depth};
     ci.mipLevels = 1;
     ci.arrayLayers = layers;
-    ci.samples = VK_SAMPLE_COUNT_1_BIT;
+    ci.samples = samples;
     ci.tiling = VK_IMAGE_TILING_OPTIMAL;
     ci.usage = usage;
     ci.initialLayout = VK_IMAGE_LAYOUT_UNDEFINED;
@@ -230,6 +233,33 @@ GpuImage& VulkanContext::createImage(VkImageType type, VkImageViewType viewType,
     vi.subresourceRange = {aspect, 0, 1, 0, layers};
     CGR_VK(vkCreateImageView(device_, &vi, nullptr, &img.view));
     return img;
+}
+
+VkImageView VulkanContext::createView(const GpuImage& img, VkImageViewType viewType,
+                                      VkImageAspectFlags aspect, uint32_t baseLayer,
+                                      uint32_t layers) {
+    VkImageViewCreateInfo vi{};
+    vi.sType = VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO;
+    vi.image = img.image;
+    vi.viewType = viewType;
+    vi.format = img.format;
+    vi.subresourceRange = {aspect, 0, 1, baseLayer, layers};
+    VkImageView view;
+    CGR_VK(vkCreateImageView(device_, &vi, nullptr, &view));
+    extraViews_.push_back(view);
+    return view;
+}
+
+VkSampleCountFlags VulkanContext::multisampleTextureCounts() const {
+    VkPhysicalDeviceProperties props;
+    vkGetPhysicalDeviceProperties(phys_, &props);
+    VkImageFormatProperties fp{};
+    if (vkGetPhysicalDeviceImageFormatProperties(
+            phys_, VK_FORMAT_R32G32B32A32_SFLOAT, VK_IMAGE_TYPE_2D, VK_IMAGE_TILING_OPTIMAL,
+            VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT, 0, &fp) != VK_SUCCESS)
+        return 0;
+    return fp.sampleCounts & props.limits.sampledImageColorSampleCounts &
+           props.limits.framebufferColorSampleCounts;
 }
 
 void VulkanContext::uploadImage(GpuImage& img, const std::vector<float>& texels) {

@@ -33,6 +33,7 @@ struct GpuImage {
     VkImageView view = VK_NULL_HANDLE;
     VkFormat format = VK_FORMAT_UNDEFINED;
     uint32_t width = 0, height = 0, depth = 1, layers = 1;
+    VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT;
 };
 
 class VulkanContext {
@@ -53,7 +54,11 @@ public:
     GpuImage& createImage(VkImageType type, VkImageViewType viewType, VkFormat format,
                           uint32_t width, uint32_t height, uint32_t depth, uint32_t layers,
                           VkImageUsageFlags usage, VkImageAspectFlags aspect,
-                          VkImageCreateFlags flags = 0);
+                          VkImageCreateFlags flags = 0,
+                          VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT);
+    // Creates another view of `image` (destroyed with the context), e.g. one layer of an array.
+    VkImageView createView(const GpuImage& image, VkImageViewType viewType,
+                           VkImageAspectFlags aspect, uint32_t baseLayer, uint32_t layers);
     // Fills a sampled image from RGBA float texels (layers after one another) and leaves it in
     // SHADER_READ_ONLY_OPTIMAL.
     // A VK_FORMAT_D32_SFLOAT image takes the red channel of each texel as its depth.
@@ -61,6 +66,11 @@ public:
     // compare: a depth-compare sampler (VK_COMPARE_OP_LESS_OR_EQUAL, GL's default GL_LEQUAL).
     VkSampler createSampler(bool linear, bool clampToEdge, bool compare = false);
     bool supportsLinearFilter(VkFormat format) const;
+    // The sample counts (VK_SAMPLE_COUNT_*_BIT) a R32G32B32A32_SFLOAT 2D image can have and
+    // still be both a colour attachment and sampled (the multisample textures' format): the
+    // image format's sampleCounts and the limits sampledImageColorSampleCounts and
+    // framebufferColorSampleCounts, intersected.
+    VkSampleCountFlags multisampleTextureCounts() const;
     // Whether the device's imageCubeArray feature is on (enabled at creation where supported):
     // cube array image views (samplerCUBEARRAY) need it.
     bool cubeArrays() const { return cubeArrays_; }
@@ -117,6 +127,7 @@ private:
     std::deque<HostBuffer> buffers_; // deques: references handed out stay valid
     std::deque<GpuImage> images_;
     std::vector<VkBufferView> bufferViews_;
+    std::vector<VkImageView> extraViews_;
     bool cubeArrays_ = false;
     std::vector<VkSampler> samplers_;
     std::vector<VkRenderPass> renderPasses_;

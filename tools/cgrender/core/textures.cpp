@@ -30,6 +30,11 @@ constexpr const char* kDefaultCubeArraySpec =
     "cubearray:1,0,0,1:0,1,1,1:0,1,0,1:1,0,1,1:0,0,1,1:1,1,0,1:"
     "0.5,0,0,1:0,0.5,0.5,1:0,0.5,0,1:0.5,0,0.5,1:0,0,0.5,1:0.5,0.5,0,1";
 constexpr const char* kDefaultBufferSpec = "buffer:1,0,0,1:0,1,0,1:0,0,1,1:1,1,1,1";
+constexpr const char* kDefaultMsSpec = "ms:4:1,0,0,1:0,1,0,1:0,0,1,1:1,1,1,1";
+constexpr const char* kDefaultMsArraySpec = "msarray:4:2:1,0,0,1:0,1,0,1:0,0,1,1:1,1,1,1:"
+                                            "0.5,0,0,1:0,0.5,0,1:0,0,0.5,1:0.5,0.5,0.5,1";
+constexpr int kMaxMsSize = 16;   // width and height of an ms: / msarray: texture
+constexpr int kMaxMsLayers = 16; // layers of an msarray: texture
 
 struct Rgba {
     float r = 0, g = 0, b = 0, a = 1;
@@ -325,6 +330,74 @@ TextureData makePhantom(int n) {
     return t;
 }
 
+// ms:S[:WxH]:C... and msarray:S:L[:WxH]:C... (see textures.h).
+std::optional<TextureData> makeMultisample(const std::string& spec,
+                                           const std::vector<std::string_view>& parts, bool arrayed,
+                                           std::string& error) {
+    const std::string form = arrayed ? "msarray" : "ms";
+    const std::string usage = arrayed ? "msarray:S:L[:WxH]:C[:C...]" : "ms:S[:WxH]:C[:C...]";
+    auto fail = [&](const std::string& what) {
+        error = "texture '" + form + "': " + what + " (expected " + usage + ") in '" + spec + "'";
+        return std::nullopt;
+    };
+    size_t next = 1;
+    TextureData t;
+    t.kind = TextureKind::Tex2DMS;
+    t.arrayed = arrayed;
+    t.width = t.height = t.depth = 1;
+    t.linearFilter = false;
+    t.clampToEdge = true;
+    if (parts.size() <= next || !parseInt(parts[next], t.samples) ||
+        (t.samples != 2 && t.samples != 4 && t.samples != 8))
+        return fail("the sample count must be 2, 4 or 8, got '" +
+                    (parts.size() > next ? std::string(parts[next]) : std::string()) + "'");
+    ++next;
+    if (arrayed) {
+        if (parts.size() <= next || !parseInt(parts[next], t.depth) || t.depth < 1 ||
+            t.depth > kMaxMsLayers)
+            return fail("the layer count must be an integer in 1.." + std::to_string(kMaxMsLayers) +
+                        ", got '" +
+                        (parts.size() > next ? std::string(parts[next]) : std::string()) + "'");
+        ++next;
+    }
+    // An optional WxH: the only part with an 'x' and no comma.
+    if (parts.size() > next && parts[next].find(',') == std::string_view::npos &&
+        parts[next].find('x') != std::string_view::npos) {
+        std::string_view size = parts[next];
+        size_t x = size.find('x');
+        if (!parseInt(size.substr(0, x), t.width) || !parseInt(size.substr(x + 1), t.height) ||
+            t.width < 1 || t.height < 1 || t.width > kMaxMsSize || t.height > kMaxMsSize)
+            return fail("the size must be WxH with W and H in 1.." + std::to_string(kMaxMsSize) +
+                        ", got '" + std::string(size) + "'");
+        ++next;
+    }
+    const size_t n = parts.size() - next;
+    const size_t perLayer = size_t(t.samples);
+    const size_t texels = size_t(t.width) * size_t(t.height);
+    const size_t layers = size_t(t.depth);
+    const bool replicated = n == perLayer * layers;
+    if (!replicated && n != perLayer * layers * texels) {
+        std::string want = std::to_string(perLayer * layers);
+        if (texels > 1) want += " or " + std::to_string(perLayer * layers * texels);
+        return fail("expected " + want + " colours r,g,b,a (" +
+                    (arrayed ? "layers x " : std::string()) + "samples" +
+                    (texels > 1 ? std::string(", or x texels too") : std::string()) + "), got " +
+                    std::to_string(n));
+    }
+    std::vector<Rgba> colours(n);
+    for (size_t i = 0; i < n; ++i)
+        if (!parseRgba(parts[next + i], colours[i]))
+            return fail("colours must be r,g,b,a, got '" + std::string(parts[next + i]) + "'");
+    t.texels.resize(layers * texels * perLayer * 4);
+    for (size_t l = 0; l < layers; ++l)
+        for (size_t p = 0; p < texels; ++p)
+            for (size_t s = 0; s < perLayer; ++s) {
+                size_t index = (l * texels + p) * perLayer + s;
+                put(t.texels, index, colours[replicated ? l * perLayer + s : index]);
+            }
+    return t;
+}
+
 } // namespace
 
 std::optional<TextureData> makeTexture(const std::string& spec, std::string& error) {
@@ -445,6 +518,8 @@ std::optional<TextureData> makeTexture(const std::string& spec, std::string& err
         }
         return t;
     }
+    if (form == "ms" || form == "msarray")
+        return makeMultisample(spec, parts, form == "msarray", error);
     if (form == "envcube") {
         int n = 0;
         if (!parseSizeArg(parts, "envcube", kDefaultEnvSize, 1, kMaxEnvSize, n, error))
@@ -461,7 +536,8 @@ std::optional<TextureData> makeTexture(const std::string& spec, std::string& err
             "' (expected checker[:N[:r,g,b,a:r,g,b,a]], gradient, image:PATH, data:PATH, "
             "envcube[:N], "
             "phantom[:N], solid:r,g,b,a, faces:C:C:C:C:C:C, layers:C:..., layers1d:C:..., "
-            "cubearray:C:... (6k colours), buffer:C:... or 1d-gradient)";
+            "cubearray:C:... (6k colours), buffer:C:..., ms:S[:WxH]:C:..., "
+            "msarray:S:L[:WxH]:C:... or 1d-gradient)";
     return std::nullopt;
 }
 
@@ -477,6 +553,8 @@ const char* defaultTextureSpec(TextureKind kind, bool arrayed) {
         return arrayed ? kDefaultCubeArraySpec : "envcube";
     case TextureKind::Buffer:
         return kDefaultBufferSpec;
+    case TextureKind::Tex2DMS:
+        return arrayed ? kDefaultMsArraySpec : kDefaultMsSpec;
     }
     return "checker";
 }

@@ -7,7 +7,9 @@
 // uv (0,0) to its lower-left corner. Cube maps hold six square faces in Vulkan/GL layer order
 // +X, -X, +Y, -Y, +Z, -Z; each face in the layout GL expects for that face; a cube array holds
 // k such cubes one after another (face f of cube c is layer 6c + f). A buffer texture is a
-// row of `width` texels read by index (texelFetch), never filtered.
+// row of `width` texels read by index (texelFetch), never filtered. A multisample texture
+// (Tex2DMS) holds `samples` colours per texel, sample index fastest: the colour of sample s of
+// texel (x, memory row y) of layer l is texel ((l * height + y) * width + x) * samples + s.
 #pragma once
 
 #include <optional>
@@ -16,14 +18,15 @@
 
 namespace cgrender {
 
-enum class TextureKind { Tex1D, Tex2D, Tex3D, Cube, Buffer };
+enum class TextureKind { Tex1D, Tex2D, Tex3D, Cube, Buffer, Tex2DMS };
 
 struct TextureData {
     TextureKind kind = TextureKind::Tex2D;
     int width = 0, height = 1, depth = 1; // depth: 3D slices, 6 for Cube, or array layers
                                           // (6k for a cube array of k cubes)
-    bool arrayed = false;                 // Tex1D / Tex2D / Cube array of `depth` layers
-    std::vector<float> texels;            // width * height * depth * 4 floats
+    bool arrayed = false;                 // Tex1D / Tex2D / Cube / Tex2DMS array of `depth` layers
+    int samples = 1;                      // Tex2DMS: samples per texel (2, 4 or 8)
+    std::vector<float> texels;            // width * height * depth * samples * 4 floats
     bool linearFilter = true;             // false: nearest (e.g. checker for exact probes)
     bool clampToEdge = false;             // false: repeat
 };
@@ -69,6 +72,21 @@ struct TextureData {
 //   buffer:C[:C...]                 buffer texture (samplerBUF) of 1 to 65536 texels, texel i
 //                                   the i-th colour; uploaded as R32G32B32A32_SFLOAT and read
 //                                   with texBUF (texelFetch): no filtering or wrapping
+//   ms:S[:WxH]:C[:C...]             multisample 2D texture (sampler2DMS, samplerRBUF) of S
+//                                   samples per texel (S = 2, 4 or 8; the renderer refuses a
+//                                   count the device cannot sample from and render to in
+//                                   R32G32B32A32_SFLOAT), W x H texels (default 1x1, each 1..16).
+//                                   Either S colours -- sample s of every texel is colour s --
+//                                   or W*H*S colours, texel by texel (memory row 0 first, x
+//                                   fastest within a row) and sample by sample within a texel:
+//                                   colour (y * W + x) * S + s is sample s of texel (x, y).
+//                                   Read with texelFetch only (tex2DMSfetch, texRBUF).
+//   msarray:S:L[:WxH]:C[:C...]      multisample 2D array (sampler2DMSARRAY) of L layers (1..16):
+//                                   L*S colours (colour l * S + s is sample s of every texel of
+//                                   layer l) or L*W*H*S colours (colour ((l * H + y) * W + x) * S
+//                                   + s is sample s of texel (x, y) of layer l)
+//                                   The renderer fills a multisample image by drawing into it,
+//                                   one sample at a time (renderer.cpp, fillMultisample).
 // A shadow-compare sampler (image Depth = 1) gets the texture's red channel as depths in
 // 0..1 (a D32_SFLOAT image; the renderer checks the range).
 // Filtering/wrapping: checker and solid nearest + repeat; image linear + repeat; data nearest +
@@ -83,6 +101,9 @@ std::optional<TextureData> makeTexture(const std::string& spec, std::string& err
 // Tex1D / Tex2D -> layers1d: / layers: red, green, blue (three layers); Cube -> a cube array
 // of two cubes of 1x1 faces (kDefaultCubeArraySpec): cube 0 +X red, -X cyan, +Y green,
 // -Y magenta, +Z blue, -Z yellow; cube 1 the same colours at half intensity (alpha 1).
+// Tex2DMS -> ms:4 of one texel whose samples 0..3 are red, green, blue, white (kDefaultMsSpec);
+// arrayed -> msarray:4:2 of 1x1 layers, layer 0 as ms's default and layer 1 the same colours
+// at half intensity, alpha 1 (kDefaultMsArraySpec).
 // (Tex3D and Buffer have no arrays; `arrayed` is ignored for them.)
 TextureData defaultTexture(TextureKind kind, bool arrayed = false);
 const char* defaultTextureSpec(TextureKind kind, bool arrayed = false);

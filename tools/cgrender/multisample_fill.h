@@ -1,0 +1,23 @@
+// Filling a multisample texture (TextureKind::Tex2DMS) with chosen per-sample colours.
+//
+// Design note: a multisample image cannot be the destination of vkCmdCopyBufferToImage, so it
+// is rendered into: a tiny built-in pipeline draws a full-screen triangle into each layer once
+// per sample s with VkPipelineMultisampleStateCreateInfo::pSampleMask = 1 << s and the colour
+// as a push constant. A sample mask needs no device feature, where writing every sample in
+// one draw from gl_SampleID needs sampleRateShading (and a per-sample colour table); and the
+// mask writes exactly the masked sample whatever the sample positions are. Where a layer's
+// sample differs between texels, the draw is repeated per texel with a 1x1 scissor.
+#pragma once
+
+#include "core/textures.h"
+#include "vulkan_context.h"
+
+namespace cgrender {
+
+// Creates the R32G32B32A32_SFLOAT multisample image for `data` (kind Tex2DMS), fills it and
+// leaves it in SHADER_READ_ONLY_OPTIMAL; its view is 2D (2D_ARRAY when data.arrayed). Throws
+// std::runtime_error naming `spec` when the device cannot have that sample count.
+GpuImage& createMultisampleTexture(VulkanContext& vk, const TextureData& data,
+                                   const std::string& spec);
+
+} // namespace cgrender
