@@ -18,11 +18,22 @@ void main() {
 }
 )";
 
+// fill.texel: the one texel to write, or x < 0 for all of them. gl_FragCoord is the pixel
+// centre (no sample shading), so the test keeps exactly that pixel's fragment.
 const char* kFillFragment = R"(#version 450
-layout(push_constant) uniform Fill { vec4 colour; } fill;
+layout(push_constant) uniform Fill { vec4 colour; ivec2 texel; } fill;
 layout(location = 0) out vec4 colour;
-void main() { colour = fill.colour; }
+void main() {
+    if (fill.texel.x >= 0 && ivec2(gl_FragCoord.xy) != fill.texel) discard;
+    colour = fill.colour;
+}
 )";
+
+// The push constants of kFillFragment.
+struct FillConstants {
+    float colour[4];
+    int32_t texel[2];
+};
 
 std::string countsText(VkSampleCountFlags counts) {
     std::string out;
@@ -141,7 +152,7 @@ GpuImage& createMultisampleTexture(VulkanContext& vk, const TextureData& data,
         stages[i].module = o.modules[i];
         stages[i].pName = "main";
     }
-    VkPushConstantRange range{VK_SHADER_STAGE_FRAGMENT_BIT, 0, 16};
+    VkPushConstantRange range{VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(FillConstants)};
     VkPipelineLayoutCreateInfo pli{};
     pli.sType = VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO;
     pli.pushConstantRangeCount = 1;
@@ -154,11 +165,13 @@ GpuImage& createMultisampleTexture(VulkanContext& vk, const TextureData& data,
     ia.sType = VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO;
     ia.topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
     VkViewport viewport{0, 0, float(width), float(height), 0, 1};
+    VkRect2D scissor{{0, 0}, {width, height}};
     VkPipelineViewportStateCreateInfo vps{};
     vps.sType = VK_STRUCTURE_TYPE_PIPELINE_VIEWPORT_STATE_CREATE_INFO;
     vps.viewportCount = 1;
     vps.pViewports = &viewport;
-    vps.scissorCount = 1; // dynamic: the whole layer, or one texel
+    vps.scissorCount = 1;
+    vps.pScissors = &scissor;
     VkPipelineRasterizationStateCreateInfo rs{};
     rs.sType = VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_STATE_CREATE_INFO;
     rs.polygonMode = VK_POLYGON_MODE_FILL;
@@ -178,11 +191,6 @@ GpuImage& createMultisampleTexture(VulkanContext& vk, const TextureData& data,
     cb.sType = VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO;
     cb.attachmentCount = 1;
     cb.pAttachments = &cba;
-    VkDynamicState dynamic = VK_DYNAMIC_STATE_SCISSOR;
-    VkPipelineDynamicStateCreateInfo dyn{};
-    dyn.sType = VK_STRUCTURE_TYPE_PIPELINE_DYNAMIC_STATE_CREATE_INFO;
-    dyn.dynamicStateCount = 1;
-    dyn.pDynamicStates = &dynamic;
     VkGraphicsPipelineCreateInfo pi{};
     pi.sType = VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO;
     pi.stageCount = 2;
@@ -193,7 +201,6 @@ GpuImage& createMultisampleTexture(VulkanContext& vk, const TextureData& data,
     pi.pRasterizationState = &rs;
     pi.pMultisampleState = &ms;
     pi.pColorBlendState = &cb;
-    pi.pDynamicState = &dyn;
     pi.layout = o.layout;
     pi.renderPass = o.renderPass;
     std::vector<VkPipeline> pipelines(samples, VK_NULL_HANDLE);
@@ -236,12 +243,11 @@ GpuImage& createMultisampleTexture(VulkanContext& vk, const TextureData& data,
             for (size_t p = 1; p < texels && uniform; ++p)
                 uniform = std::memcmp(colourAt(l, p, s), colourAt(l, 0, s), 16) == 0;
             for (size_t p = 0; p < (uniform ? 1 : texels); ++p) {
-                VkRect2D scissor = uniform
-                                       ? VkRect2D{{0, 0}, {width, height}}
-                                       : VkRect2D{{int32_t(p % width), int32_t(p / width)}, {1, 1}};
-                vkCmdSetScissor(cmd, 0, 1, &scissor);
-                vkCmdPushConstants(cmd, o.layout, VK_SHADER_STAGE_FRAGMENT_BIT, 0, 16,
-                                   colourAt(l, p, s));
+                FillConstants fc{};
+                std::memcpy(fc.colour, colourAt(l, p, s), sizeof fc.colour);
+                fc.texel[0] = uniform ? -1 : int32_t(p % width);
+                fc.texel[1] = uniform ? -1 : int32_t(p / width);
+                vkCmdPushConstants(cmd, o.layout, VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof fc, &fc);
                 vkCmdDraw(cmd, 3, 1, 0, 0);
             }
         }
