@@ -7,9 +7,9 @@
 // one draw from gl_SampleID needs sampleRateShading (and a per-sample colour table); and the
 // mask writes exactly the masked sample whatever the sample positions are. Where a layer's
 // sample differs between texels, the draw is repeated per texel, the fragment shader
-// discarding every other pixel (by gl_FragCoord). Not a 1x1 scissor: lavapipe tests the
-// scissor against sample positions, so the samples at offsets above 0.5 of the pixel left of
-// or above the rectangle were written too.
+// discarding every other pixel (by gl_FragCoord). Not a 1x1 scissor: on lavapipe that also
+// wrote the samples at offsets above 0.5 (4x: samples 1, 2, 3) of the pixel left of or above
+// the rectangle, as if the scissor were tested against sample positions, not pixels.
 #pragma once
 
 #include "core/textures.h"
