@@ -84,9 +84,10 @@ struct TextureData {
 //   msarray:S:L[:WxH]:C[:C...]      multisample 2D array (sampler2DMSARRAY) of L layers (1..16):
 //                                   L*S colours (colour l * S + s is sample s of every texel of
 //                                   layer l) or L*W*H*S colours (colour ((l * H + y) * W + x) * S
-//                                   + s is sample s of texel (x, y) of layer l)
-//                                   The renderer fills a multisample image by drawing into it,
-//                                   one sample at a time (renderer.cpp, fillMultisample).
+//                                   + s is sample s of texel (x, y) of layer l). Both: nearest,
+//                                   clamp (unused: multisample textures are only fetched); the
+//                                   renderer fills the image by drawing into it one sample at a
+//                                   time (multisample_fill.h). lavapipe allows only S = 4.
 // A shadow-compare sampler (image Depth = 1) gets the texture's red channel as depths in
 // 0..1 (a D32_SFLOAT image; the renderer checks the range).
 // Filtering/wrapping: checker and solid nearest + repeat; image linear + repeat; data nearest +
