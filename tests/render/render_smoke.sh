@@ -174,7 +174,7 @@ else
     notok "texture of the wrong kind -> exit 1 (rc=$rc)" "$err"
 fi
 
-# (3b') buffer and cube-array textures of the wrong kind, and a multisample sampler: exit 1
+# (3b') buffer, cube-array and multisample textures of the wrong kind, a bad sample count: exit 1
 cat > "$SCRATCH/bufca.cg" <<'CG'
 float4 main_f(float2 uv : TEXCOORD0, uniform samplerBUF buf, uniform samplerCUBEARRAY ca) : COLOR
 { return texBUF(buf, 0) + texCUBEARRAY(ca, float4(1, 0, 0, 0)); }
@@ -196,12 +196,21 @@ fi
 cat > "$SCRATCH/ms.cg" <<'CG'
 float4 main_f(float2 uv : TEXCOORD0, uniform sampler2DMS ms) : COLOR { return tex2DMSfetch(ms, int2(0, 0), 0); }
 CG
-err=$(timeout 60 "$CGRENDER" --fs "$SCRATCH/ms.cg:main_f" --size 8x8 2>&1 >/dev/null)
+err=$(timeout 60 "$CGRENDER" --fs "$SCRATCH/ms.cg:main_f" --size 8x8 --texture ms=solid:1,0,0,1 2>&1 >/dev/null)
 rc=$?
-if [ $rc -eq 1 ] && grep -q "sampler ms: .*not multisample" <<<"$err"; then
-    ok "multisample sampler -> exit 1"
+if [ $rc -eq 1 ] && grep -q "sampler 'ms' is 2D multisample but its texture is 2D" <<<"$err"; then
+    ok "2D texture for a sampler2DMS -> exit 1"
 else
-    notok "multisample sampler -> exit 1 (rc=$rc)" "$err"
+    notok "2D texture for a sampler2DMS -> exit 1 (rc=$rc)" "$err"
+fi
+# lavapipe has 4 samples only (R32G32B32A32_SFLOAT): 8 is refused naming the counts it has.
+err=$(timeout 60 "$CGRENDER" --fs "$SCRATCH/ms.cg:main_f" --size 8x8 \
+      --texture ms=ms:8:1,0,0,1:1,0,0,1:1,0,0,1:1,0,0,1:1,0,0,1:1,0,0,1:1,0,0,1:1,0,0,1 2>&1 >/dev/null)
+rc=$?
+if [ $rc -eq 1 ] && grep -q "8 samples per texel, but the device allows sample counts 1, 4" <<<"$err"; then
+    ok "unsupported sample count -> exit 1"
+else
+    notok "unsupported sample count -> exit 1 (rc=$rc)" "$err"
 fi
 
 # (3c) bad scene file -> exit 1 naming file and line; unknown device -> exit 1 listing devices
