@@ -165,5 +165,150 @@ TEST(UnrollLoops, AnIndexStillDynamicAfterInliningNamesTheCallersLoop) {
     EXPECT_NE(s.diagnosticText.find("C3614"), std::string::npos) << s.diagnosticText;
 }
 
+// The indices into layers in the output, in order (the declaration's 4 first).
+std::string layerIndices(const std::string& code) {
+    std::string indices;
+    static const std::regex index(R"(layers\[([^\]]*)\])");
+    for (auto it = std::sregex_iterator(code.begin(), code.end(), index);
+         it != std::sregex_iterator(); ++it)
+        indices += (*it)[1].str() + " ";
+    return indices;
+}
+
+// A local of the loop body set from the counter (unroll_loops.h: tracked locals).
+const char* const kLocal = R"(uniform sampler2D layers[4];
+float4 main_f(float2 uv : TEXCOORD0) : COLOR {
+    float4 c = 0;
+    for (int i = 0; i < 4; i++) {
+        int layer = 3 - i;          // a local of the body, set from the counter
+        c += tex2D(layers[layer], uv) * 0.25;
+    }
+    return c;
+}
+)";
+
+TEST(UnrollLoops, LocalsSetFromTheCounterFold) {
+    for (const char* v : {"330", "300es"}) {
+        SCOPED_TRACE(v);
+        CompileResult r = compileHelpers(kLocal, "glslf", v);
+        ASSERT_TRUE(r.success) << r.diagnosticText;
+        EXPECT_EQ(r.diagnosticText, "");
+        EXPECT_EQ(layerIndices(r.output), "4 3 2 1 0 ") << r.output;
+        test::GlslCheckResult g = test::compileGlsl(test::GlslStage::Fragment, r.output);
+        EXPECT_TRUE(g.ok) << g.log << r.output;
+    }
+    CompileResult s = compileHelpers(kLocal, "spirvf", "");
+    ASSERT_TRUE(s.success) << s.diagnosticText;
+    EXPECT_EQ(s.diagnosticText, ""); // no C3614
+}
+
+// A local stored again (from its own value), a bool local deciding a `continue` (folds: the
+// copy for 1 ends there, no run-once loop), and an inner loop's local set from the outer
+// body's float local. Copy 0: k = 0, 1, then m = 3, 2; copy 1: k = 2, 3.
+const char* const kLocals = R"(uniform sampler2D layers[4];
+float4 main_f(float2 uv : TEXCOORD0) : COLOR {
+    float4 c = 0;
+    for (int i = 0; i < 2; i++) {
+        int k = i * 2;
+        c += tex2D(layers[k], uv);
+        k = k + 1;
+        c += tex2D(layers[k], uv) * 0.5;
+        bool odd = i == 1;
+        if (odd)
+            continue;
+        float f = 3.0 - i;
+        for (int j = 0; j < 2; j++) {
+            int m = (int)f - j;
+            c += tex2D(layers[m], uv) * 0.25;
+        }
+    }
+    return c;
+}
+)";
+
+TEST(UnrollLoops, LocalsStoredAgainAndNestedFold) {
+    for (const char* v : {"110", "330", "100", "300es"}) {
+        SCOPED_TRACE(v);
+        CompileResult r = compileHelpers(kLocals, "glslf", v);
+        ASSERT_TRUE(r.success) << r.diagnosticText;
+        EXPECT_EQ(r.diagnosticText, "");
+        EXPECT_EQ(layerIndices(r.output), "4 0 1 3 2 2 3 ") << r.output;
+        EXPECT_EQ(r.output.find("for ("), std::string::npos) << r.output;
+        EXPECT_EQ(r.output.find("while"), std::string::npos) << r.output;
+        test::GlslCheckResult g = test::compileGlsl(test::GlslStage::Fragment, r.output);
+        EXPECT_TRUE(g.ok) << g.log << r.output;
+    }
+    CompileResult s = compileHelpers(kLocals, "spirvf", "");
+    ASSERT_TRUE(s.success) << s.diagnosticText;
+    EXPECT_EQ(s.diagnosticText, "");
+}
+
+TEST(UnrollLoops, ALocalStoredInsideAnIfThatStaysIsReported) {
+    // The `if` on a uniform stays, so `layer` is not known after it: layers[layer] (line 9)
+    // stays dynamic. The loop itself is unrolled, so the report names no loop.
+    const char* src = "uniform sampler2D layers[4];\nuniform float flip;\n"
+                      "float4 main_f(float2 uv : TEXCOORD0) : COLOR {\n"
+                      "    float4 c = 0;\n"
+                      "    for (int i = 0; i < 4; i++) {\n"
+                      "        int layer = 3 - i;\n"
+                      "        if (flip > 0.5)\n"
+                      "            layer = i;\n"
+                      "        c += tex2D(layers[layer], uv) * 0.25;\n"
+                      "    }\n"
+                      "    return c;\n"
+                      "}\n";
+    CompileResult r = compileHelpers(src, "glslf", "330");
+    EXPECT_FALSE(r.success);
+    EXPECT_NE(r.diagnosticText.find("helpers.cg(9) : error C3510: array of samplers 'layers' "
+                                    "indexed by a non-constant expression"),
+              std::string::npos)
+        << r.diagnosticText;
+    CompileResult s = compileHelpers(src, "spirvf", "");
+    ASSERT_TRUE(s.success) << s.diagnosticText;
+    EXPECT_NE(s.diagnosticText.find("helpers.cg(9) : warning C3614"), std::string::npos)
+        << s.diagnosticText;
+}
+
+// Inlined helpers (InlineSamplerArrayCalls) that assign their int parameter, or copy it into
+// a local, before indexing: for i = 0, 1, 2 bump reads t[i + 1], copy reads t[2 - i] then
+// t[3 - i].
+const char* const kHelperLocals = R"(uniform sampler2D layers[4];
+float4 bump(sampler2D t[4], int i, float2 uv) { i = i + 1; return tex2D(t[i], uv); }
+float4 copy(sampler2D t[4], int i, float2 uv)
+{
+    int k = 2 - i;
+    float4 a = tex2D(t[k], uv);
+    k = k + 1;
+    return a + tex2D(t[k], uv);
+}
+float4 main_f(float2 uv : TEXCOORD0) : COLOR
+{
+    float4 c = 0;
+    for (int i = 0; i < 3; i++) {
+        c += bump(layers, i, uv);
+        c += copy(layers, i, uv) * 0.5;
+    }
+    return c;
+}
+)";
+
+TEST(UnrollLoops, InlinedHelpersAssigningTheirIndexFold) {
+    for (const char* v : {"110", "330", "100", "300es"}) {
+        SCOPED_TRACE(v);
+        CompileResult r = compileHelpers(kHelperLocals, "glslf", v);
+        ASSERT_TRUE(r.success) << r.diagnosticText;
+        EXPECT_EQ(r.diagnosticText, "");
+        // Per copy: bump's t[i + 1], then copy's two lookups.
+        EXPECT_EQ(layerIndices(r.output), "4 1 2 3 2 1 2 3 0 1 ") << r.output;
+        EXPECT_EQ(r.output.find("bump("), std::string::npos) << r.output; // inlined
+        EXPECT_EQ(r.output.find("copy("), std::string::npos) << r.output;
+        test::GlslCheckResult g = test::compileGlsl(test::GlslStage::Fragment, r.output);
+        EXPECT_TRUE(g.ok) << g.log << r.output;
+    }
+    CompileResult s = compileHelpers(kHelperLocals, "spirvf", "");
+    ASSERT_TRUE(s.success) << s.diagnosticText;
+    EXPECT_EQ(s.diagnosticText, ""); // no C3614
+}
+
 } // namespace
 } // namespace cgc

@@ -387,16 +387,95 @@ private:
     std::unordered_map<const Instruction*, LoopPlan> plans_;
 };
 
-// Whether v is a constant once the counters in `counters` are.
-bool folds(const Value* v, const std::unordered_set<const Value*>& counters) {
+// What every copy of the unrolled loops knows (unroll_loops.h): the loads that read a constant
+// in each copy -- of a counter, or of a tracked local where the value it was last given folds --
+// and the tracked locals. One analysis of the loops for both the prediction and the unroller.
+struct Known {
+    std::unordered_set<const Instruction*> loads;
+    std::unordered_set<const Value*> locals;
+};
+
+// Whether v is a constant in each copy.
+bool folds(const Value* v, const Known& k) {
     if (asConst(v)) return true;
     const Instruction* i = asInst(v);
     if (!i) return false;
-    if (i->op() == Op::Load) return counters.count(i->operand(0)) > 0;
+    if (i->op() == Op::Load) return k.loads.count(i) > 0;
     if (!foldableOp(i)) return false;
     for (const Value* o : i->operands())
-        if (!folds(o, counters)) return false;
+        if (!folds(o, k)) return false;
     return true;
+}
+
+// The locals of an unrolled loop's body whose value the copies track: scalar Vars declared at
+// the top level of the body, only loaded, and stored only at the top level of the body (never
+// inside an `if` or an inner loop, never accessed, passed to a call or swizzle-stored).
+std::vector<const Instruction*> trackedLocals(const Instruction* loop) {
+    const Block* body = loop->block(2);
+    std::unordered_map<const Value*, bool> ok;
+    std::vector<const Instruction*> order;
+    for (const Instruction* i : body->instructions())
+        if (i->op() == Op::Var && i->space() == AddressSpace::Function &&
+            i->type()->element()->isScalar()) {
+            ok[i] = true;
+            order.push_back(i);
+        }
+    std::function<void(const Block*)> uses = [&](const Block* b) {
+        for (const Instruction* i : b->instructions()) {
+            for (size_t k = 0; k < i->operands().size(); ++k) {
+                auto it = ok.find(i->operand(k));
+                if (it == ok.end()) continue;
+                if (!(i->op() == Op::Load || (i->op() == Op::Store && k == 0 && b == body)))
+                    it->second = false;
+            }
+            for (const Block* c : i->blocks()) uses(c);
+        }
+    };
+    uses(body);
+    std::vector<const Instruction*> out;
+    for (const Instruction* v : order)
+        if (ok[v]) out.push_back(v);
+    return out;
+}
+
+// Adds what the copies of `loop` (unrolled, `counter` its counter) know, in the order of the
+// body: loads of the counter, and loads of a tracked local whose initializer or last store
+// (at the top level of the body, so on every path to the load) folds. Enclosing loops first.
+void markLoop(const Instruction* loop, const Instruction* counter, Known& k) {
+    std::unordered_map<const Value*, bool> known; // tracked local -> known here
+    for (const Instruction* v : trackedLocals(loop)) {
+        k.locals.insert(v);
+        known[v] = false;
+    }
+    std::function<void(const Block*)> walk = [&](const Block* b) {
+        for (const Instruction* i : b->instructions()) {
+            if (i->op() == Op::Load) {
+                auto it = known.find(i->operand(0));
+                if (i->operand(0) == counter || (it != known.end() && it->second))
+                    k.loads.insert(i);
+            } else if (i->op() == Op::Var && known.count(i)) {
+                known[i] = !i->operands().empty() && folds(i->operand(0), k);
+            } else if (i->op() == Op::Store && known.count(i->operand(0))) {
+                known[i->operand(0)] = folds(i->operand(1), k);
+            }
+            for (const Block* c : i->blocks()) walk(c);
+        }
+    };
+    walk(loop->block(1));
+    walk(loop->block(2));
+}
+
+void markLoops(const Block* b, Planner& planner, Known& k) {
+    for (const Instruction* i : b->instructions()) {
+        if (i->op() == Op::Loop && planner.plan(i).unroll) markLoop(i, planner.plan(i).counter, k);
+        for (const Block* c : i->blocks()) markLoops(c, planner, k);
+    }
+}
+
+Known analyzeKnown(const Module& m, Planner& planner) {
+    Known k;
+    for (const Function* f : m.functions()) markLoops(f->body(), planner, k);
+    return k;
 }
 
 // The indices of an Access that select array elements holding samplers.
@@ -457,14 +536,15 @@ bool runsOnce(const Instruction* loop) {
 
 class Predictor {
 public:
-    Predictor(Planner& p, std::vector<DynamicSamplerIndex>& out) : p_(p), out_(out) {}
+    Predictor(Planner& p, const Known& k, std::vector<DynamicSamplerIndex>& out)
+        : p_(p), known_(k), out_(out) {}
 
     void block(const Block* b, const Instruction* loop) {
         for (const Instruction* i : b->instructions()) {
             if (i->op() == Op::Access) {
                 bool dynamic = false;
-                samplerIndices(
-                    i, [&](const Value* idx) { dynamic = dynamic || !folds(idx, counters_); });
+                samplerIndices(i,
+                               [&](const Value* idx) { dynamic = dynamic || !folds(idx, known_); });
                 if (dynamic) {
                     DynamicSamplerIndex d;
                     d.access = i;
@@ -475,11 +555,8 @@ public:
                 }
             }
             if (i->op() == Op::Loop && p_.plan(i).unroll) {
-                const LoopPlan& plan = p_.plan(i);
                 block(i->block(0), loop);
-                counters_.insert(plan.counter);
                 block(i->block(2), loop);
-                counters_.erase(plan.counter);
                 continue;
             }
             bool blame = i->op() == Op::Loop && !runsOnce(i);
@@ -489,8 +566,8 @@ public:
 
 private:
     Planner& p_;
+    const Known& known_;
     std::vector<DynamicSamplerIndex>& out_;
-    std::unordered_set<const Value*> counters_;
 };
 
 // The loop a break/continue belongs to.
@@ -514,11 +591,14 @@ struct CopyJumps {
 
 using Env = std::unordered_map<const Value*, double>;
 
-std::optional<double> evaluate(const Value* v, const Env& env) {
+// The value of v in one copy: the counters and the tracked locals (their values where the copy
+// reached) in env; a load folds only where Known says so, as in the unroller.
+std::optional<double> evaluate(const Value* v, const Env& env, const Known& k) {
     if (const Constant* c = asConst(v)) return c->components()[0];
     const Instruction* i = asInst(v);
     if (!i) return std::nullopt;
     if (i->op() == Op::Load) {
+        if (!k.loads.count(i)) return std::nullopt;
         auto it = env.find(i->operand(0));
         if (it == env.end()) return std::nullopt;
         return it->second;
@@ -526,16 +606,29 @@ std::optional<double> evaluate(const Value* v, const Env& env) {
     if (!foldableOp(i)) return std::nullopt;
     std::vector<double> vals;
     for (const Value* o : i->operands()) {
-        std::optional<double> x = evaluate(o, env);
+        std::optional<double> x = evaluate(o, env, k);
         if (!x) return std::nullopt;
         vals.push_back(*x);
     }
     return foldValue(i, vals);
 }
 
-// True if the copy ended at the top level of `b`.
-bool scanCopy(const Block* b, bool top, const Env& env, CopyJumps& j) {
+// True if the copy ended at the top level of `b`. env follows the tracked locals' stores.
+bool scanCopy(const Block* b, bool top, Env& env, const Known& k, CopyJumps& j) {
     for (const Instruction* i : b->instructions()) {
+        if ((i->op() == Op::Var && k.locals.count(i)) ||
+            (i->op() == Op::Store && k.locals.count(i->operand(0)))) {
+            const Value* var = i->op() == Op::Var ? i : i->operand(0);
+            std::optional<double> x;
+            if (i->operands().size() == (i->op() == Op::Var ? 1u : 2u))
+                x = evaluate(i->operands().back(), env, k);
+            if (x)
+                env[var] = *x;
+            else
+                env.erase(var);
+            j.emits = true;
+            continue;
+        }
         switch (i->op()) {
         case Op::Break:
         case Op::Continue:
@@ -555,18 +648,16 @@ bool scanCopy(const Block* b, bool top, const Env& env, CopyJumps& j) {
             }
             break;
         case Op::If:
-            if (std::optional<double> c = evaluate(i->operand(0), env)) {
-                if (scanCopy(i->block(*c != 0 ? 0 : 1), top, env, j) && top) return true;
+            if (std::optional<double> c = evaluate(i->operand(0), env, k)) {
+                if (scanCopy(i->block(*c != 0 ? 0 : 1), top, env, k, j) && top) return true;
             } else {
                 j.emits = true;
-                scanCopy(i->block(0), false, env, j);
-                scanCopy(i->block(1), false, env, j);
+                scanCopy(i->block(0), false, env, k, j);
+                scanCopy(i->block(1), false, env, k, j);
             }
             break;
         default: // (a nested loop's jumps are its own) folded operators emit nothing
-            if (!(i->op() == Op::Load && env.count(i->operand(0))) &&
-                !(foldableOp(i) && evaluate(i, env)))
-                j.emits = true;
+            if (!((i->op() == Op::Load || foldableOp(i)) && evaluate(i, env, k))) j.emits = true;
             break;
         }
     }
@@ -575,7 +666,7 @@ bool scanCopy(const Block* b, bool top, const Env& env, CopyJumps& j) {
 
 class Unroller {
 public:
-    Unroller(Module& m, Planner& p) : m_(m), p_(p) {}
+    Unroller(Module& m, Planner& p, const Known& k) : m_(m), p_(p), known_(k) {}
 
     bool hook(Instruction* old, ModuleRebuilder& r) {
         Builder& b = r.builder();
@@ -587,9 +678,26 @@ public:
             expand(old, r);
             return true;
         case Op::Load: {
-            auto it = counters_.find(old->operand(0));
-            if (it == counters_.end()) return false;
-            r.map(old, it->second);
+            if (!known_.loads.count(old)) return false;
+            Constant* c = nullptr;
+            if (auto it = counters_.find(old->operand(0)); it != counters_.end()) c = it->second;
+            if (auto it = locals_.find(old->operand(0)); it != locals_.end()) c = it->second;
+            if (!c) return false; // (not reached: Known says it is set)
+            r.map(old, c);
+            return true;
+        }
+        case Op::Var:
+        case Op::Store: { // a tracked local: its value from here on
+            const Value* var = old->op() == Op::Var ? old : old->operand(0);
+            if (copies_.empty() || !known_.locals.count(var)) return false;
+            r.copyInstruction(old);
+            Constant* c = nullptr;
+            if (old->operands().size() == (old->op() == Op::Var ? 1u : 2u))
+                c = const_cast<Constant*>(asConst(r.lookup(old->operands().back())));
+            if (c)
+                locals_[var] = c;
+            else
+                locals_.erase(var);
             return true;
         }
         case Op::If: {
@@ -651,6 +759,7 @@ private:
     Env env() const {
         Env e;
         for (const auto& [var, c] : counters_) e[var] = c->components()[0];
+        for (const auto& [var, c] : locals_) e[var] = c->components()[0];
         return e;
     }
 
@@ -685,7 +794,7 @@ private:
             Env e = env();
             e[p.counter] = v;
             CopyJumps j;
-            scanCopy(loop->block(2), true, e, j);
+            scanCopy(loop->block(2), true, e, known_, j);
             jumps.push_back(j);
             nestedBreak = nestedBreak || j.nestedBreak;
             nestedContinue = nestedContinue || j.nestedContinue;
@@ -786,7 +895,9 @@ private:
 
     Module& m_;
     Planner& p_;
+    const Known& known_;
     std::unordered_map<const Value*, Constant*> counters_;
+    std::unordered_map<const Value*, Constant*> locals_; // tracked locals with a known value
     std::unordered_map<const Instruction*, Instruction*> active_; // loop -> its flag, or null
     std::vector<Copy> copies_;
 };
@@ -809,7 +920,8 @@ std::vector<DynamicSamplerIndex> analyzeDynamicSamplerIndices(const Module& m,
                                                               const UnrollLoopsConfig& config) {
     Planner planner(config);
     std::vector<DynamicSamplerIndex> out;
-    Predictor pred(planner, out);
+    Known known = analyzeKnown(m, planner);
+    Predictor pred(planner, known, out);
     for (const Function* f : m.functions()) pred.block(f->body(), nullptr);
     return out;
 }
@@ -818,7 +930,8 @@ bool UnrollLoops(Module& m, const UnrollLoopsConfig& config) {
     Planner planner(config);
     planner.planAll(m);
     if (!planner.anyUnrolled()) return false;
-    Unroller u(m, planner);
+    Known known = analyzeKnown(m, planner);
+    Unroller u(m, planner, known);
     ModuleRebuilder rb(m);
     rb.instruction = [&](Instruction* old, ModuleRebuilder& r) { return u.hook(old, r); };
     rb.run();
