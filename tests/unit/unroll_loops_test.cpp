@@ -310,5 +310,69 @@ TEST(UnrollLoops, InlinedHelpersAssigningTheirIndexFold) {
     EXPECT_EQ(s.diagnosticText, ""); // no C3614
 }
 
+// Locals declared in an `if` that stays, and in the run-once loop an inlined helper with an
+// early return becomes (inline_sampler_array_calls.h): each is stored only in its own block.
+// Copy 0: m = 2, k = 3; copy 1: m = 3, k = 2.
+const char* const kBlockLocals = R"(uniform sampler2D layers[4];
+uniform float u;
+float4 early(sampler2D t[4], int i, float2 uv)
+{
+    int k = 3 - i;
+    if (u > k)
+        return 0;
+    return tex2D(t[k], uv);
+}
+float4 main_f(float2 uv : TEXCOORD0) : COLOR
+{
+    float4 c = 0;
+    for (int i = 0; i < 2; i++) {
+        if (u > 0.5) {
+            int m = i + 2;
+            c += tex2D(layers[m], uv);
+        }
+        c += early(layers, i, uv);
+    }
+    return c;
+}
+)";
+
+TEST(UnrollLoops, LocalsOfInnerBlocksFold) {
+    for (const char* v : {"110", "330", "100", "300es"}) {
+        SCOPED_TRACE(v);
+        CompileResult r = compileHelpers(kBlockLocals, "glslf", v);
+        ASSERT_TRUE(r.success) << r.diagnosticText;
+        EXPECT_EQ(r.diagnosticText, "");
+        EXPECT_EQ(layerIndices(r.output), "4 2 3 3 2 ") << r.output;
+        EXPECT_NE(r.output.find("early_result = vec4(0.0);"), std::string::npos) << r.output;
+        test::GlslCheckResult g = test::compileGlsl(test::GlslStage::Fragment, r.output);
+        EXPECT_TRUE(g.ok) << g.log << r.output;
+    }
+    CompileResult s = compileHelpers(kBlockLocals, "spirvf", "");
+    ASSERT_TRUE(s.success) << s.diagnosticText;
+    EXPECT_EQ(s.diagnosticText, "");
+}
+
+TEST(UnrollLoops, ALocalOfAnInnerLoopThatStaysFolds) {
+    // The inner loop has no compile-time trip count and stays (once per copy of the outer
+    // one); its local k is i + 1 in every one of its iterations: layers[1], then layers[2].
+    const char* src = "uniform sampler2D layers[4];\nuniform int count;\n"
+                      "float4 main_f(float2 uv : TEXCOORD0) : COLOR {\n"
+                      "    float4 c = 0;\n"
+                      "    for (int i = 0; i < 2; i++)\n"
+                      "        for (int n = 0; n < count; n++) {\n"
+                      "            int k = i + 1;\n"
+                      "            c += tex2D(layers[k], uv);\n"
+                      "        }\n"
+                      "    return c;\n"
+                      "}\n";
+    CompileResult r = compileHelpers(src, "glslf", "330");
+    ASSERT_TRUE(r.success) << r.diagnosticText;
+    EXPECT_EQ(r.diagnosticText, "");
+    EXPECT_EQ(layerIndices(r.output), "4 1 2 ") << r.output;
+    EXPECT_NE(r.output.find("n < count"), std::string::npos) << r.output; // the inner loops
+    test::GlslCheckResult g = test::compileGlsl(test::GlslStage::Fragment, r.output);
+    EXPECT_TRUE(g.ok) << g.log << r.output;
+}
+
 } // namespace
 } // namespace cgc

@@ -408,30 +408,44 @@ bool folds(const Value* v, const Known& k) {
 }
 
 // The locals of an unrolled loop's body whose value the copies track: scalar Vars declared at
-// the top level of the body, only loaded, and stored only at the top level of the body (never
-// inside an `if` or an inner loop, never accessed, passed to a call or swizzle-stored).
+// the top level of a block of the body (the body itself, an `if`'s block, an inner loop's
+// body), only loaded, and stored only at the top level of that block (never inside an `if` or
+// an inner loop within it, never accessed, passed to a call or swizzle-stored). Each run of
+// that block, once per copy or per iteration of an inner loop that stays, executes those
+// stores in order.
 std::vector<const Instruction*> trackedLocals(const Instruction* loop) {
-    const Block* body = loop->block(2);
+    std::unordered_map<const Value*, const Block*> home; // var -> its block
     std::unordered_map<const Value*, bool> ok;
     std::vector<const Instruction*> order;
-    for (const Instruction* i : body->instructions())
-        if (i->op() == Op::Var && i->space() == AddressSpace::Function &&
-            i->type()->element()->isScalar()) {
-            ok[i] = true;
-            order.push_back(i);
+    std::function<void(const Block*)> declared = [&](const Block* b) {
+        for (const Instruction* i : b->instructions()) {
+            if (i->op() == Op::Var && i->space() == AddressSpace::Function &&
+                i->type()->element()->isScalar()) {
+                home[i] = b;
+                ok[i] = true;
+                order.push_back(i);
+            }
+            if (i->op() == Op::If) {
+                for (const Block* c : i->blocks()) declared(c);
+            } else if (i->op() == Op::Loop) {
+                declared(i->block(2));
+            }
         }
+    };
+    declared(loop->block(2));
     std::function<void(const Block*)> uses = [&](const Block* b) {
         for (const Instruction* i : b->instructions()) {
             for (size_t k = 0; k < i->operands().size(); ++k) {
                 auto it = ok.find(i->operand(k));
                 if (it == ok.end()) continue;
-                if (!(i->op() == Op::Load || (i->op() == Op::Store && k == 0 && b == body)))
+                if (!(i->op() == Op::Load ||
+                      (i->op() == Op::Store && k == 0 && b == home[i->operand(k)])))
                     it->second = false;
             }
             for (const Block* c : i->blocks()) uses(c);
         }
     };
-    uses(body);
+    uses(loop->block(2));
     std::vector<const Instruction*> out;
     for (const Instruction* v : order)
         if (ok[v]) out.push_back(v);
@@ -439,8 +453,8 @@ std::vector<const Instruction*> trackedLocals(const Instruction* loop) {
 }
 
 // Adds what the copies of `loop` (unrolled, `counter` its counter) know, in the order of the
-// body: loads of the counter, and loads of a tracked local whose initializer or last store
-// (at the top level of the body, so on every path to the load) folds. Enclosing loops first.
+// body: loads of the counter, and loads of a tracked local whose initializer or last store (at
+// the top level of its block, so on every path to the load) folds. Enclosing loops first.
 void markLoop(const Instruction* loop, const Instruction* counter, Known& k) {
     std::unordered_map<const Value*, bool> known; // tracked local -> known here
     for (const Instruction* v : trackedLocals(loop)) {

@@ -32,19 +32,21 @@
 // not) by the same rules.
 //
 // Locals of the body. A copy also folds loads of a tracked local: a scalar (int, uint, bool,
-// float) Var declared at the top level of the unrolled loop's body, only loaded anywhere and
-// stored only at the top level of the body (not inside any `if`, folding or not, nor an inner
-// loop; never indexed, swizzle-stored or passed to a call). Its stores are then straight-line
-// code of each copy, so at a load it holds what the last top-level store before the load (or
-// its initializer) gave it on every path. That load folds when that value folds: a constant,
-// a folding load (of a counter or another such local) or a folded operator of them. A Var
-// without initializer, or a store of anything else, makes the local unknown until the next
-// store that folds. So `int layer = 3 - i; tex2D(layers[layer], uv)` and an inlined helper's
-// `int k = i; k = k + 1; t[k]` index with literals. Which loads fold is decided once per
-// module, before any copy is made, from the loop's code alone (enclosing loops first, so an
-// inner loop's local may be set from an outer one's); the copies, the per-copy jump scan and
-// the prediction below all use that one decision, so the prediction says an index folds
-// exactly when the copies hold a literal there.
+// float) Var declared at the top level of a block of the unrolled loop's body (the body
+// itself, a block of an `if`, the body of an inner loop, e.g. the run-once loop of an inlined
+// helper), only loaded anywhere and stored only at the top level of that block (not inside an
+// `if`, folding or not, or an inner loop within it; never indexed, swizzle-stored or passed to
+// a call). Each run of that block (once per copy, or per iteration of an inner loop that
+// stays) executes those stores in order, so at a load the local holds what the last such store
+// before the load (or its initializer) gave it, on every path. That load folds when that value
+// folds: a constant, a folding load (of a counter or another tracked local) or a folded
+// operator of them. A Var without initializer, or a store of anything else, makes the local
+// unknown until the next store that folds. So `int layer = 3 - i; tex2D(layers[layer], uv)`
+// and an inlined helper's `int k = i; k = k + 1; t[k]` index with literals. Which loads fold
+// is decided once per module before any copy is made, from the loops' code alone (enclosing
+// loops first, so an inner loop's local may be set from an outer one's); the copies, the
+// per-copy jump scan and the prediction below all use that one decision, so the prediction
+// says an index folds exactly where the copies hold a literal.
 //
 // break and continue of the unrolled loop. One reached at the top level of a copy (not inside
 // an `if` that stays) ends the copy there -- continue: the next copy follows; break: no copies
@@ -61,16 +63,14 @@
 // An index that reaches the array through a function parameter (a helper taking the whole
 // array and an int) is brought into the loop by InlineSamplerArrayCalls
 // (inline_sampler_array_calls.h), which the backends run first. A helper taking one sampler,
-// called with `layers[i]` in the loop, needs nothing: the index is in the loop; one that copies
-// or assigns its index parameter (`int k = i; t[k]`, `i = i + 1; t[i]`) gives a tracked local
-// once inlined. Not handled (such an index is reported): a local stored inside an `if` (even
-// one that folds in every copy) or an inner loop, or declared there and read after it; a
-// counter declared outside its inner loop (`int k; for (k = 0; ...)`) read as a local of the
-// outer body; a helper whose body InlineSamplerArrayCalls wraps in a run-once loop (a return
-// before its end), since its locals are then inside that loop; vector locals and swizzles. An
-// index that stays dynamic inside an unrolled loop is reported without a loop (the loop was
-// unrolled). A loop that runs once (`loop { ...; break; }`) is not blamed for an index inside
-// it: the report names the loop around it.
+// called with `layers[i]` in the loop, needs nothing: the index is in the loop. A helper taking
+// the array that copies or assigns its index parameter (`int k = i; t[k]`, `i = i + 1; t[i]`)
+// gives a tracked local once inlined. Not handled (such an index is reported): a local stored
+// inside an `if` within its block (even one that folds in every copy) or inside an inner loop; a
+// counter declared outside its inner loop (`int k; for (k = 0; ...)`) read as a local of the outer
+// body; vector locals and swizzles. An index still dynamic inside an unrolled loop is reported
+// without a loop (it was unrolled). A loop that runs once (`loop { ...; break; }`) is not blamed
+// for an index inside it: the report names the loop around it.
 //
 // analyzeDynamicSamplerIndices predicts, without changing the module, which indices into
 // arrays of samplers stay non-constant after UnrollLoops with the same config, with the loop
