@@ -374,5 +374,28 @@ TEST(UnrollLoops, ALocalOfAnInnerLoopThatStaysFolds) {
     EXPECT_TRUE(g.ok) << g.log << r.output;
 }
 
+TEST(UnrollLoops, ALocalIsKnownAgainAfterAStoreThatFolds) {
+    // k = u is not known (line 6 stays dynamic: C3614 there); k = i + 2 is (line 8 folds).
+    const char* src = "uniform sampler2D layers[4];\nuniform int u;\n"
+                      "float4 main_f(float2 uv : TEXCOORD0) : COLOR {\n"
+                      "    float4 c = 0;\n"
+                      "    for (int i = 0; i < 2; i++) { int k = u;\n"
+                      "        c += tex2D(layers[k], uv);\n"
+                      "        k = i + 2;\n"
+                      "        c += tex2D(layers[k], uv); }\n"
+                      "    return c;\n"
+                      "}\n";
+    CompileResult s = compileHelpers(src, "spirvf", "");
+    ASSERT_TRUE(s.success) << s.diagnosticText;
+    EXPECT_NE(s.diagnosticText.find("helpers.cg(6) : warning C3614"), std::string::npos)
+        << s.diagnosticText;
+    EXPECT_EQ(s.diagnosticText.find("helpers.cg(8)"), std::string::npos) << s.diagnosticText;
+    CompileResult r = compileHelpers(src, "glslf", "330");
+    EXPECT_FALSE(r.success);
+    EXPECT_NE(r.diagnosticText.find("helpers.cg(6) : error C3510"), std::string::npos)
+        << r.diagnosticText;
+    EXPECT_EQ(r.diagnosticText.find("helpers.cg(8)"), std::string::npos) << r.diagnosticText;
+}
+
 } // namespace
 } // namespace cgc

@@ -45,8 +45,10 @@
 // and an inlined helper's `int k = i; k = k + 1; t[k]` index with literals. Which loads fold
 // is decided once per module before any copy is made, from the loops' code alone (enclosing
 // loops first, so an inner loop's local may be set from an outer one's); the copies, the
-// per-copy jump scan and the prediction below all use that one decision, so the prediction
-// says an index folds exactly where the copies hold a literal.
+// per-copy jump scan and the prediction below all use that one decision: an index the
+// prediction says folds is a literal in every copy that keeps it, and one it says does not
+// fold is not (the prediction does not drop code that copies leave out, e.g. the block of an
+// `if` that folds the other way, so it may still report an index no copy keeps).
 //
 // break and continue of the unrolled loop. One reached at the top level of a copy (not inside
 // an `if` that stays) ends the copy there -- continue: the next copy follows; break: no copies
