@@ -245,7 +245,7 @@ TEST(UnrollLoops, LocalsStoredAgainAndNestedFold) {
 
 TEST(UnrollLoops, ALocalStoredInsideAnIfThatStaysIsReported) {
     // The `if` on a uniform stays, so `layer` is not known after it: layers[layer] (line 9)
-    // stays dynamic. The loop itself is unrolled, so the report names no loop.
+    // stays dynamic. The loop itself is unrolled, and the report says so (line 5).
     const char* src = "uniform sampler2D layers[4];\nuniform float flip;\n"
                       "float4 main_f(float2 uv : TEXCOORD0) : COLOR {\n"
                       "    float4 c = 0;\n"
@@ -263,10 +263,14 @@ TEST(UnrollLoops, ALocalStoredInsideAnIfThatStaysIsReported) {
                                     "indexed by a non-constant expression"),
               std::string::npos)
         << r.diagnosticText;
+    const char* why = "the loop at line 5 is unrolled, but the index is not a constant in its "
+                      "copies (it depends on a value known only at run time)";
+    EXPECT_NE(r.diagnosticText.find(why), std::string::npos) << r.diagnosticText;
     CompileResult s = compileHelpers(src, "spirvf", "");
     ASSERT_TRUE(s.success) << s.diagnosticText;
     EXPECT_NE(s.diagnosticText.find("helpers.cg(9) : warning C3614"), std::string::npos)
         << s.diagnosticText;
+    EXPECT_NE(s.diagnosticText.find(why), std::string::npos) << s.diagnosticText;
 }
 
 // Inlined helpers (InlineSamplerArrayCalls) that assign their int parameter, or copy it into

@@ -381,10 +381,7 @@ private:
                           " indexed by a non-constant expression: " + versionName() +
                           " only allows constant indices into arrays of samplers" +
                           (t_.es ? "" : " (GLSL 4.00 allows dynamically uniform ones)") +
-                          (d.loop ? "; the enclosing loop (line " +
-                                        std::to_string(d.loop->loc().line) +
-                                        ") is not unrolled: " + d.why
-                                  : ""));
+                          passes::dynamicSamplerIndexReason(d, "; "));
             }
             break;
         default:

@@ -309,10 +309,7 @@ bool canGenerate(const Module& m, const Profile& profile, DiagnosticEngine& diag
                       "SPIR-V: array of samplers" + (d.name.empty() ? "" : " '" + d.name + "'") +
                           " indexed by a non-constant expression needs Vulkan's "
                           "shaderSampledImageArrayDynamicIndexing feature" +
-                          (d.loop ? " (the enclosing loop, line " +
-                                        std::to_string(d.loop->loc().line) +
-                                        ", is not unrolled: " + d.why + ")"
-                                  : ""));
+                          passes::dynamicSamplerIndexReason(d, "; "));
     for (const Function* f : m.functions()) {
         c.type(f->returnType(), {});
         for (const Param* p : f->params()) c.type(p->type(), {});

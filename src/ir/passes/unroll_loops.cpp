@@ -553,7 +553,9 @@ public:
     Predictor(Planner& p, const Known& k, std::vector<DynamicSamplerIndex>& out)
         : p_(p), known_(k), out_(out) {}
 
-    void block(const Block* b, const Instruction* loop) {
+    // `loop`: the innermost enclosing loop left as a loop; `unrolled`: the innermost unrolled
+    // one inside it.
+    void block(const Block* b, const Instruction* loop, const Instruction* unrolled = nullptr) {
         for (const Instruction* i : b->instructions()) {
             if (i->op() == Op::Access) {
                 bool dynamic = false;
@@ -565,16 +567,18 @@ public:
                     d.loop = loop;
                     d.why = loop ? p_.plan(loop).why : "";
                     d.name = baseName(i);
+                    d.unrolledLoop = unrolled;
                     out_.push_back(std::move(d));
                 }
             }
             if (i->op() == Op::Loop && p_.plan(i).unroll) {
-                block(i->block(0), loop);
-                block(i->block(2), loop);
+                block(i->block(0), loop, unrolled);
+                block(i->block(2), loop, i);
                 continue;
             }
             bool blame = i->op() == Op::Loop && !runsOnce(i);
-            for (const Block* c : i->blocks()) block(c, blame ? i : loop);
+            for (const Block* c : i->blocks())
+                block(c, blame ? i : loop, blame ? nullptr : unrolled);
         }
     }
 
@@ -938,6 +942,17 @@ std::vector<DynamicSamplerIndex> analyzeDynamicSamplerIndices(const Module& m,
     Predictor pred(planner, known, out);
     for (const Function* f : m.functions()) pred.block(f->body(), nullptr);
     return out;
+}
+
+std::string dynamicSamplerIndexReason(const DynamicSamplerIndex& d, const std::string& lead) {
+    if (d.loop)
+        return lead + "the enclosing loop (line " + std::to_string(d.loop->loc().line) +
+               ") is not unrolled: " + d.why;
+    if (d.unrolledLoop)
+        return lead + "the loop at line " + std::to_string(d.unrolledLoop->loc().line) +
+               " is unrolled, but the index is not a constant in its copies (it depends on a "
+               "value known only at run time)";
+    return "";
 }
 
 bool UnrollLoops(Module& m, const UnrollLoopsConfig& config) {

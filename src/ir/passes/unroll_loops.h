@@ -105,13 +105,20 @@ struct DynamicSamplerIndex {
     const Instruction* access = nullptr; // the Access with a non-constant sampler index
     const Instruction* loop = nullptr;   // innermost enclosing loop left as a loop, or null
     std::string why;                     // why that loop is not unrolled ("" if no loop)
-    std::string name;                    // the indexed array's name, if it has one
+    // Innermost enclosing loop that is unrolled, when no loop inside it is left (the index
+    // then depends on a run-time value, not on the counter alone); else null.
+    const Instruction* unrolledLoop = nullptr;
+    std::string name; // the indexed array's name, if it has one
 };
 
 // Accesses into arrays of samplers whose index is still non-constant after
 // UnrollLoops(m, config), in function order.
 std::vector<DynamicSamplerIndex> analyzeDynamicSamplerIndices(const Module& m,
                                                               const UnrollLoopsConfig& config);
+// Why such an index stays dynamic, for the backends' diagnostics: `lead` then "the enclosing
+// loop (line N) is not unrolled: WHY", or "the loop at line N is unrolled, but the index is not
+// a constant in its copies (it depends on a value known only at run time)"; empty outside loops.
+std::string dynamicSamplerIndexReason(const DynamicSamplerIndex& d, const std::string& lead);
 
 // Returns true if the module changed.
 bool UnrollLoops(Module& m, const UnrollLoopsConfig& config = {});
