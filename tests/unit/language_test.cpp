@@ -61,6 +61,25 @@ TEST(Language, UnsignedShortCharLongAreIntegerTypes) {
     EXPECT_EQ(errors("float4 main() : COLOR {\n signed int i = 1;\n return i; }"), "C0502:2");
 }
 
+TEST(Language, EveryPrefixOfIntegerTypeWordsIsDiagnosed) {
+    // The folded type words (`unsigned int4` is one type word) and integer samplers cut at
+    // every character: each prefix compiles or is refused with a diagnostic; none crashes.
+    const std::string src = "uniform isampler2D s; uniform usamplerBUF b;\n"
+                            "float4 main(float2 uv : TEXCOORD0) : COLOR {\n"
+                            "    unsigned int4 u = unsigned int4(1u, 2ul, 3us, 4);\n"
+                            "    unsigned short k = (unsigned)uv.x; long l = 5l; char c = 6t;\n"
+                            "    int4 t = tex2D(s, uv) + int4(texBUF(b, int(k)));\n"
+                            "    return float4(t) + float4(u) + l + c;\n"
+                            "}\n";
+    ASSERT_TRUE(compile(src).success) << compile(src).diagnosticText;
+    for (size_t n = 0; n < src.size(); ++n) {
+        cgc::CompileResult r = compile(src.substr(0, n));
+        if (!r.success) {
+            EXPECT_FALSE(r.diagnostics.empty()) << n;
+        }
+    }
+}
+
 TEST(Language, SwitchIsReserved) {
     // Spec: switch, case and default are reserved and not supported. One error each, with
     // the file, line and column of the word.
