@@ -20,18 +20,25 @@ void main() {
 
 // fill.texel: the one texel to write, or x < 0 for all of them. gl_FragCoord is the pixel
 // centre (no sample shading), so the test keeps exactly that pixel's fragment.
-const char* kFillFragment = R"(#version 450
-layout(push_constant) uniform Fill { vec4 colour; ivec2 texel; } fill;
-layout(location = 0) out vec4 colour;
-void main() {
-    if (fill.texel.x >= 0 && ivec2(gl_FragCoord.xy) != fill.texel) discard;
-    colour = fill.colour;
+// The fragment shader for colours of type `vec4` (float images), `ivec4` or `uvec4` (integer
+// ones: an integer attachment needs an integer output).
+std::string fillFragment(const std::string& vec4) {
+    return "#version 450\n"
+           "layout(push_constant) uniform Fill { " +
+           vec4 +
+           " colour; ivec2 texel; } fill;\n"
+           "layout(location = 0) out " +
+           vec4 +
+           " colour;\n"
+           "void main() {\n"
+           "    if (fill.texel.x >= 0 && ivec2(gl_FragCoord.xy) != fill.texel) discard;\n"
+           "    colour = fill.colour;\n"
+           "}\n";
 }
-)";
 
-// The push constants of kFillFragment.
+// The push constants of fillFragment: the colour's four 32-bit words (float or integer bits).
 struct FillConstants {
-    float colour[4];
+    uint32_t colour[4];
     int32_t texel[2];
 };
 
@@ -66,20 +73,36 @@ struct FillObjects {
 } // namespace
 
 GpuImage& createMultisampleTexture(VulkanContext& vk, const TextureData& data,
-                                   const std::string& spec) {
+                                   const std::string& spec, ScalarKind texel) {
     if (data.kind != TextureKind::Tex2DMS)
         throw std::runtime_error("texture '" + spec + "' is not a multisample texture");
     const uint32_t width = uint32_t(data.width), height = uint32_t(data.height);
     const uint32_t layers = uint32_t(data.depth), samples = uint32_t(data.samples);
-    const VkSampleCountFlags counts = vk.multisampleTextureCounts();
+    const bool integer = texel != ScalarKind::Float;
+    const VkFormat format = !integer                   ? VK_FORMAT_R32G32B32A32_SFLOAT
+                            : texel == ScalarKind::Int ? VK_FORMAT_R32G32B32A32_SINT
+                                                       : VK_FORMAT_R32G32B32A32_UINT;
+    const char* formatName = !integer                   ? "R32G32B32A32_SFLOAT"
+                             : texel == ScalarKind::Int ? "R32G32B32A32_SINT"
+                                                        : "R32G32B32A32_UINT";
+    const VkSampleCountFlags counts = vk.multisampleTextureCounts(format);
     if (!(counts & samples))
         throw std::runtime_error("texture '" + spec + "': " + std::to_string(samples) +
                                  " samples per texel, but the device allows sample counts " +
-                                 countsText(counts) +
-                                 " for sampled R32G32B32A32_SFLOAT colour attachments");
+                                 countsText(counts) + " for sampled " + formatName +
+                                 " colour attachments");
     if (data.texels.size() != size_t(width) * height * layers * samples * 4)
         throw std::runtime_error("texture '" + spec + "': multisample data has the wrong size");
-    const VkFormat format = VK_FORMAT_R32G32B32A32_SFLOAT;
+    // The colours as 32-bit words: float bits, or the integers of an integer sampler.
+    std::vector<uint32_t> words(data.texels.size());
+    if (integer) {
+        std::string error;
+        auto w = integerTexels(data, texel == ScalarKind::Int, error);
+        if (!w) throw std::runtime_error("texture '" + spec + "': " + error);
+        words = std::move(*w);
+    } else {
+        std::memcpy(words.data(), data.texels.data(), words.size() * 4);
+    }
     const auto sampleBits = VkSampleCountFlagBits(samples);
     GpuImage& img = vk.createImage(
         VK_IMAGE_TYPE_2D, data.arrayed ? VK_IMAGE_VIEW_TYPE_2D_ARRAY : VK_IMAGE_VIEW_TYPE_2D,
@@ -137,7 +160,10 @@ GpuImage& createMultisampleTexture(VulkanContext& vk, const TextureData& data,
         o.framebuffers.push_back(fb);
     }
 
-    const char* sources[2] = {kFillVertex, kFillFragment};
+    const std::string fragment = fillFragment(!integer                   ? "vec4"
+                                              : texel == ScalarKind::Int ? "ivec4"
+                                                                         : "uvec4");
+    const char* sources[2] = {kFillVertex, fragment.c_str()};
     VkPipelineShaderStageCreateInfo stages[2]{};
     for (int i = 0; i < 2; ++i) {
         std::vector<uint32_t> words =
@@ -225,7 +251,7 @@ GpuImage& createMultisampleTexture(VulkanContext& vk, const TextureData& data,
     CGR_VK(vkBeginCommandBuffer(cmd, &bi));
     const size_t texels = size_t(width) * height;
     auto colourAt = [&](size_t l, size_t p, size_t s) {
-        return &data.texels[((l * texels + p) * samples + s) * 4];
+        return &words[((l * texels + p) * samples + s) * 4];
     };
     for (uint32_t l = 0; l < layers; ++l) {
         VkClearValue clear{};

@@ -12,15 +12,19 @@
 // the rectangle, as if the scissor were tested against sample positions, not pixels.
 #pragma once
 
+#include "core/spirv_layout.h"
 #include "core/textures.h"
 #include "vulkan_context.h"
 
 namespace cgrender {
 
 // Creates the R32G32B32A32_SFLOAT multisample image for `data` (kind Tex2DMS), fills it and
-// leaves it in SHADER_READ_ONLY_OPTIMAL; its view is 2D (2D_ARRAY when data.arrayed). Throws
-// std::runtime_error naming `spec` when the device cannot have that sample count.
+// leaves it in SHADER_READ_ONLY_OPTIMAL; its view is 2D (2D_ARRAY when data.arrayed). `texel`
+// Int / UInt (an isampler2DMS / usampler2DMS): an R32G32B32A32_SINT / _UINT image of the
+// colours rounded to integers (integerTexels), drawn by an integer fragment output. Throws
+// std::runtime_error naming `spec` when the device cannot have that sample count, or a colour
+// is no integer of the texel kind.
 GpuImage& createMultisampleTexture(VulkanContext& vk, const TextureData& data,
-                                   const std::string& spec);
+                                   const std::string& spec, ScalarKind texel = ScalarKind::Float);
 
 } // namespace cgrender

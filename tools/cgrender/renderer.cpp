@@ -267,11 +267,7 @@ private:
             if (depthCompare)
                 throw std::runtime_error("texture '" + spec +
                                          "': a multisample texture cannot be a depth texture");
-            if (integer)
-                throw std::runtime_error("texture '" + spec +
-                                         "': cgrender fills multisample textures with float "
-                                         "colours only (not for an integer sampler)");
-            GpuImage& img = createMultisampleTexture(vk_, *data, spec);
+            GpuImage& img = createMultisampleTexture(vk_, *data, spec, texel);
             BoundTexture t{img.view, vk_.createSampler(false, true), TextureKind::Tex2DMS,
                            data->arrayed, VK_NULL_HANDLE};
             return textures_.emplace(key, t).first->second;

@@ -257,12 +257,12 @@ VkImageView VulkanContext::createView(const GpuImage& img, VkImageViewType viewT
     return view;
 }
 
-VkSampleCountFlags VulkanContext::multisampleTextureCounts() const {
+VkSampleCountFlags VulkanContext::multisampleTextureCounts(VkFormat format) const {
     VkPhysicalDeviceProperties props;
     vkGetPhysicalDeviceProperties(phys_, &props);
     VkImageFormatProperties fp{};
     if (vkGetPhysicalDeviceImageFormatProperties(
-            phys_, VK_FORMAT_R32G32B32A32_SFLOAT, VK_IMAGE_TYPE_2D, VK_IMAGE_TILING_OPTIMAL,
+            phys_, format, VK_IMAGE_TYPE_2D, VK_IMAGE_TILING_OPTIMAL,
             VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT, 0, &fp) != VK_SUCCESS)
         return 0;
     return fp.sampleCounts & props.limits.sampledImageColorSampleCounts &

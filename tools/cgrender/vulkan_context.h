@@ -68,11 +68,13 @@ public:
     // compare: a depth-compare sampler (VK_COMPARE_OP_LESS_OR_EQUAL, GL's default GL_LEQUAL).
     VkSampler createSampler(bool linear, bool clampToEdge, bool compare = false);
     bool supportsLinearFilter(VkFormat format) const;
-    // The sample counts (VK_SAMPLE_COUNT_*_BIT) a R32G32B32A32_SFLOAT 2D image can have and
-    // still be both a colour attachment and sampled (the multisample textures' format): the
+    // The sample counts (VK_SAMPLE_COUNT_*_BIT) a 2D image of `format` (the multisample
+    // textures' R32G32B32A32_SFLOAT, or _SINT / _UINT for integer samplers) can have and
+    // still be both a colour attachment and sampled: the
     // image format's sampleCounts and the limits sampledImageColorSampleCounts and
     // framebufferColorSampleCounts, intersected.
-    VkSampleCountFlags multisampleTextureCounts() const;
+    VkSampleCountFlags
+    multisampleTextureCounts(VkFormat format = VK_FORMAT_R32G32B32A32_SFLOAT) const;
     // Whether the device's imageCubeArray feature is on (enabled at creation where supported):
     // cube array image views (samplerCUBEARRAY) need it.
     bool cubeArrays() const { return cubeArrays_; }
