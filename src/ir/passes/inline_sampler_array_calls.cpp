@@ -232,17 +232,6 @@ private:
         return false;
     }
 
-    void copyBlock(Block* from, ModuleRebuilder& r) {
-        Builder& b = r.builder();
-        Block* to = b.insertBlock();
-        for (Instruction* inst : from->instructions()) {
-            b.setInsertBlock(to);
-            b.setLoc(inst->loc());
-            if (!hook(inst, r)) r.copyInstruction(inst);
-        }
-        b.setInsertBlock(to);
-    }
-
     void ret(Instruction* old, Frame& f, ModuleRebuilder& r) {
         Builder& b = r.builder();
         Value* v = old->operands().empty() ? nullptr : r.lookup(old->operand(0));
@@ -305,7 +294,7 @@ private:
             b.setInsertBlock(once->block(2));
         }
         frames_.push_back(f);
-        copyBlock(callee->body(), r);
+        r.copyBlockHere(callee->body());
         f = frames_.back();
         frames_.pop_back();
         if (f.wrapped && !b.blockTerminated()) b.breakLoop();

@@ -118,6 +118,12 @@ void ModuleRebuilder::copyBlock(Block* from, Block* to) {
     }
 }
 
+void ModuleRebuilder::copyBlockHere(Block* from) {
+    Block* to = b_.insertBlock();
+    copyBlock(from, to);
+    b_.setInsertBlock(to);
+}
+
 void ModuleRebuilder::copyInstruction(Instruction* old) {
     b_.setLoc(old->loc());
     std::vector<Value*> ops;

@@ -98,6 +98,9 @@ public:
     const Type* newType(const Type* t) const { return retype && t ? retype(t) : t; }
     // The default copy of one instruction (operands looked up, result mapped).
     void copyInstruction(Instruction* old);
+    // Copies `from` into the builder's current insert block (through `instruction`) and leaves
+    // the builder there: a block's instructions inlined where the pass is emitting.
+    void copyBlockHere(Block* from);
 
 private:
     void copyBlock(Block* from, Block* to);

@@ -721,7 +721,7 @@ public:
         case Op::If: {
             const Constant* c = copies_.empty() ? nullptr : asConst(r.lookup(old->operand(0)));
             if (!c) return false;
-            copyBlock(old->block(c->components()[0] != 0 ? 0 : 1), r); // the taken block, inline
+            r.copyBlockHere(old->block(c->components()[0] != 0 ? 0 : 1)); // the taken block, inline
             return true;
         }
         case Op::Break:
@@ -763,17 +763,6 @@ private:
         bool ended = false;
     };
 
-    void copyBlock(Block* from, ModuleRebuilder& r) {
-        Builder& b = r.builder();
-        Block* to = b.insertBlock();
-        for (Instruction* inst : from->instructions()) {
-            b.setInsertBlock(to);
-            b.setLoc(inst->loc());
-            if (!hook(inst, r)) r.copyInstruction(inst);
-        }
-        b.setInsertBlock(to);
-    }
-
     Env env() const {
         Env e;
         for (const auto& [var, c] : counters_) e[var] = c->components()[0];
@@ -785,8 +774,8 @@ private:
     void copyBody(Instruction* loop, const LoopPlan& p, double v, ModuleRebuilder& r) {
         counters_[p.counter] = m_.constant(p.counter->type()->element(), {v});
         copies_.push_back({r.builder().insertBlock(), false});
-        copyBlock(loop->block(1), r); // pure: folds away, unless the body uses its values
-        copyBlock(loop->block(2), r);
+        r.copyBlockHere(loop->block(1)); // pure: folds away, unless the body uses its values
+        r.copyBlockHere(loop->block(2));
         copies_.pop_back();
         counters_.erase(p.counter);
     }
