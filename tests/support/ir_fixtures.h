@@ -3,11 +3,21 @@
 #pragma once
 
 #include "ir/ir.h"
+#include "ir/verifier.h"
 
 #include <memory>
 #include <string>
 
 namespace cgc::test {
+
+// The verifier's errors for m, one per line ("" for a valid module).
+inline std::string verifierErrors(const ir::Module& m) {
+    std::string s;
+    for (const std::string& e : ir::verifyModule(m)) s += e + "\n";
+    return s;
+}
+
+#define EXPECT_VALID(m) EXPECT_EQ(::cgc::test::verifierErrors(m), "")
 
 using ir::AddressSpace;
 using ir::BinaryOp;

@@ -55,12 +55,6 @@ Profile profileFor(Stage stage, Version v, bool userTexCoord = false) {
     return p;
 }
 
-std::string joinErrors(const std::vector<std::string>& errors) {
-    std::string s;
-    for (const std::string& e : errors) s += e + "\n";
-    return s;
-}
-
 std::string diagText(const DiagnosticEngine& d) {
     std::string s;
     for (const Diagnostic& x : d.all()) s += x.code + ": " + x.message + "\n";
@@ -79,14 +73,14 @@ struct Generated {
 // Verifies the module, runs canGenerate and generate; compiles the result.
 Generated generateChecked(Module& m, const Profile& p, bool expectCompile = true) {
     Generated g;
-    EXPECT_EQ(joinErrors(verifyModule(m)), "") << "input module invalid";
+    EXPECT_EQ(::cgc::test::verifierErrors(m), "") << "input module invalid";
     DiagnosticEngine diags;
     g.ok = glsl::canGenerate(m, p, diags);
     g.diagnostics = diagText(diags);
     if (!g.ok) return g;
     g.output = glsl::generate(m, p);
     g.code = g.output.code;
-    EXPECT_EQ(joinErrors(verifyModule(m)), "") << "module invalid after generate";
+    EXPECT_EQ(::cgc::test::verifierErrors(m), "") << "module invalid after generate";
     if (std::getenv("CGC_DUMP_GLSL"))
         std::cout << "==== " << p.name << " " << p.glslVersion << (p.es ? " es" : "") << "\n"
                   << g.code << "\n";

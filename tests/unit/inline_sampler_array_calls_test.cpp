@@ -7,6 +7,7 @@
 #include "ir/passes/unroll_loops.h"
 #include "ir/printer.h"
 #include "ir/verifier.h"
+#include "ir_fixtures.h"
 
 #include <gtest/gtest.h>
 
@@ -17,14 +18,6 @@ namespace cgc::ir {
 namespace {
 
 using SK = ScalarKind;
-
-std::string joinErrors(const std::vector<std::string>& errors) {
-    std::string s;
-    for (const std::string& e : errors) s += e + "\n";
-    return s;
-}
-
-#define EXPECT_VALID(m) EXPECT_EQ(joinErrors(verifyModule(m)), "")
 
 struct Fixture {
     Module m{Stage::Fragment};

@@ -14,6 +14,7 @@
 #include "ir/passes/widen_varyings.h"
 #include "ir/printer.h"
 #include "ir/verifier.h"
+#include "ir_fixtures.h"
 
 #include <gtest/gtest.h>
 
@@ -25,14 +26,6 @@ namespace cgc::ir {
 namespace {
 
 using SK = ScalarKind;
-
-std::string joinErrors(const std::vector<std::string>& errors) {
-    std::string s;
-    for (const std::string& e : errors) s += e + "\n";
-    return s;
-}
-
-#define EXPECT_VALID(m) EXPECT_EQ(joinErrors(verifyModule(m)), "")
 
 Instruction* interfaceVar(Module& m, const std::string& name, const Type* t, AddressSpace s,
                           const std::string& semantic, int location = -1,

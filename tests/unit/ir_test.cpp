@@ -7,6 +7,7 @@
 #include "ir/ir.h"
 #include "ir/printer.h"
 #include "ir/verifier.h"
+#include "ir_fixtures.h"
 
 #include <gtest/gtest.h>
 
@@ -18,14 +19,6 @@ namespace cgc::ir {
 namespace {
 
 using SK = ScalarKind;
-
-std::string joinErrors(const std::vector<std::string>& errors) {
-    std::string s;
-    for (const std::string& e : errors) s += e + "\n";
-    return s;
-}
-
-#define EXPECT_VALID(m) EXPECT_EQ(joinErrors(verifyModule(m)), "")
 
 // oPosition = mul(modelViewProj, position), split as lowering does: the Cg entry takes
 // its varying input as a value and its output as a pointer; `main` moves data between

@@ -39,12 +39,6 @@ Profile profileFor(Stage stage, uint32_t version = 0x00010000) {
     return p;
 }
 
-std::string joinErrors(const std::vector<std::string>& errors) {
-    std::string s;
-    for (const std::string& e : errors) s += e + "\n";
-    return s;
-}
-
 std::string diagText(const DiagnosticEngine& d) {
     std::string s;
     for (const Diagnostic& x : d.all()) s += x.code + ": " + x.message + "\n";
@@ -61,7 +55,7 @@ struct Generated {
 // Verifies, checks, generates, validates (must be empty) and disassembles.
 Generated generateChecked(Module& m, uint32_t version = 0x00010000) {
     Generated g;
-    EXPECT_EQ(joinErrors(verifyModule(m)), "") << "input module invalid";
+    EXPECT_EQ(::cgc::test::verifierErrors(m), "") << "input module invalid";
     Profile p = profileFor(m.stage(), version);
     DiagnosticEngine diags;
     g.ok = spirv::canGenerate(m, p, diags);
