@@ -1,7 +1,7 @@
 // UnrollLoops end to end (ir/passes/unroll_loops.h): loops over an array of samplers compile
 // for GLSL 1.10 / 3.30 / ES 1.00 / ES 3.00 (glslang accepts the output: every sampler index is
 // a literal) and for SPIR-V without the dynamic-indexing warning, and stay loops at GLSL 4.00.
-// The IR before/after cases are in ir_passes_test.cpp; the rendered colours in
+// The IR before/after cases are in passes/unroll_loops_test.cpp; the rendered colours in
 // tests/semantic/textures/sampler_array_loop*.cg.
 #include "cgc/compiler.h"
 #include "glslang_check.h"
