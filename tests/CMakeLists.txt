@@ -63,7 +63,9 @@ if(TARGET cgrender)
   endif()
   # Every standard-library math function on lavapipe through both compile paths, against a
   # double-precision reference (docs/stdlib-accuracy.md).
-  add_executable(stdlib_conformance_test ${CMAKE_CURRENT_SOURCE_DIR}/conformance/stdlib_conformance_test.cpp)
+  add_executable(stdlib_conformance_test ${CMAKE_CURRENT_SOURCE_DIR}/conformance/stdlib_conformance_test.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/conformance/stdlib_table_float.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/conformance/stdlib_table_matrix_int_bits.cpp)
   target_link_libraries(stdlib_conformance_test PRIVATE cgrender_core GTest::gtest_main)
   target_compile_definitions(stdlib_conformance_test PRIVATE CGRENDER_PATH="$<TARGET_FILE:cgrender>")
   add_dependencies(stdlib_conformance_test cgrender)
