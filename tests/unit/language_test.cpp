@@ -166,7 +166,7 @@ TEST(Language, UnsizedParameterIsSpecialisedPerLength) {
 }
 
 TEST(Language, NonSquareMatricesAtGlsl110) {
-    // GLSL 1.10 stores non-square matrices as arrays of rows (ir/passes/matrix_rows.h):
+    // GLSL 1.10 stores non-square matrices as arrays of rows (ir/passes/matrices_as_row_arrays.h):
     // everything compiles; functions return them through an `out` parameter.
     const char* ok = "uniform float4x3 M;\n"
                      "float3 f(float2x3 a, float3 v) { return mul(v, transpose(a)).xyx; }\n"

@@ -41,7 +41,7 @@
 #include "glsl_pack_emulation.h"
 #include "glsl_target.h"
 #include "ir/passes/flatten_arrays.h"
-#include "ir/passes/matrix_rows.h"
+#include "ir/passes/matrices_as_row_arrays.h"
 #include "ir/passes/shadow_samplers.h"
 #include "ir/passes/unroll_loops.h"
 #include "ir/semantics.h"
@@ -160,7 +160,7 @@ private:
                 error("C3501", loc,
                       "GLSL has no " + std::string(scalarKindName(ty->scalarKind())) +
                           " matrices (" + ty->str() + ")");
-            // Before 1.20 non-square matrices are arrays of rows (ir/passes/matrix_rows.h);
+            // Before 1.20 non-square matrices are arrays of rows (ir/passes/matrices_as_row_arrays.h);
             // global() and reach() refuse the places where arrays cannot go.
             break;
         case Type::Kind::Sampler:

@@ -1,7 +1,7 @@
 // Stage-interface naming and declarations (see glsl_interface.h, docs/semantics.md).
 #include "glsl_interface.h"
 
-#include "ir/passes/split_interface.h"
+#include "ir/passes/split_interface_slots.h"
 #include "ir/semantics.h"
 
 #include <algorithm>

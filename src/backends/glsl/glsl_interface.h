@@ -22,7 +22,7 @@
 #pragma once
 
 #include "glsl_emit.h"
-#include "ir/passes/retype_interface.h"
+#include "ir/passes/retype_interface_vars.h"
 
 #include <string>
 #include <vector>
@@ -42,7 +42,7 @@ std::string normalizedSemantic(const std::string& semantic);
 // 1.10/1.20 without userTexCoord) passes as one built-in per slot: every consecutive
 // semantic it occupies (TEXCOORD1..3 for a float3x3 at TEXCOORD1) names a built-in
 // (gl_TexCoord[n], gl_MultiTexCoordn, gl_FragData[n] for COLORn outputs, ...). The GLSL backend
-// splits those (ir/passes/split_interface.h) before any other pass.
+// splits those (ir/passes/split_interface_slots.h) before any other pass.
 bool splitsIntoFixedSlots(const ir::Module& m, const Target& t, const ir::Instruction* g);
 
 // canGenerate: varyings with an interpolation modifier (`TEXCOORD0.FLAT`) the version cannot

@@ -7,23 +7,23 @@
 //      (ir/passes/unroll_loops.h): loops indexing an array of samplers with a compile-time
 //      trip count are unrolled, so the index is a literal (canGenerate reports C3510 for one
 //      that stays non-constant);
-//   -. before GLSL 1.20 / ES 3.00, ReturnThroughOutParam (ir/passes/return_out_param.h):
+//   -. before GLSL 1.20 / ES 3.00, ReturnThroughOutParam (ir/passes/return_through_out_param.h):
 //      a function returning a struct that holds an array, or (where MatricesAsRowArrays
 //      runs) anything holding a non-square matrix, returns it through an `out` parameter;
 //   -. from GLSL 1.30, ClipDistances (ir/passes/clip_distances.h): CLP0..CLP5 outputs, and
 //      the clip vertex CLPV (gl_ClipVertex up to 1.20), become gl_ClipDistance[n];
 //   -. with the fixed-function interface (GLSL 1.10/1.20), SplitInterfaceSlots
-//      (ir/passes/split_interface.h): a matrix or array varying/attribute becomes one
+//      (ir/passes/split_interface_slots.h): a matrix or array varying/attribute becomes one
 //      variable per row/element on consecutive semantics (float3x3 at TEXCOORD1 is
 //      gl_TexCoord[1..3]);
-//   0. before GLSL 1.20 / ES 3.00, MatricesAsRowArrays (ir/passes/matrix_rows.h):
+//   0. before GLSL 1.20 / ES 3.00, MatricesAsRowArrays (ir/passes/matrices_as_row_arrays.h):
 //      non-square matrices become arrays of their rows (float4x3 is vec3[4]); then, before
 //      GLSL 4.30, FlattenArrays (ir/passes/flatten_arrays.h): arrays of arrays become
 //      one-dimensional arrays (a[i][j] of T a[N][M] is element i * M + j);
 //   1. WidenVaryings (ir/passes/widen_varyings.h): color/texcoord/fog varyings become
 //      float4 (FOG a float where it maps to gl_FogFragCoord), so any vertex program
 //      links with any fragment program using the same semantics;
-//   2. RetypeInterfaceVars (ir/passes/retype_interface.h) with the GLSL-side type of
+//   2. RetypeInterfaceVars (ir/passes/retype_interface_vars.h) with the GLSL-side type of
 //      each built-in or otherwise constrained interface variable (glsl_interface.h);
 //   3. ShadowSamplers (ir/passes/shadow_samplers.h): samplers read by shadow-compare
 //      lookups become sampler*Shadow;
@@ -40,12 +40,12 @@
 #include "ir/passes/clip_distances.h"
 #include "ir/passes/flatten_arrays.h"
 #include "ir/passes/inline_sampler_array_calls.h"
-#include "ir/passes/matrix_rows.h"
-#include "ir/passes/return_out_param.h"
-#include "ir/passes/retype_interface.h"
+#include "ir/passes/matrices_as_row_arrays.h"
+#include "ir/passes/return_through_out_param.h"
+#include "ir/passes/retype_interface_vars.h"
 #include "ir/passes/sampler1d_as_2d.h"
 #include "ir/passes/shadow_samplers.h"
-#include "ir/passes/split_interface.h"
+#include "ir/passes/split_interface_slots.h"
 #include "ir/passes/unroll_loops.h"
 #include "ir/passes/widen_varyings.h"
 

@@ -3,7 +3,7 @@
 // nothing: the pipeline inlines sampler-array helpers first (spirv_backend.h).
 #include "spirv_internal.h"
 
-#include "ir/passes/matrix_rows.h"
+#include "ir/passes/matrices_as_row_arrays.h"
 #include "ir/passes/shadow_samplers.h"
 #include "ir/passes/unroll_loops.h"
 #include "ir/semantics.h"
@@ -33,7 +33,7 @@ public:
         if (!t || !seen.insert(t).second) return;
         switch (t->kind()) {
         case Type::Kind::Matrix:
-            if (passes::isBoolMatrix(t)) // arrays of bool rows (ir/passes/matrix_rows.h)
+            if (passes::isBoolMatrix(t)) // arrays of bool rows (ir/passes/matrices_as_row_arrays.h)
                 break;
             if (!isFloatKind(t->scalarKind()))
                 error("C3602", loc, "non-float matrix type " + t->str() + " is not supported");

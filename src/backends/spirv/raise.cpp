@@ -16,7 +16,7 @@
 
 #include "ir/passes/clip_distances.h"
 #include "ir/passes/inline_sampler_array_calls.h"
-#include "ir/passes/matrix_rows.h"
+#include "ir/passes/matrices_as_row_arrays.h"
 #include "ir/passes/shadow_samplers.h"
 #include "ir/passes/unroll_loops.h"
 #include "ir/passes/widen_varyings.h"

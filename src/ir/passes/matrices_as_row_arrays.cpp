@@ -1,5 +1,5 @@
-// MatricesAsRowArrays (see matrix_rows.h).
-#include "matrix_rows.h"
+// MatricesAsRowArrays (see matrices_as_row_arrays.h).
+#include "matrices_as_row_arrays.h"
 #include "verify_before_pass.h"
 
 #include <unordered_map>

@@ -34,8 +34,8 @@
 // its default value (row-major) is already in that element order.
 //
 // GLSL 1.10 functions cannot return arrays: the GLSL backend first makes functions returning
-// such a matrix return it through an `out` parameter (return_out_param.h). Stage
-// inputs/outputs of such a type are split per row (split_interface.h) or refused (C3501)
+// such a matrix return it through an `out` parameter (return_through_out_param.h). Stage
+// inputs/outputs of such a type are split per row (split_interface_slots.h) or refused (C3501)
 // before this pass runs. Returns true if the module
 // changed.
 #pragma once

@@ -1,5 +1,5 @@
-// ReturnThroughOutParam (see return_out_param.h).
-#include "return_out_param.h"
+// ReturnThroughOutParam (see return_through_out_param.h).
+#include "return_through_out_param.h"
 #include "verify_before_pass.h"
 
 #include <unordered_set>

@@ -1,5 +1,5 @@
-// RetypeInterfaceVars (see retype_interface.h).
-#include "retype_interface.h"
+// RetypeInterfaceVars (see retype_interface_vars.h).
+#include "retype_interface_vars.h"
 #include "verify_before_pass.h"
 
 #include <unordered_map>

@@ -1,5 +1,5 @@
-// SplitInterfaceSlots (see split_interface.h).
-#include "split_interface.h"
+// SplitInterfaceSlots (see split_interface_slots.h).
+#include "split_interface_slots.h"
 #include "verify_before_pass.h"
 
 #include <algorithm>

@@ -2,7 +2,7 @@
 #include "widen_varyings.h"
 #include "verify_before_pass.h"
 
-#include "retype_interface.h"
+#include "retype_interface_vars.h"
 
 #include <cctype>
 

@@ -17,7 +17,7 @@
 // gl_FogFragCoord): FOG is then made a float instead (the first component is written;
 // a wider read pads with (0, 0, 1)).
 //
-// The rewrite itself is RetypeInterfaceVars (retype_interface.h). Returns true if the
+// The rewrite itself is RetypeInterfaceVars (retype_interface_vars.h). Returns true if the
 // module changed.
 #pragma once
 

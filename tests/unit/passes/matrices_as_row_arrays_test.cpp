@@ -1,9 +1,9 @@
-// MatricesAsRowArrays (ir/passes/matrix_rows.h).
+// MatricesAsRowArrays (ir/passes/matrices_as_row_arrays.h).
 // The test builds a module the way lowering does, runs the pass and compares the printed module
 // (src/ir/printer.cpp's text form) before and after; every result is also run through the
 // verifier. Split from the former ir_passes_test.cpp: one file per pass.
 #include "ir/ir.h"
-#include "ir/passes/matrix_rows.h"
+#include "ir/passes/matrices_as_row_arrays.h"
 #include "ir/printer.h"
 #include "ir/verifier.h"
 #include "ir_fixtures.h"

@@ -1,9 +1,9 @@
-// ReturnThroughOutParam (ir/passes/return_out_param.h).
+// ReturnThroughOutParam (ir/passes/return_through_out_param.h).
 // The test builds a module the way lowering does, runs the pass and compares the printed module
 // (src/ir/printer.cpp's text form) before and after; every result is also run through the
 // verifier. Split from the former ir_passes_test.cpp: one file per pass.
 #include "ir/ir.h"
-#include "ir/passes/return_out_param.h"
+#include "ir/passes/return_through_out_param.h"
 #include "ir/printer.h"
 #include "ir/verifier.h"
 #include "ir_fixtures.h"

@@ -1,9 +1,9 @@
-// RetypeInterfaceVars (ir/passes/retype_interface.h).
+// RetypeInterfaceVars (ir/passes/retype_interface_vars.h).
 // The test builds a module the way lowering does, runs the pass and compares the printed module
 // (src/ir/printer.cpp's text form) before and after; every result is also run through the
 // verifier. Split from the former ir_passes_test.cpp: one file per pass.
 #include "ir/ir.h"
-#include "ir/passes/retype_interface.h"
+#include "ir/passes/retype_interface_vars.h"
 #include "ir/printer.h"
 #include "ir/verifier.h"
 #include "ir_fixtures.h"

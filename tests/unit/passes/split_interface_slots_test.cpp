@@ -1,9 +1,9 @@
-// SplitInterfaceSlots (ir/passes/split_interface.h).
+// SplitInterfaceSlots (ir/passes/split_interface_slots.h).
 // The test builds a module the way lowering does, runs the pass and compares the printed module
 // (src/ir/printer.cpp's text form) before and after; every result is also run through the
 // verifier. Split from the former ir_passes_test.cpp: one file per pass.
 #include "ir/ir.h"
-#include "ir/passes/split_interface.h"
+#include "ir/passes/split_interface_slots.h"
 #include "ir/printer.h"
 #include "ir/verifier.h"
 #include "ir_fixtures.h"
