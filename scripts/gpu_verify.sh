@@ -4,7 +4,7 @@
 #   scripts/gpu_verify.sh build           here: build-device/ (CGC_IMAGE_IO=builtin, static C++
 #                                         runtime), so the binaries need only libc and libvulkan
 #   scripts/gpu_verify.sh device OUTDIR   on the GPU machine, in the repository root, with
-#                                         the four binaries carried ($GPU_BIN, default
+#                                         the five binaries carried ($GPU_BIN, default
 #                                         build-device/, same layout): renders every book scene through
 #                                         both paths, runs the stdlib conformance suite and the
 #                                         semantic suite, times frames; writes OUTDIR/gpu.tar.gz
@@ -22,7 +22,7 @@ build)
     cmake -S "$ROOT" -B "$ROOT/build-device" -G Ninja -DCMAKE_BUILD_TYPE=Release \
         -DCGC_IMAGE_IO=builtin -DCGC_STATIC_RUNTIME=ON >/dev/null || exit 1
     cmake --build "$ROOT/build-device" -j "$(nproc)" \
-        --target cgrender cgc_cli cgimgdiff stdlib_conformance_test || exit 1
+        --target cgrender cgc_cli cgimgdiff stdlib_conformance_test semantic_test || exit 1
     ;;
 
 device)
@@ -67,10 +67,11 @@ device)
     echo "rc=$?" >>"$R/conformance/log.txt"
     tail -5 "$R/conformance/log.txt"
     echo "== semantic"
-    timeout 300 bash "$ROOT/tests/semantic/run_semantic.sh" "$B/cgc" "$B/cgrender" \
-        "$R/semantic_scratch" >"$R/semantic/log.txt" 2>&1
+    # The semantic gtest reads the programs from this tree and runs the carried cgrender.
+    CGC_SOURCE_DIR="$ROOT" CGC_CGRENDER="$B/cgrender" timeout 600 "$B/tests/semantic_test" \
+        >"$R/semantic/log.txt" 2>&1
     echo "rc=$?" >>"$R/semantic/log.txt"
-    grep -E '^not ok|passed' "$R/semantic/log.txt" | tail -20
+    grep -E '^\[  FAILED|^\[  PASSED|FAILED TESTS?$' "$R/semantic/log.txt" | tail -20
     mkdir -p "$OUTDIR"
     tar -C "$R" -czf "$OUTDIR/gpu.tar.gz" machine.txt frames.txt scenes conformance semantic
     ;;
@@ -107,7 +108,7 @@ compare)
             "$W/conformance/report.md" >"$W/conformance/compare.md"
         echo "worst errors that differ from lavapipe's: $W/conformance/compare.md"
     fi
-    echo "== semantic (on the GPU)"; grep -E '^not ok|passed' "$W/semantic/log.txt" | tail -20
+    echo "== semantic (on the GPU)"; grep -E '^\[  FAILED|^\[  PASSED|FAILED TESTS?$' "$W/semantic/log.txt" | tail -20
     echo "== frame times (on the GPU)"; cat "$W/frames.txt"
     [ $fail -eq 0 ]
     ;;

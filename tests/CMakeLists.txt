@@ -73,10 +73,15 @@ if(TARGET cgrender)
   set_tests_properties(stdlib_conformance PROPERTIES
     ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0;CGC_CONFORMANCE_DIR=${CMAKE_CURRENT_BINARY_DIR}/stdlib_conformance"
     TIMEOUT 300)
-  # Cg language semantics: each tests/semantic/*.cg renders its hand-computed colour through
-  # both compile paths and compiles (validated by glslangValidator) for glslf 110/330/300es.
-  add_test(NAME semantic COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/semantic/run_semantic.sh
-           $<TARGET_FILE:cgc_cli> $<TARGET_FILE:cgrender> ${CMAKE_CURRENT_BINARY_DIR}/semantic_scratch)
+  # Cg language semantics: each tests/semantic/**/*.cg renders its hand-computed colour through
+  # both compile paths and compiles (validated by glslang in-process) for glslf 110/330/300es
+  # (and glslv, spirvv, spirvf in vertex/ and textures/); one gtest per program.
+  add_executable(semantic_test ${CMAKE_CURRENT_SOURCE_DIR}/semantic/semantic_test.cpp)
+  target_link_libraries(semantic_test PRIVATE cgc cgc_test_support GTest::gtest_main)
+  target_compile_definitions(semantic_test PRIVATE CGRENDER_PATH="$<TARGET_FILE:cgrender>"
+    CGC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  add_dependencies(semantic_test cgrender)
+  add_test(NAME semantic COMMAND semantic_test)
   set_tests_properties(semantic PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0" TIMEOUT 900)
   # Programs of the real-world corpus (tests/cg_corpus/realworld) rendered through both compile
   # paths, each probed pixel against a value worked out by hand (docs/realworld.md).

@@ -78,6 +78,40 @@ void parseDirective(const std::string& text, int lineNo, CorpusHeader& h) {
         if (x.stage != "vertex" && x.stage != "fragment")
             return problem("the stage is vertex or fragment");
         h.expectedDiagnostics.push_back(x);
+    } else if (key == "expect") {
+        double v = 0;
+        h.expectRgba.clear();
+        while (ss >> v) h.expectRgba.push_back(v);
+        ss.clear(); // the read that ended the numbers; what follows must be nothing
+        if (h.expectRgba.size() != 4 || !restOf(ss).empty()) {
+            h.expectRgba.clear();
+            return problem("expect needs four numbers R G B A");
+        }
+    } else if (key == "tol") {
+        if (!(ss >> h.tolerance) || !restOf(ss).empty() || h.tolerance < 0)
+            return problem("tol needs one number");
+    } else if (key == "set") {
+        std::string word;
+        while (ss >> word) h.uniformSets.push_back(word);
+    } else if (key == "texture") {
+        std::string spec = restOf(ss);
+        if (spec.find('=') == std::string::npos) return problem("texture needs NAME=SPEC");
+        h.textures.push_back(spec);
+    } else if (key == "probe") {
+        std::string xy = restOf(ss);
+        int x = 0, y = 0;
+        char comma = 0, extra = 0;
+        std::istringstream p(xy);
+        if (!(p >> x >> comma >> y) || comma != ',' || (p >> extra)) return problem("probe is X,Y");
+        h.probe = xy;
+    } else if (key == "render") {
+        h.render = restOf(ss);
+        if (h.render != "no" && h.render != "spirv") return problem("render is no or spirv");
+    } else if (key == "refuse") {
+        std::string target, code;
+        if (!(ss >> target >> code) || !restOf(ss).empty())
+            return problem("refuse needs a TARGET and a CODE");
+        h.refusals[target] = code;
     } else {
         problem("unknown directive '" + key + "'");
     }

@@ -30,6 +30,21 @@
 //   error: vertex|fragment ENTRY CODE LINE    the compile must fail with CODE at LINE
 //   warning: vertex|fragment ENTRY CODE LINE  the compile must report warning CODE at LINE
 //
+// Rendered checks (the semantic suite, tests/semantic; any corpus may use them):
+//
+//   expect: R G B A                       the RGBA cgrender probes (4 numbers)
+//   tol: T                                per-channel tolerance (default 1e-4)
+//   set: N=v,... [N=v,... ...]            uniform values, each word one cgrender --set
+//   texture: NAME=SPEC                    a cgrender --texture (data:FILE relative to the .cg)
+//   probe: X,Y                            the probed pixel (default 4,4)
+//   render: no|spirv                      compile only / render through cgc's SPIR-V only
+//   refuse: TARGET CODE                   cgc must reject TARGET (glslf-110, glslv-330,
+//                                         glslf-300es, spirvv, spirvf ...) with error CODE
+//
+// The semantic programs once spelled these `// expect: ...`; they are `//!` lines now, like the
+// rest of the grammar (an ordinary comment such as `// a: ...` is never a directive). The
+// semantic runner fails a file that still has the old spelling, so none is silently unchecked.
+//
 // Any other key, or a directive missing its arguments, is a problem (CorpusHeader::problems).
 #pragma once
 
@@ -66,7 +81,15 @@ struct CorpusHeader {
     std::string expectFail;          // non-empty: the whole file is a known failure
     std::map<std::string, std::string> expectFailTargets; // target -> reason
     std::vector<ExpectedDiagnostic> expectedDiagnostics;
-    std::vector<std::string> problems; // "line N: what is wrong"
+    // Rendered checks (see the grammar above).
+    std::vector<double> expectRgba;              // empty: no expect line
+    double tolerance = 1e-4;                     // tol:
+    std::vector<std::string> uniformSets;        // set: words, each "N=v,..."
+    std::vector<std::string> textures;           // texture: NAME=SPEC, as written
+    std::string probe = "4,4";                   // probe: X,Y
+    std::string render;                          // render: "" (both paths), "no", "spirv"
+    std::map<std::string, std::string> refusals; // refuse: target -> code
+    std::vector<std::string> problems;           // "line N: what is wrong"
 
     // The variants to compile: those written, or one without macros.
     std::vector<MacroList> variantsOrDefault() const;

@@ -74,6 +74,49 @@ TEST(CorpusHeader, ReportsWhatItCannotRead) {
     EXPECT_TRUE(h.vertexEntries.empty() && h.fragmentEntries.empty() && h.variants.empty());
 }
 
+TEST(CorpusHeader, ReadsTheRenderedChecks) {
+    cgc::test::CorpusHeader h =
+        parseCorpusHeader("// expect: 9 9 9 9   (an ordinary comment: not a directive)\n"
+                          "//! expect: 0.25 0.5 -1 1\n"
+                          "//! tol: 2e-3\n"
+                          "//! set: k=1,2 m=3\n"
+                          "//! texture: g=1d-gradient\n"
+                          "//! texture: t=data:texels4x2.pfm\n"
+                          "//! probe: 3,7\n"
+                          "//! render: spirv\n"
+                          "//! refuse: glslf-110 C3501\n"
+                          "//! refuse: spirvv C3502\n",
+                          HeaderSyntax::CgComments);
+    EXPECT_TRUE(h.problems.empty()) << h.problems.front();
+    EXPECT_EQ(h.expectRgba, (std::vector<double>{0.25, 0.5, -1, 1}));
+    EXPECT_DOUBLE_EQ(h.tolerance, 2e-3);
+    EXPECT_EQ(h.uniformSets, (std::vector<std::string>{"k=1,2", "m=3"}));
+    EXPECT_EQ(h.textures, (std::vector<std::string>{"g=1d-gradient", "t=data:texels4x2.pfm"}));
+    EXPECT_EQ(h.probe, "3,7");
+    EXPECT_EQ(h.render, "spirv");
+    EXPECT_EQ(h.refusals.at("glslf-110"), "C3501");
+    EXPECT_EQ(h.refusals.at("spirvv"), "C3502");
+
+    cgc::test::CorpusHeader d =
+        parseCorpusHeader("//! expect: 1 1 1 1\n", HeaderSyntax::CgComments);
+    EXPECT_DOUBLE_EQ(d.tolerance, 1e-4);
+    EXPECT_EQ(d.probe, "4,4");
+    EXPECT_EQ(d.render, "");
+}
+
+TEST(CorpusHeader, ReportsBadRenderedChecks) {
+    cgc::test::CorpusHeader h = parseCorpusHeader("//! expect: 1 1 1\n"
+                                                  "//! expect: 1 1 1 1 x\n"
+                                                  "//! tol: small\n"
+                                                  "//! texture: gradient\n"
+                                                  "//! probe: 4\n"
+                                                  "//! render: maybe\n"
+                                                  "//! refuse: glslf-110\n",
+                                                  HeaderSyntax::CgComments);
+    EXPECT_EQ(h.problems.size(), 7u);
+    EXPECT_TRUE(h.expectRgba.empty());
+}
+
 TEST(CorpusHeader, VariantsNameSnapshotFiles) {
     cgc::test::CorpusHeader none = parseCorpusHeader("//! vertex v\n", HeaderSyntax::CgComments);
     ASSERT_EQ(none.variantsOrDefault().size(), 1u);
