@@ -842,10 +842,11 @@ ir::Value* Lowerer::rvalue(Expr* e) {
 
 } // namespace lowering
 
-void lowerToIr(TranslationUnit& tu, const SemaResult& sema, const Profile& profile,
+// `tu` is the unit sema analysed; lowering reads it only through sema's result.
+void lowerToIr(TranslationUnit& /*tu*/, const SemaResult& sema, const Profile& profile,
                ir::Module& module, DiagnosticEngine& diags) {
     if (!sema.entry) return;
-    lowering::Lowerer l(tu, sema, profile, module, diags);
+    lowering::Lowerer l(sema, profile, module, diags);
     l.run();
 }
 

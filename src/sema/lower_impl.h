@@ -25,9 +25,9 @@ struct LValue {
 
 class Lowerer {
 public:
-    Lowerer(TranslationUnit& tu, const SemaResult& sema, const Profile& profile, ir::Module& m,
-            DiagnosticEngine& diags)
-        : tu_(tu), sema_(sema), profile_(profile), m_(m), b_(m), types_(m.types()), diags_(diags) {}
+    // The AST is reached through sema_ (its entry and the declarations it resolved).
+    Lowerer(const SemaResult& sema, const Profile& profile, ir::Module& m, DiagnosticEngine& diags)
+        : sema_(sema), profile_(profile), m_(m), b_(m), types_(m.types()), diags_(diags) {}
 
     void run();
 
@@ -99,7 +99,6 @@ private:
     ir::Value* texelOffset(Expr* e, const std::string& callee);
     ir::Value* one(const ir::Type* t) { return m_.splatConstant(t, 1.0); }
 
-    [[maybe_unused]] TranslationUnit& tu_; // unused for now; clang warns about it
     const SemaResult& sema_;
     const Profile& profile_;
     ir::Module& m_;
