@@ -37,10 +37,15 @@ struct CompileOptions {
     bool strict = false;
     // -Werror / -glslWerror: every warning (compat warnings included) is an error.
     bool warningsAsErrors = false;
-    // -O: run SPIRV-Tools' performance passes on spirvv/spirvf output (validated again
+    // -O3 / -O: run SPIRV-Tools' performance passes on spirvv/spirvf output (validated again
     // afterwards; names of the uniform block members and samplers are kept). No effect on
     // GLSL profiles.
     bool optimize = false;
+    // -O0..-O3: the IR passes run before either backend (docs/optimization.md): 0 none (the
+    // default: the output mirrors the source), 1 constant branches folded and dead code,
+    // unread uniforms and unread stage inputs removed, 2 also copies propagated, 3 as 2 (the
+    // driver's -O3 also sets `optimize`). No level changes a computed result.
+    int optimizationLevel = 0;
     // CgFX effect syntax (techniques, passes, sampler_state, annotations; docs/cgfx.md): Auto
     // turns it on for every file, as NVIDIA's cgc did in Cg mode (cgc's -fx / -nofx force it
     // on or off).

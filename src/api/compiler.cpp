@@ -10,6 +10,7 @@
 #include "cgc/reflection_output.h"
 #include "frontend/parser.h"
 #include "frontend/preprocessor.h"
+#include "ir/passes/optimization_levels.h"
 #include "ir/printer.h"
 #include "ir/verifier.h"
 #include "sema/lower.h"
@@ -175,6 +176,7 @@ CompileResult compileImpl(SourceManager& sm, uint32_t file, const CompileOptions
     if (diags.hasErrors()) return finish();
     for (const std::string& problem : ir::verifyModule(module))
         diags.error("C9998", {}, "internal compiler error: invalid IR after lowering: " + problem);
+    if (!diags.hasErrors()) ir::passes::runOptimizationLevel(module, options.optimizationLevel);
     if (options.dumpIr) result.ir = ir::printModule(module);
     if (diags.hasErrors()) return finish();
 

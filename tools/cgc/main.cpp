@@ -198,10 +198,10 @@ std::optional<UsageError> parseArgs(int argc, char** argv, Options& o) {
             o.compile.strict = false;
         } else if (arg == "-Werror" || arg == "-glslWerror") {
             o.compile.warningsAsErrors = true;
-        } else if (arg == "-O" || arg == "-O1" || arg == "-O2" || arg == "-O3") {
-            o.compile.optimize = true; // SPIR-V only; GLSL profiles ignore it
-        } else if (arg == "-O0") {
-            o.compile.optimize = false;
+        } else if (arg == "-O" || arg == "-O0" || arg == "-O1" || arg == "-O2" || arg == "-O3") {
+            // docs/optimization.md; -O is -O3. The SPIR-V optimiser runs at -O3 only.
+            o.compile.optimizationLevel = arg == "-O" ? 3 : arg[2] - '0';
+            o.compile.optimize = o.compile.optimizationLevel == 3;
         } else if (arg == "-fx") {
             o.compile.effects = cgc::CompileOptions::EffectSyntax::On;
         } else if (arg == "-nofx") {

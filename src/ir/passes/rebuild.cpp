@@ -85,7 +85,10 @@ void ModuleRebuilder::run() {
     for (Function* f : olds) {
         std::vector<std::pair<const Type*, ParamDirection>> params;
         std::vector<std::string> names;
+        std::vector<bool>& dropped = droppedParams_[f];
         for (size_t i = 0; i < f->params().size(); ++i) {
+            dropped.push_back(dropParameter && dropParameter(f, i));
+            if (dropped.back()) continue;
             params.emplace_back(newType(f->params()[i]->type()), f->paramDirection(i));
             names.push_back(f->params()[i]->name());
         }
@@ -93,7 +96,9 @@ void ModuleRebuilder::run() {
         if (signature) signature(f, ret, params, names);
         Function* nf = m_.createFunction(f->name(), ret, params, names);
         functions_[f] = nf;
-        for (size_t i = 0; i < f->params().size(); ++i) map(f->params()[i], nf->params()[i]);
+        for (size_t i = 0, k = 0; i < f->params().size(); ++i)
+            map(f->params()[i], dropped[i] ? static_cast<Value*>(m_.undef(f->params()[i]->type()))
+                                           : nf->params()[k++]);
     }
     for (Function* f : olds) {
         oldF_ = f;
@@ -172,6 +177,12 @@ void ModuleRebuilder::copyInstruction(Instruction* old) {
         break;
     case Op::Call: {
         auto it = functions_.find(old->callee());
+        if (auto d = droppedParams_.find(old->callee()); d != droppedParams_.end()) {
+            std::vector<Value*> kept;
+            for (size_t i = 0; i < ops.size(); ++i)
+                if (i >= d->second.size() || !d->second[i]) kept.push_back(ops[i]);
+            ops = std::move(kept);
+        }
         result = b_.call(it == functions_.end() ? old->callee() : it->second, ops);
         break;
     }

@@ -75,6 +75,9 @@ public:
                        std::vector<std::pair<const Type*, ParamDirection>>& params,
                        std::vector<std::string>& names)>
         signature;
+    // Optional: whether the copy of `oldF` leaves out parameter i (an `in` parameter the body
+    // never reads, EliminateDeadCode); every call to the copy then leaves out argument i.
+    std::function<bool(Function* oldF, size_t i)> dropParameter;
 
     // Rebuilds every function of the module; call once.
     void run();
@@ -109,6 +112,7 @@ private:
     Builder b_;
     std::unordered_map<const Value*, Value*> values_;
     std::unordered_map<const Function*, Function*> functions_;
+    std::unordered_map<const Function*, std::vector<bool>> droppedParams_;
     Function* oldF_ = nullptr;
     Function* newF_ = nullptr;
 };
