@@ -9,7 +9,8 @@ target_include_directories(cgc_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/s
 target_link_libraries(cgc_test_support PUBLIC cgc glslang::glslang
                       glslang::glslang-default-resource-limits Threads::Threads)
 
-file(GLOB unit_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*_test.cpp)
+file(GLOB unit_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*_test.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/unit/passes/*_test.cpp)
 add_executable(cgc_unit_tests ${unit_srcs})
 target_link_libraries(cgc_unit_tests PRIVATE cgc cgc_test_support GTest::gtest_main)
 target_compile_definitions(cgc_unit_tests PRIVATE

@@ -180,11 +180,30 @@ bool isFoldableScalarOp(const Instruction* i) {
     return true;
 }
 
+bool foldsAsTheTargetComputes(double v) {
+    float f = toFloat32(v);
+    return std::isfinite(f) && (f == 0 || std::fabs(f) >= FLT_MIN);
+}
+
 std::optional<double> foldScalarOp(const Instruction* i, const std::vector<double>& v) {
     ScalarKind rk = i->type()->scalarKind();
-    if (i->op() == Op::Convert)
-        return roundToKind(rk, convertComponent(v[0], i->operand(0)->type()->scalarKind(), rk));
     ScalarKind k = i->operand(0)->type()->scalarKind();
+    // Infinities, NaNs and subnormals: the targets may flush, may not propagate NaN (GLSL),
+    // may compute 0 * inf as 0 (D3D-class hardware); the GPU computes them, so folded and
+    // unfolded code agree (docs/optimization.md, "Folding").
+    if (isFloatKind(k))
+        for (double d : v)
+            if (!foldsAsTheTargetComputes(d)) return std::nullopt;
+    if (i->op() == Op::Convert) {
+        FoldNote note = FoldNote::None;
+        double c = convertComponent(v[0], k, rk, &note);
+        if (note == FoldNote::FloatToIntOutOfRange) return std::nullopt; // undefined there
+        return roundToKind(rk, c);
+    }
+    auto checked = [&](double r) -> std::optional<double> {
+        if (isFloatKind(rk) && !foldsAsTheTargetComputes(r)) return std::nullopt;
+        return r;
+    };
     if (isIntegerKind(k)) {
         if (i->op() == Op::Unary) return foldIntegerUnary(i->unaryOp(), k, v[0]);
         return foldIntegerBinary(i->binaryOp(), k, v[0], v[1]);
@@ -192,7 +211,7 @@ std::optional<double> foldScalarOp(const Instruction* i, const std::vector<doubl
     if (i->op() == Op::Unary) {
         switch (i->unaryOp()) {
         case UnaryOp::Negate:
-            return roundToKind(k, -v[0]);
+            return checked(roundToKind(k, -v[0]));
         case UnaryOp::LogicalNot:
             return v[0] != 0 ? 0 : 1;
         case UnaryOp::BitNot: // integers only
@@ -203,11 +222,11 @@ std::optional<double> foldScalarOp(const Instruction* i, const std::vector<doubl
     double a = v[0], b = v[1];
     switch (i->binaryOp()) {
     case BinaryOp::Add:
-        return roundToKind(k, a + b);
+        return checked(roundToKind(k, a + b));
     case BinaryOp::Sub:
-        return roundToKind(k, a - b);
+        return checked(roundToKind(k, a - b));
     case BinaryOp::Mul:
-        return roundToKind(k, a * b);
+        return checked(roundToKind(k, a * b));
     case BinaryOp::Less:
     case BinaryOp::LessEqual:
     case BinaryOp::Greater:

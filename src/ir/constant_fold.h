@@ -88,9 +88,17 @@ bool compareComponents(BinaryOp op, double a, double b);
 // operands are constants. Float / and % do not: their results may be non-finite.
 bool isFoldableScalarOp(const Instruction* i);
 
+// Whether a float operand or result v is one the folder computes exactly as every target
+// does: finite, and zero or normal in single precision. Infinities, NaNs and subnormals are
+// left to the GPU (targets may flush subnormals, need not keep NaN, and D3D-class hardware
+// gives 0 * inf = 0), so code folded and the same code computed at run time agree.
+bool foldsAsTheTargetComputes(double v);
+
 // The folded value of an isFoldableScalarOp instruction whose operands have the values
 // `operands`; nullopt where the target leaves the result undefined (integer division by zero,
-// shift counts out of range), so the caller keeps the instruction and the GPU computes it.
+// shift counts out of range, a float outside the integer's range converted) or may compute it
+// otherwise (a float operand or result that is not foldsAsTheTargetComputes), so the caller
+// keeps the instruction and the GPU computes it.
 std::optional<double> foldScalarOp(const Instruction* i, const std::vector<double>& operands);
 
 } // namespace cgc::ir

@@ -108,7 +108,11 @@ public:
     }
     bool live(const Instruction* i) const { return live_.count(i) != 0; }
     bool used(const Value* v) const { return usedValues_.count(v) != 0; }
-    bool anyDead() const { return live_.size() != all_.size(); }
+    bool anyDead() const {
+        for (const Instruction* i : all_)
+            if (!live(i)) return true;
+        return false;
+    }
 
 private:
     void mark() {
