@@ -291,8 +291,10 @@ case_spirv_optimize() {
         cgc -profile spirvf -O a.cg -o opt.spv && expect_rc 0 && err_empty && spirv_magic opt.spv &&
         { [ "$(wc -c <opt.spv)" -le "$(wc -c <plain.spv)" ] || why "-O output is larger"; } &&
         { ! cmp -s plain.spv opt.spv || why "-O changed nothing"; } &&
-        cgc -profile spirvf -O2 a.cg -o opt2.spv && expect_rc 0 &&
-        { cmp -s opt.spv opt2.spv || why "-O2 differs from -O"; } &&
+        cgc -profile spirvf -O3 a.cg -o opt3.spv && expect_rc 0 &&
+        { cmp -s opt.spv opt3.spv || why "-O3 differs from -O"; } &&
+        cgc -profile spirvf -O2 a.cg -o opt2.spv && expect_rc 0 && spirv_magic opt2.spv &&
+        { [ "$(wc -c <opt2.spv)" -le "$(wc -c <plain.spv)" ] || why "-O2 output is larger"; } &&
         cgc -profile spirvf -O3 -O0 a.cg -o off.spv && expect_rc 0 &&
         { cmp -s plain.spv off.spv || why "-O0 did not turn -O off"; }
 }
@@ -302,12 +304,26 @@ case_spirv_optimize_names() {
     expect_rc 0 && out_has 'OpMemberName %cgc_Uniforms 0 "tint"' &&
         out_has 'OpMemberName %cgc_Uniforms 1 "weights"' && out_has 'OpName %tex "tex"'
 }
-case_glsl_ignores_optimize() {
-    write_vp a.cg
+case_glsl_optimization_levels() {
+    # docs/optimization.md: -O1 folds `if (false)` and drops the dead code and the uniform only
+    # it read (reflected as unreferenced); -O0 (the default) leaves the output as written.
+    cat >a.cg <<'CG'
+float4 main(float4 p : POSITION, uniform float4x4 mvp, uniform float4 debugTint) : POSITION
+{
+    float4 r = mul(mvp, p);
+    if (false) r = debugTint;
+    return r;
+}
+CG
     # -nocomments: the reflection header repeats the command line, which differs.
     cgc -profile glslv -nocomments a.cg -o plain.vert && expect_rc 0 &&
-        cgc -profile glslv -nocomments -O a.cg -o opt.vert && expect_rc 0 && err_empty &&
-        { cmp -s plain.vert opt.vert || why "-O changed GLSL output"; }
+        cgc -profile glslv -nocomments -O0 a.cg -o o0.vert && expect_rc 0 &&
+        { cmp -s plain.vert o0.vert || why "-O0 changed the default output"; } &&
+        cgc -profile glslv -nocomments -O1 a.cg -o o1.vert && expect_rc 0 && err_empty &&
+        { grep -q debugTint plain.vert || why "-O0 dropped debugTint"; } &&
+        { ! grep -q debugTint o1.vert || why "-O1 kept debugTint"; } &&
+        cgc -profile glslv -O1 a.cg && expect_rc 0 &&
+        out_has '//var float4 debugTint :  :  : ' && out_has '//var float4x4 mvp :  : mvp'
 }
 write_retro_fp() {
     cat >"$1" <<'CG'
@@ -645,7 +661,7 @@ for c in help long_help version version_short profiles unknown_option missing_ar
     output_dash_is_stdout output_unwritable compile_error compile_error_stdout listing_file \
     listing_file_success preprocess_define preprocess_define_separate preprocess_undefine \
     include_dir profile_option_version profileopts_long_form spirv_binary spirv_text entry_select \
-    not_implemented_options spirv_optimize spirv_optimize_names glsl_ignores_optimize \
+    not_implemented_options spirv_optimize spirv_optimize_names glsl_optimization_levels \
     nowarn_numbers nowarn werror_unreached_function quiet nocode nocode_error cgfx_on_by_default ir \
     compat_warnings werror strict_warns_without_failing werror_compat_warning \
     input_dev_zero input_directory input_fifo input_too_large stdin_too_large input_bom \
