@@ -185,9 +185,15 @@ bool foldsAsTheTargetComputes(double v) {
     return std::isfinite(f) && (f == 0 || std::fabs(f) >= FLT_MIN);
 }
 
-std::optional<double> foldScalarOp(const Instruction* i, const std::vector<double>& v) {
+std::optional<double> foldScalarOp(const Instruction* i, const std::vector<double>& operands) {
     ScalarKind rk = i->type()->scalarKind();
     ScalarKind k = i->operand(0)->type()->scalarKind();
+    // A float constant holds its literal's double (0.1); the target holds it in single
+    // precision, and so must the operation, or the folded sum of 0.1 and 0.2 would round from
+    // a different exact value than the GPU's.
+    std::vector<double> v = operands;
+    if (isFloatKind(k))
+        for (double& d : v) d = static_cast<double>(toFloat32(d));
     // Infinities, NaNs and subnormals: the targets may flush, may not propagate NaN (GLSL),
     // may compute 0 * inf as 0 (D3D-class hardware); the GPU computes them, so folded and
     // unfolded code agree (docs/optimization.md, "Folding").

@@ -9,6 +9,7 @@
 #   // tol: T                 per-channel tolerance (default 1e-4: cgrender prints 4 decimals)
 #   // set: N=v,... N=v,...   uniform values passed to cgrender with --set
 #   // refuse: TARGET CODE    cgc must reject TARGET (glslf-110, glslf-330, glslf-300es) with CODE
+#   // optimize: yes          also render each path with cgrender -O (cgc -O3, docs/optimization.md)
 # For each program: cgrender renders it 8x8 (rgba32f) through cgc's SPIR-V and through cgc's GLSL
 # + glslang and probes pixel 4,4 (uv = 0.5625, 0.4375); then cgc compiles it for glslf at
 # version=110, 330 and 300es and glslangValidator validates each output, unless a refuse line
@@ -95,19 +96,25 @@ check() {
         echo "not ok - $name: no '// expect:' line"
         return
     fi
+    local oflag oflags=(none)
+    [ "$(header "$f" optimize | head -n 1)" = yes ] && oflags+=(-O)
     for path in spirv glsl; do
         [ "$render" = no ] && break
         [ "$render" = spirv ] && [ "$path" = glsl ] && continue
+        for oflag in "${oflags[@]}"; do
+        local optargs=()
+        [ "$oflag" = -O ] && optargs=(-O)
         out=$(timeout 60 "$CGRENDER" "${vsargs[@]}" --fs "$f:main_f" --path "$path" --size 8x8 \
-              --format rgba32f --probe "$probe" "${setargs[@]}" 2>&1)
+              --format rgba32f --probe "$probe" "${setargs[@]}" "${optargs[@]}" 2>&1)
         rc=$?
         got=$(sed -n "s/^probe $probe: //p" <<<"$out")
         if [ $rc -eq 0 ] && near "$got" "$want" "$tol"; then
-            echo "ok - $name: render $path = $want"
+            echo "ok - $name: render $path${optargs[*]:+ -O} = $want"
         else
-            echo "not ok - $name: render $path (rc=$rc) got [$got] expected [$want] tol $tol"
+            echo "not ok - $name: render $path${optargs[*]:+ -O} (rc=$rc) got [$got] expected [$want] tol $tol"
             sed -n '1,6s/^/#   /p' <<<"$out"
         fi
+        done
     done
     local targets=(glslf-110 glslf-330 glslf-300es spirvf)
     [ $hasvs -eq 1 ] && targets+=(glslv-110 glslv-330 glslv-300es spirvv)

@@ -40,7 +40,7 @@ const char* kUsage =
     "  --device NAME         Vulkan device whose name contains NAME (default: lavapipe)\n"
     "  --list-devices        print the Vulkan devices and exit\n"
     "  --frames N            render N more times and report the median frame time\n"
-    "  -O                    optimize the SPIR-V (SPIRV-Tools performance passes)\n"
+    "  -O                    cgc -O3: the IR passes, and on the SPIR-V path SPIRV-Tools' passes\n"
     "  -v, --verbose\n";
 
 [[noreturn]] void usageError(const std::string& msg) {

@@ -103,10 +103,10 @@ CompiledStage compileStage(const std::string& file, const std::string& entry, bo
                            CompilePath path, bool optimize, int glslVersion) {
     cgc::CompileOptions opts;
     opts.entry = entry;
+    opts.optimizationLevel = optimize ? 3 : 0; // cgrender -O is cgc -O3 (docs/optimization.md)
     if (path == CompilePath::Spirv) {
         opts.profile = vertex ? "spirvv" : "spirvf";
         opts.optimize = optimize;
-        opts.optimizationLevel = optimize ? 3 : 0; // cgc -O is -O3 (docs/optimization.md)
     } else {
         opts.profile = vertex ? "glslv" : "glslf";
         opts.profileOptions.push_back("version=" + std::to_string(glslVersion));

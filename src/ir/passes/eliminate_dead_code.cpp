@@ -15,8 +15,7 @@ namespace cgc::ir::passes {
 namespace {
 
 Instruction* asInstruction(Value* v) {
-    return v && v->valueKind() == Value::Kind::Instruction ? static_cast<Instruction*>(v)
-                                                           : nullptr;
+    return v && v->valueKind() == Value::Kind::Instruction ? static_cast<Instruction*>(v) : nullptr;
 }
 
 // The variable (or parameter) a pointer points into.

@@ -13,8 +13,7 @@ namespace cgc::ir::passes {
 namespace {
 
 const Constant* asConstant(const Value* v) {
-    return v && v->valueKind() == Value::Kind::Constant ? static_cast<const Constant*>(v)
-                                                        : nullptr;
+    return v && v->valueKind() == Value::Kind::Constant ? static_cast<const Constant*>(v) : nullptr;
 }
 
 // The truth of a constant condition whose lanes all agree; nullopt otherwise.

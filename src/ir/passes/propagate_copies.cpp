@@ -12,8 +12,7 @@ namespace cgc::ir::passes {
 namespace {
 
 Instruction* asInstruction(Value* v) {
-    return v && v->valueKind() == Value::Kind::Instruction ? static_cast<Instruction*>(v)
-                                                           : nullptr;
+    return v && v->valueKind() == Value::Kind::Instruction ? static_cast<Instruction*>(v) : nullptr;
 }
 
 struct Candidate {
@@ -49,8 +48,8 @@ public:
             if (c.disqualified || c.stores > 1) continue;
             if (var->operands().empty() && c.stores == 0) continue; // never written
             if (!var->operands().empty() && c.stores != 0) continue;
-            Value* value = c.definition->op() == Op::Var ? c.definition->operand(0)
-                                                         : c.definition->operand(1);
+            Value* value =
+                c.definition->op() == Op::Var ? c.definition->operand(0) : c.definition->operand(1);
             if (!isCopy(value) && !isCompilerTemporary(var->name())) continue;
             chosen_[c.definition] = {var, value};
         }

@@ -27,8 +27,7 @@ fs::path bookDir() {
 }
 
 cgc::CompileResult compileAt(const std::string& file, bool vertex, const std::string& entry,
-                             const std::string& language, const std::string& version,
-                             int level) {
+                             const std::string& language, const std::string& version, int level) {
     cgc::CompileOptions o;
     o.profile = (language == "spirv" ? "spirv" : "glsl") + std::string(vertex ? "v" : "f");
     o.entry = entry;
@@ -62,9 +61,9 @@ TEST_P(OptimizationLevels, EveryLevelValidatesAndNoneGrows) {
                              std::to_string(level));
                 cgc::CompileResult r = compileAt(file, vertex, entry, "glsl", version, level);
                 ASSERT_TRUE(r.success) << r.diagnosticText;
-                auto g = cgc::test::compileGlsl(
-                    vertex ? cgc::test::GlslStage::Vertex : cgc::test::GlslStage::Fragment,
-                    r.output);
+                auto g = cgc::test::compileGlsl(vertex ? cgc::test::GlslStage::Vertex
+                                                       : cgc::test::GlslStage::Fragment,
+                                                r.output);
                 EXPECT_TRUE(g.ok) << g.log << "\n" << r.output;
                 size_t n = irInstructions(r.ir);
                 if (level == 0) baseline = n;

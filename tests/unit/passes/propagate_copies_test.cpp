@@ -52,8 +52,8 @@ TEST(PropagateCopies, OnlyReadsTheStoreReachesInStraightLineOrder) {
     EXPECT_TRUE(passes::PropagateCopies(*l->module));
     EXPECT_EQ(l->verifierErrors(), "");
     std::string after = function(l->text(), "main_f");
-    EXPECT_NE(after.find("load %r"), std::string::npos) << after; // the final return
-    EXPECT_EQ(after.find("load %r\n") , after.rfind("load %r\n")) << after; // only that one
+    EXPECT_NE(after.find("load %r"), std::string::npos) << after;          // the final return
+    EXPECT_EQ(after.find("load %r\n"), after.rfind("load %r\n")) << after; // only that one
 }
 
 TEST(PropagateCopies, NamedExpressionsPartialWritesAndPointersAreLeftAlone) {
