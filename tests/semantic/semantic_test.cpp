@@ -227,7 +227,7 @@ std::string checkCompile(const fs::path& file, const CorpusHeader& h, const Targ
 // A header line in the spelling the semantic programs used before they were `//!` lines.
 bool hasOldSpelling(const std::string& text) {
     static const std::regex old(
-        R"((^|\n)[ \t]*//[ \t]*(expect|tol|set|refuse|texture|probe|render):)");
+        R"((^|\n)[ \t]*//[ \t]*(expect|tol|set|refuse|texture|probe|render|optimize):)");
     return std::regex_search(text, old);
 }
 
@@ -253,6 +253,11 @@ TEST_P(SemanticProgram, RendersAndCompiles) {
             if (h.render == "spirv" && std::string(path) == "glsl") continue;
             renders[path] =
                 std::async(std::launch::async, runCommand, renderCommand(file, h, hasVertex, path));
+            if (h.optimize) {
+                std::string optimized = std::string(path) + " -O";
+                renders[optimized] = std::async(std::launch::async, runCommand,
+                                                renderCommand(file, h, hasVertex, optimized));
+            }
         }
     }
 

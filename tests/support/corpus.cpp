@@ -107,6 +107,9 @@ void parseDirective(const std::string& text, int lineNo, CorpusHeader& h) {
     } else if (key == "render") {
         h.render = restOf(ss);
         if (h.render != "no" && h.render != "spirv") return problem("render is no or spirv");
+    } else if (key == "optimize") {
+        if (restOf(ss) != "yes") return problem("optimize is yes");
+        h.optimize = true;
     } else if (key == "refuse") {
         std::string target, code;
         if (!(ss >> target >> code) || !restOf(ss).empty())

@@ -38,6 +38,8 @@
 //   texture: NAME=SPEC                    a cgrender --texture (data:FILE relative to the .cg)
 //   probe: X,Y                            the probed pixel (default 4,4)
 //   render: no|spirv                      compile only / render through cgc's SPIR-V only
+//   optimize: yes                         also render each path with cgrender -O (cgc -O3,
+//                                         docs/optimization.md)
 //   refuse: TARGET CODE                   cgc must reject TARGET (glslf-110, glslv-330,
 //                                         glslf-300es, spirvv, spirvf ...) with error CODE
 //
@@ -88,6 +90,7 @@ struct CorpusHeader {
     std::vector<std::string> textures;           // texture: NAME=SPEC, as written
     std::string probe = "4,4";                   // probe: X,Y
     std::string render;                          // render: "" (both paths), "no", "spirv"
+    bool optimize = false;                       // optimize: yes
     std::map<std::string, std::string> refusals; // refuse: target -> code
     std::vector<std::string> problems;           // "line N: what is wrong"
 

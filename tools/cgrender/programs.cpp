@@ -103,6 +103,7 @@ CompiledStage compileStage(const std::string& file, const std::string& entry, bo
                            CompilePath path, bool optimize, int glslVersion) {
     cgc::CompileOptions opts;
     opts.entry = entry;
+    opts.optimizationLevel = optimize ? 3 : 0; // cgrender -O is cgc -O3 (docs/optimization.md)
     if (path == CompilePath::Spirv) {
         opts.profile = vertex ? "spirvv" : "spirvf";
         opts.optimize = optimize;
