@@ -35,21 +35,6 @@ void collectMembers(const ir::Type* t, const std::string& cg, const std::string&
                        members);
 }
 
-// register(s3) is in samplerUnit; TEXUNIT3 may be only the semantic.
-int samplerUnitOf(const ir::UniformInfo& u) {
-    if (u.samplerUnit >= 0) return u.samplerUnit;
-    const std::string prefix = "TEXUNIT";
-    const std::string& s = u.semantic.empty() ? u.registerBinding : u.semantic;
-    if (s.size() <= prefix.size() || s.size() > prefix.size() + 3 || s.rfind(prefix, 0) != 0)
-        return -1;
-    int unit = 0;
-    for (size_t i = prefix.size(); i < s.size(); ++i) {
-        if (s[i] < '0' || s[i] > '9') return -1;
-        unit = unit * 10 + (s[i] - '0');
-    }
-    return unit;
-}
-
 } // namespace
 
 void reflectInterface(const ir::Module& raised, const EmittedNames& names, Reflection& r) {
@@ -73,7 +58,7 @@ void reflectInterface(const ir::Module& raised, const EmittedNames& names, Refle
             v.cgName = g->uniform().cgName;
             v.semantic = g->uniform().semantic;
             v.defaultValue = g->uniform().defaultValue;
-            if (t->isSampler()) v.unit = samplerUnitOf(g->uniform());
+            if (t->isSampler()) v.unit = g->uniform().samplerUnit; // sema/sampler_units.h
             if (auto p = names.placements.find(g); p != names.placements.end()) {
                 v.set = p->second.set;
                 v.binding = p->second.binding;

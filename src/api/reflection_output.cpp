@@ -188,8 +188,9 @@ std::string formatReflectionHeader(const Reflection& r, const ReflectionContext&
         size_t cursor = 0;
         std::string resource = v.glslName;
         addLeaves(v.type, v.cgName, resource, v.arraySize, v.semantic, {}, cursor, false, leaves);
-        if (v.unit >= 0)
-            for (HeaderLeaf& l : leaves) l.resource += " " + std::to_string(v.unit);
+        if (v.unit >= 0) // an array's element i is on unit N + i (sema/sampler_units.h)
+            for (size_t i = 0; i < leaves.size(); ++i)
+                leaves[i].resource += " " + std::to_string(v.unit + int(i));
         uniforms.push_back(std::move(leaves));
     }
     for (const ReflectedVariable& v : r.unreferencedUniforms) {

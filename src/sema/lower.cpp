@@ -16,6 +16,7 @@
 
 #include "entry_interface.h"
 #include "ir/semantics.h"
+#include "sampler_units.h"
 
 #include <algorithm>
 #include <functional>
@@ -847,6 +848,7 @@ void lowerToIr(TranslationUnit& tu, const SemaResult& sema, const Profile& profi
     if (!sema.entry) return;
     lowering::Lowerer l(tu, sema, profile, module, diags);
     l.run();
+    assignSamplerUnits(module, diags);
 }
 
 } // namespace cgc

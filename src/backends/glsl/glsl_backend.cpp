@@ -166,7 +166,8 @@ GlslOutput print(Module& m, const Target& t) {
             continue; // a compatibility built-in: declared by GLSL
         } else if (s == AddressSpace::Uniform) {
             std::string q = "uniform ";
-            if (ty->isSampler() && g->uniform().samplerUnit >= 0 && t.samplerBindings())
+            // A texture unit (sema/sampler_units.h); an array's elements take N, N + 1 ...
+            if (g->uniform().samplerUnit >= 0 && t.samplerBindings())
                 q = "layout(binding = " + std::to_string(g->uniform().samplerUnit) + ") uniform ";
             uniforms.push_back(q + ctx.declare(ty, name) +
                                (t.uniformInitializers() ? initText : "") + ";");

@@ -22,17 +22,9 @@ using namespace cgc::ir;
 
 namespace {
 
+// The unit lowering read from register(sN) / TEXUNITn (sema/sampler_units.h); -1: none.
 int samplerUnit(const UniformInfo& u) {
-    if (u.samplerUnit >= 0) return u.samplerUnit;
-    std::string r = u.registerBinding;
-    std::transform(r.begin(), r.end(), r.begin(), [](unsigned char c) { return std::toupper(c); });
-    std::string digits;
-    if (r.size() > 1 && r[0] == 'S')
-        digits = r.substr(1);
-    else if (r.rfind("TEXUNIT", 0) == 0)
-        digits = r.substr(7);
-    if (digits.empty() || !std::all_of(digits.begin(), digits.end(), ::isdigit)) return -1;
-    return std::stoi(digits);
+    return u.samplerUnit;
 }
 
 // The std140 offset of every leaf of a struct uniform (or array of structs) at `base`, in the
