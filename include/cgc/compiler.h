@@ -98,7 +98,8 @@ struct ReflectedVariable {
     std::string semantic; // binding semantic, upper-case; empty if none
     int location = -1;    // for stage inputs/outputs
     int arraySize = 0;    // 0 = not an array
-    // Samplers: the texture unit of a TEXUNITn semantic; -1 when the host picks it.
+    // Samplers: the texture unit of a TEXUNITn semantic or register(sN) (an array's first
+    // element; element i is on unit + i); -1 when the host picks it.
     int unit = -1;
     // SPIR-V profiles: the descriptor set and binding (samplers; for uniforms those of the
     // one uniform block) and the byte offset in the std140 uniform block (uniforms; -1 for

@@ -156,6 +156,18 @@ const Case kCases[] = {
      2, "main_f"},
     {"C1043", "glslf", "main_f", "",
      "float g(float a);\nfloat4 main_f() : COLOR {\n  return g(1); }\n", 3, "g(1)"},
+    {"C1044", "glslf", "main_f", "",
+     "uniform sampler2D a : TEXUNIT2;\nuniform sampler2D b : register(s2);\n"
+     "float4 main_f(float2 uv : TEXCOORD0) : COLOR { return tex2D(a, uv) + tex2D(b, uv); }\n",
+     2, "b :"},
+    {"C1045", "glslf", "main_f", "",
+     "float4 main_f(float2 uv : TEXCOORD0,\n  uniform sampler2D t : TEXUNIT1 : register(s2)) : "
+     "COLOR {\n  return tex2D(t, uv); }\n",
+     2, "t :"},
+    {"C1046", "glslf", "main_f", "",
+     "uniform sampler2D layers[4] : TEXUNIT78;\n"
+     "float4 main_f(float2 uv : TEXCOORD0) : COLOR { return tex2D(layers[0], uv); }\n",
+     1, "layers"},
     {"C1050", "glslf", "main_f", "", "float4 main_f() : COLOR {\n  break; return 1; }\n", 2,
      "break"},
     {"C1051", "glslf", "main_f", "",
