@@ -47,6 +47,8 @@ if(CGC_STATIC_RUNTIME)
   add_link_options(-static-libstdc++ -static-libgcc)
 endif()
 
+include(GNUInstallDirs)
+
 # One library per phase. Each folder's sources are picked up by glob so adding a file
 # needs no edit here; CONFIGURE_DEPENDS re-globs on build.
 # Includes are written from src/ ("ir/ir.h"), but no library gets all of src/: each gets a view,
@@ -63,8 +65,14 @@ function(cgc_library name dir)
   file(MAKE_DIRECTORY ${link_parent})
   file(REMOVE ${view}/${path_under_src})
   file(CREATE_LINK ${CMAKE_CURRENT_SOURCE_DIR}/${dir} ${view}/${path_under_src} SYMBOLIC)
-  target_include_directories(${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include ${view})
+  target_include_directories(${name} PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                             $<BUILD_INTERFACE:${view}>
+                             $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 endfunction()
+
+# cgc/version.h: the project's VERSION, for cgc::versionString() and every tool's --version.
+set(cgc_generated_include_dir ${CMAKE_CURRENT_BINARY_DIR}/generated/include)
+configure_file(cmake/version.h.in ${cgc_generated_include_dir}/cgc/version.h @ONLY)
 
 cgc_library(cgc_base src/base)
 cgc_library(cgc_frontend src/frontend)
@@ -82,10 +90,13 @@ target_link_libraries(cgc_sema PUBLIC cgc_frontend cgc_ir cgc_profiles)
 cgc_library(cgc_glsl src/backends/glsl)
 target_link_libraries(cgc_glsl PUBLIC cgc_ir cgc_ir_passes cgc_profiles)
 find_package(SPIRV-Tools REQUIRED)
+find_package(SPIRV-Tools-opt REQUIRED)
 cgc_library(cgc_spirv src/backends/spirv)
 target_link_libraries(cgc_spirv PUBLIC cgc_ir cgc_ir_passes cgc_profiles PRIVATE SPIRV-Tools-opt SPIRV-Tools-static)
 cgc_library(cgc src/api)
 target_link_libraries(cgc PUBLIC cgc_sema cgc_glsl cgc_spirv)
+target_include_directories(cgc PUBLIC $<BUILD_INTERFACE:${cgc_generated_include_dir}>)
+target_compile_features(cgc PUBLIC cxx_std_20)
 
 add_executable(cgc_cli tools/cgc/main.cpp)
 set_target_properties(cgc_cli PROPERTIES OUTPUT_NAME cgc)
@@ -135,6 +146,8 @@ else()
   message(STATUS "cgrender not built: needs Vulkan, GLM, glslang and (CGC_IMAGE_IO=oiio) "
                  "OpenImageIO development packages")
 endif()
+
+include(cmake/CgcPackage.cmake)
 
 if(CGC_BUILD_TESTS)
   enable_testing()

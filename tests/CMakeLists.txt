@@ -96,3 +96,16 @@ gtest_discover_tests(hostile_inputs_test DISCOVERY_TIMEOUT 60 TEST_PREFIX "hosti
 
 # Fuzz targets (libFuzzer with CGC_FUZZ, else a replaying main) and their replay tests.
 add_subdirectory(fuzz)
+
+# The installed package, as a user's build sees it (cmake/CgcPackage.cmake): install into a
+# temporary prefix and build tests/install/consumer through find_package(cgc) and pkg-config.
+# Skipped (not failed) in the sanitizer and fuzz builds, whose instrumented static libraries a
+# plain consumer cannot link.
+set(install_consumer_skip "")
+if(CGC_SANITIZE OR CGC_FUZZ)
+  set(install_consumer_skip "sanitizer/fuzz build: instrumented libraries")
+endif()
+add_test(NAME install_consumer COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/check_install.sh
+         ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/install_scratch "${install_consumer_skip}")
+set_tests_properties(install_consumer PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900
+                     ENVIRONMENT "CXX=${CMAKE_CXX_COMPILER}")

@@ -15,6 +15,8 @@
 #include "sema/lower.h"
 #include "sema/sema.h"
 
+#include "cgc/version.h"
+
 #include <cstdlib>
 #include <fstream>
 #include <map>
@@ -23,7 +25,7 @@
 namespace cgc {
 
 const char* versionString() {
-    return "cgc 0.1.0 (Cg 3.1 compatible compiler for GLSL)";
+    return "cgc " CGC_VERSION " (Cg 3.1 compatible compiler for GLSL)";
 }
 
 std::vector<std::string> supportedProfiles() {

@@ -7,6 +7,7 @@
 // Passes when at most N pixels (default 0) have a channel differing by more than T (default
 // 0.02). On a failure the worst pixel is named and, with --diff, a diff image is written.
 // Exit status: 0 pass, 1 mismatch (including different sizes), 2 usage or I/O error.
+#include "cgc/version.h"
 #include "core/image_io.h"
 
 #include <cmath>
@@ -22,6 +23,7 @@ constexpr const char* kUsage =
     "  --tolerance T   per-channel absolute difference allowed (default 0.02)\n"
     "  --max-over N    pixels allowed over the tolerance (default 0)\n"
     "  --diff OUT      write a diff image (over-tolerance pixels magenta) when it fails\n"
+    "  --version       print the version and exit\n"
     "exit status: 0 match, 1 mismatch, 2 usage or I/O error\n";
 
 int usageError(const std::string& message) {
@@ -78,6 +80,9 @@ int main(int argc, char** argv) {
         };
         if (name == "--help" || name == "-h") {
             std::fputs(kUsage, stdout);
+            return 0;
+        } else if (name == "--version") {
+            std::printf("cgimgdiff %s\n", CGC_VERSION);
             return 0;
         } else if (name == "--tolerance") {
             if (!takeValue() || !parseDouble(value, tolerance))

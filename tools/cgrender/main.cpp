@@ -2,6 +2,7 @@
 // in-process through the cgc library. One pass from the command line, or a multi-pass scene
 // file (docs/scenes.md). Conventions (orientation, bindings, attributes): renderer.h.
 #include "base/output_file.h"
+#include "cgc/version.h"
 #include "renderer.h"
 #include "vulkan_context.h"
 
@@ -41,7 +42,8 @@ const char* kUsage =
     "  --list-devices        print the Vulkan devices and exit\n"
     "  --frames N            render N more times and report the median frame time\n"
     "  -O                    optimize the SPIR-V (SPIRV-Tools performance passes)\n"
-    "  -v, --verbose\n";
+    "  -v, --verbose\n"
+    "  --version             print the version and exit\n";
 
 [[noreturn]] void usageError(const std::string& msg) {
     std::fprintf(stderr, "%s", kUsage);
@@ -177,6 +179,9 @@ CommandLine parseArgs(int argc, char** argv) {
             c.render.verbose = true;
         } else if (a == "-h" || a == "--help") {
             std::fputs(kUsage, stdout);
+            std::exit(0);
+        } else if (a == "--version") {
+            std::printf("cgrender %s\n", CGC_VERSION);
             std::exit(0);
         } else if (!a.empty() && a[0] != '-' && c.sceneFile.empty()) {
             c.sceneFile = a;
