@@ -51,9 +51,18 @@ if grep -rqs "$BUILD" "$PREFIX/$libdir/cmake/cgc" "$PREFIX/$libdir/pkgconfig/cgc
 else
     ok "the installed package does not refer to the build tree"
 fi
-version=$("$PREFIX/bin/cgc" --version 2>&1)
-if grep -q "cgc [0-9]*\.[0-9]*\.[0-9]*" <<<"$version"; then ok "installed cgc --version"; else
-    fail "installed cgc --version printed: $version"; fi
+# Every tool prints the one version of project(VERSION) (cgc/version.h).
+want_version=$(sed -n 's/^#define CGC_VERSION "\(.*\)"$/\1/p' "$PREFIX/include/cgc/version.h")
+tools=(cgc)
+[ -x "$PREFIX/bin/cgrender" ] && tools+=(cgrender cgimgdiff)
+for tool in "${tools[@]}"; do
+    version=$("$PREFIX/bin/$tool" --version 2>&1)
+    if [ -n "$want_version" ] && grep -qF "$tool $want_version" <<<"$version"; then
+        ok "installed $tool --version: $tool $want_version"
+    else
+        fail "installed $tool --version printed '$version', expected '$tool $want_version'"
+    fi
+done
 
 # check_output NAME FILE: the consumer's GLSL is what cgc writes for its program.
 check_output() {
