@@ -87,9 +87,10 @@ target_link_libraries(cgc_spirv PUBLIC cgc_ir cgc_ir_passes cgc_profiles PRIVATE
 cgc_library(cgc src/api)
 target_link_libraries(cgc PUBLIC cgc_sema cgc_glsl cgc_spirv)
 
-add_executable(cgc_cli tools/cgc/main.cpp tools/cgc/options.cpp)
+find_package(Threads REQUIRED)
+add_executable(cgc_cli tools/cgc/main.cpp tools/cgc/options.cpp tools/cgc/batch.cpp)
 set_target_properties(cgc_cli PROPERTIES OUTPUT_NAME cgc)
-target_link_libraries(cgc_cli PRIVATE cgc)
+target_link_libraries(cgc_cli PRIVATE cgc Threads::Threads)
 
 # cgrender: offscreen Vulkan renderer (lavapipe) that compiles Cg through the library.
 # tools/cgrender/core holds everything that needs no Vulkan (meshes, scene math, textures,

@@ -381,6 +381,11 @@ const std::map<std::string, std::string> kBackstops = {
 const std::map<std::string, std::string> kDriverCodes = {
     {"C0004", "bad command line: case_unknown_option, case_missing_argument, case_no_input"},
     {"C0005", "output file not writable: case_output_unwritable"},
+    // cgc -batch and cgc-scan: tests/cli/batch_tests.sh, tests/scan/run_scan_tests.sh.
+    {"C0010", "unreadable jobs file"},
+    {"C0011", "bad batch command line"},
+    {"C0012", "unterminated quote in a jobs line"},
+    {"C0013", "a jobs line that is not one compile"},
 };
 
 // Codes about files on disk (sizes, kinds, paths): the cases need a real file system, so

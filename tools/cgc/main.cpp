@@ -30,6 +30,7 @@
 // Exit status: 0 on success, 1 on any error (usage, I/O, compile).
 #include "base/output_file.h"
 #include "base/source_file.h"
+#include "batch.h"
 #include "cgc/compiler.h"
 #include "cgc/reflection_output.h"
 #include "options.h"
@@ -238,6 +239,7 @@ int run(const Options& o) {
 
 int main(int argc, char** argv) {
     std::ios::sync_with_stdio(false);
+    if (cgc_cli::isBatchCommand(argc, argv)) return cgc_cli::runBatch(argc, argv);
     Options options;
     if (auto err = parseArgs(argc, argv, options)) {
         std::cerr << "cgc: error " << err->code << ": " << err->message << '\n';
