@@ -137,6 +137,21 @@ else()
                  "OpenImageIO development packages")
 endif()
 
+# cgc-scan: finds every shader of a source tree, translates, validates and links them in one
+# process (docs/ci.md). GLSL is checked with glslang through the test suite's own checker.
+find_package(nlohmann_json CONFIG)
+if(glslang_FOUND AND nlohmann_json_FOUND)
+  file(GLOB cgc_scan_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tools/cgc-scan/*.cpp)
+  add_executable(cgc_scan ${cgc_scan_srcs} tests/support/glslang_check.cpp)
+  set_target_properties(cgc_scan PROPERTIES OUTPUT_NAME cgc-scan)
+  target_include_directories(cgc_scan PRIVATE tests/support)
+  target_link_libraries(cgc_scan PRIVATE cgc glslang::glslang
+                        glslang::glslang-default-resource-limits nlohmann_json::nlohmann_json
+                        Threads::Threads)
+else()
+  message(STATUS "cgc-scan not built: needs glslang and nlohmann-json development packages")
+endif()
+
 if(CGC_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

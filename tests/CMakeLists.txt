@@ -24,6 +24,11 @@ add_test(NAME cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_cli_tests.sh
 # cgc -batch: many compiles in one process (tools/cgc/batch.cpp).
 add_test(NAME cli_batch COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/batch_tests.sh
          $<TARGET_FILE:cgc_cli> ${CMAKE_CURRENT_BINARY_DIR}/cli_batch_scratch)
+# cgc-scan over tests/scan/fixture and tests/cg_corpus: counts, JUnit XML, JSON, exit status.
+if(TARGET cgc_scan)
+  add_test(NAME scan COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scan/run_scan_tests.sh
+           $<TARGET_FILE:cgc_scan> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/scan_scratch)
+endif()
 
 # Renders through lavapipe and probes pixels. Mesa's driver keeps allocations alive
 # until exit, which LeakSanitizer would report; everything else stays checked.

@@ -386,6 +386,11 @@ const std::map<std::string, std::string> kDriverCodes = {
     {"C0011", "bad batch command line"},
     {"C0012", "unterminated quote in a jobs line"},
     {"C0013", "a jobs line that is not one compile"},
+    {"C0014", "cgc-scan usage errors"},
+    {"C0015", "cgc-scan: glslang rejects our GLSL (a translation bug; no known input)"},
+    {"C0016", "cgc-scan: a pair that does not link"},
+    {"C0017", "cgc-scan: unwritable report"},
+    {"C0018", "cgc-scan: script problems (the fixture's broken preset)"},
 };
 
 // Codes about files on disk (sizes, kinds, paths): the cases need a real file system, so
