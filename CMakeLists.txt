@@ -91,6 +91,20 @@ find_package(Threads REQUIRED)
 add_executable(cgc_cli tools/cgc/main.cpp tools/cgc/options.cpp tools/cgc/batch.cpp)
 set_target_properties(cgc_cli PROPERTIES OUTPUT_NAME cgc)
 target_link_libraries(cgc_cli PRIVATE cgc Threads::Threads)
+# cgc links statically where it can: a cold cgc process then costs about what an empty one
+# does, where dynamic linking (libstdc++'s symbols resolved at every start) cost 2-3x
+# (docs/performance.md, "Process start"). Sanitizer and fuzz builds need the dynamic runtime.
+include(CheckCXXSourceCompiles)
+set(CMAKE_REQUIRED_LINK_OPTIONS -static)
+check_cxx_source_compiles("#include <thread>\nint main() { std::thread t([]{}); t.join(); }"
+                          CGC_CAN_LINK_STATIC)
+unset(CMAKE_REQUIRED_LINK_OPTIONS)
+include(CMakeDependentOption)
+cmake_dependent_option(CGC_STATIC_CLI "Link the cgc executable statically (faster start)" ON
+                       "CGC_CAN_LINK_STATIC;NOT CGC_SANITIZE;NOT CGC_FUZZ" OFF)
+if(CGC_STATIC_CLI)
+  target_link_options(cgc_cli PRIVATE -static)
+endif()
 
 # cgrender: offscreen Vulkan renderer (lavapipe) that compiles Cg through the library.
 # tools/cgrender/core holds everything that needs no Vulkan (meshes, scene math, textures,

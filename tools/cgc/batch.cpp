@@ -42,6 +42,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <memory>
 #include <mutex>
 #include <optional>
 #include <string>
@@ -285,34 +286,47 @@ int runBatch(int argc, char** argv) {
     const fs::path folder = fs::path(command.jobsFile).parent_path();
 
     std::vector<JobResult> results(jobs.size());
-    std::vector<char> done(jobs.size(), 0);
+    auto runJob = [&](size_t i) {
+        if (!lineErrors[i].empty())
+            results[i].messages = lineErrors[i];
+        else
+            results[i] = runJobLine(jobs[i], command.jobsFile, folder);
+    };
+    // Workers mark a job done; the printing thread sleeps only when the job it needs next is
+    // not, and a worker wakes it only for that job (a wake-up per job cost more than a book
+    // shader's compile). seq_cst on `done` and `awaited` closes the race between the two checks.
+    std::unique_ptr<std::atomic<bool>[]> done(new std::atomic<bool>[jobs.size()]());
+    constexpr size_t kNone = size_t(-1);
+    std::atomic<size_t> awaited{kNone};
     std::mutex mutex;
     std::condition_variable finished;
     std::atomic<size_t> next{0};
     auto worker = [&] {
         for (size_t i; (i = next.fetch_add(1)) < jobs.size();) {
-            JobResult r;
-            if (!lineErrors[i].empty())
-                r.messages = lineErrors[i];
-            else
-                r = runJobLine(jobs[i], command.jobsFile, folder);
-            std::lock_guard lock(mutex);
-            results[i] = std::move(r);
-            done[i] = 1;
-            finished.notify_all();
+            runJob(i);
+            done[i].store(true);
+            if (awaited.load() == i) {
+                std::lock_guard lock(mutex);
+                finished.notify_one();
+            }
         }
     };
     unsigned threads = command.threads ? command.threads : std::thread::hardware_concurrency();
     threads = std::max(1u, std::min<unsigned>(threads, unsigned(jobs.size())));
     std::vector<std::thread> pool;
-    for (unsigned t = 0; t < threads; ++t) pool.emplace_back(worker);
+    if (threads > 1)
+        for (unsigned t = 0; t < threads; ++t) pool.emplace_back(worker);
 
-    // Print in the JOBS file's order as results arrive.
+    // Print in the JOBS file's order as results arrive (-j1: run each job here, then print it).
     size_t succeeded = 0;
     for (size_t i = 0; i < jobs.size(); ++i) {
-        {
+        if (pool.empty()) {
+            runJob(i);
+        } else if (!done[i].load()) {
             std::unique_lock lock(mutex);
-            finished.wait(lock, [&] { return done[i] != 0; });
+            awaited.store(i);
+            finished.wait(lock, [&] { return done[i].load(); });
+            awaited.store(kNone);
         }
         JobResult& r = results[i];
         succeeded += r.ok;
