@@ -11,6 +11,8 @@
 // when the target version would accept it, so output names are stable across versions.
 #include "glsl_names.h"
 
+#include <algorithm>
+#include <array>
 #include <cctype>
 #include <cstdint>
 #include <iterator>
@@ -20,7 +22,7 @@ namespace cgc::glsl {
 
 namespace {
 
-const char* const kReserved[] = {
+constexpr std::string_view kReserved[] = {
     // --- keywords (4.60, ES 3.20, older versions)
     "attribute",
     "const",
@@ -569,33 +571,27 @@ const char* const kReserved[] = {
     "main",
 };
 
-// Families generated in reservedSet(): the explicitly sized vector and matrix types of
-// GL_EXT_shader_explicit_arithmetic_types (i8vec2 ... f64mat4x4) and the f16 variants of
+// Families checked by rule in isGlslReserved(): the explicitly sized vector and matrix types
+// of GL_EXT_shader_explicit_arithmetic_types (i8vec2 ... f64mat4x4) and the f16 variants of
 // every sampler, image, texture and subpass type (f16sampler2D, f16image2D, ...).
-const char* const kSizedVectorPrefixes[] = {"i8vec",  "u8vec",  "i16vec", "u16vec",
-                                            "i32vec", "u32vec", "i64vec", "u64vec",
-                                            "f16vec", "f32vec", "f64vec"};
-const char* const kSizedMatrixPrefixes[] = {"f16mat", "f32mat", "f64mat"};
+constexpr std::string_view kSizedVectorPrefixes[] = {"i8vec",  "u8vec",  "i16vec", "u16vec",
+                                                     "i32vec", "u32vec", "i64vec", "u64vec",
+                                                     "f16vec", "f32vec", "f64vec"};
+constexpr std::string_view kSizedMatrixPrefixes[] = {"f16mat", "f32mat", "f64mat"};
+constexpr std::string_view kOpaquePrefixes[] = {"sampler", "image", "texture", "subpassInput"};
 
-const std::unordered_set<std::string>& reservedSet() {
-    static const std::unordered_set<std::string> set = [] {
-        std::unordered_set<std::string> s(std::begin(kReserved), std::end(kReserved));
-        for (const char* p : kSizedVectorPrefixes)
-            for (char n = '2'; n <= '4'; ++n) s.insert(std::string(p) + n);
-        for (const char* p : kSizedMatrixPrefixes)
-            for (char c = '2'; c <= '4'; ++c) {
-                s.insert(std::string(p) + c);
-                for (char r = '2'; r <= '4'; ++r) s.insert(std::string(p) + c + 'x' + r);
-            }
-        std::vector<std::string> opaque;
-        for (const std::string& n : s)
-            if (n.rfind("sampler", 0) == 0 || n.rfind("image", 0) == 0 ||
-                n.rfind("texture", 0) == 0 || n.rfind("subpassInput", 0) == 0)
-                opaque.push_back("f16" + n);
-        s.insert(opaque.begin(), opaque.end());
-        return s;
-    }();
-    return set;
+// The list sorted at compile time, so a lookup is a binary search and a process builds
+// nothing: building a hash set of it on first use was half of a small shader's cold compile
+// (docs/performance.md, "Process start").
+constexpr auto kReservedSorted = [] {
+    std::array<std::string_view, std::size(kReserved)> a{};
+    std::copy(std::begin(kReserved), std::end(kReserved), a.begin());
+    std::sort(a.begin(), a.end());
+    return a;
+}();
+
+bool inReservedList(std::string_view name) {
+    return std::binary_search(kReservedSorted.begin(), kReservedSorted.end(), name);
 }
 
 bool startsWith(std::string_view s, std::string_view p) {
@@ -619,7 +615,23 @@ std::string shortenedIdentifier(std::string s, size_t limit = kMaxGlslIdentifier
 } // namespace
 
 bool isGlslReserved(std::string_view name) {
-    return reservedSet().count(std::string(name)) != 0;
+    if (inReservedList(name)) return true;
+    auto isSize = [](char c) { return c >= '2' && c <= '4'; };
+    for (std::string_view p : kSizedVectorPrefixes)
+        if (name.size() == p.size() + 1 && startsWith(name, p) && isSize(name.back())) return true;
+    for (std::string_view p : kSizedMatrixPrefixes) {
+        if (!startsWith(name, p)) continue;
+        std::string_view shape = name.substr(p.size()); // C or CxR
+        if ((shape.size() == 1 && isSize(shape[0])) ||
+            (shape.size() == 3 && isSize(shape[0]) && shape[1] == 'x' && isSize(shape[2])))
+            return true;
+    }
+    if (startsWith(name, "f16")) {
+        std::string_view base = name.substr(3);
+        for (std::string_view p : kOpaquePrefixes)
+            if (startsWith(base, p) && inReservedList(base)) return true;
+    }
+    return false;
 }
 
 std::string legalIdentifier(std::string_view name, std::string_view fallback) {
