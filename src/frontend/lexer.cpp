@@ -28,6 +28,7 @@
 #include <cstdint>
 #include <cstring>
 #include <memory>
+#include <string_view>
 
 namespace cgc {
 
@@ -187,7 +188,7 @@ LogicalSource makeLogical(std::string_view s) {
 }
 
 struct Punct {
-    const char* text;
+    std::string_view text;
     TokenKind kind;
 };
 
@@ -365,12 +366,14 @@ private:
         }
         if (isDigit(c) || (c == '.' && isDigit(at(p_ + 1)))) return lexNumber();
         if (c == '"') return lexString();
+        // The first character filters: a strlen and compare against every entry per token
+        // was the lexer's largest cost.
         for (const Punct& pu : kPuncts) {
-            size_t len = std::strlen(pu.text);
+            if (pu.text[0] != c) continue;
             bool match = true;
-            for (size_t k = 0; k < len && match; ++k) match = at(p_ + k) == pu.text[k];
+            for (size_t k = 1; k < pu.text.size() && match; ++k) match = at(p_ + k) == pu.text[k];
             if (match) {
-                p_ += len;
+                p_ += pu.text.size();
                 return pu.kind;
             }
         }
