@@ -8,18 +8,21 @@
 #
 # Usage: scripts/bench_process.sh   (BUILD_DIR=build-release, ROUNDS=15, REPEAT=20;
 #        CGC_COMPARE=path/to/another/cgc adds its --version and per-shader rows, e.g. a build
-#        before a change, measured in the same rounds)
+#        before a change, measured in the same rounds; it must know -batch)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 build=${BUILD_DIR:-build-release}
-if [ ! -f "$build/build.ninja" ]; then
-    cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release -DCGC_BUILD_TESTS=OFF >/dev/null
+cgc=${CGC:-$build/cgc} # CGC=path/to/cgc: measure that binary, build nothing
+if [ -z "${CGC:-}" ]; then
+    if [ ! -f "$build/build.ninja" ]; then
+        cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release -DCGC_BUILD_TESTS=OFF >/dev/null
+    fi
+    cmake --build "$build" --target cgc_cli >/dev/null
 fi
-cmake --build "$build" --target cgc_cli >/dev/null
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 
-python3 - "$build/cgc" "$tmp" "${ROUNDS:-15}" "${REPEAT:-20}" "${CGC_COMPARE:-}" <<'PY'
+python3 - "$cgc" "$tmp" "${ROUNDS:-15}" "${REPEAT:-20}" "${CGC_COMPARE:-}" <<'PY'
 import glob, os, resource, statistics, sys, time
 
 cgc, tmp, rounds, repeat = os.path.abspath(sys.argv[1]), sys.argv[2], int(sys.argv[3]), int(sys.argv[4])
@@ -75,6 +78,8 @@ if other:
     modes["compare: --version"] = lambda: measure([[other, "--version"]] * n)
     modes["compare: per shader, -o"] = lambda: measure(
         [[other, "-profile", p, "-entry", e, s, "-o", out] for p, e, s in entries])
+    modes[f"compare: -batch -j1 ({repeat}x entries)"] = lambda: measure([[other, "-batch", many, "-j1"]])
+    modes[f"compare: -batch ({repeat}x entries)"] = lambda: measure([[other, "-batch", many]])
 shaders = {k: (n * repeat if f"({repeat}x" in k else n) for k in modes}
 samples = {k: [] for k in modes}
 for _ in range(rounds):

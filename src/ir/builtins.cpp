@@ -1,11 +1,21 @@
-// Parses the signature strings of builtins.def once, at first use.
+// Parses the signature strings of builtins.def, each builtin's at its first use.
+//
+// Why lazily and per builtin: parsing the whole table on first use cost a cold cgc process
+// about a fifth of compiling a book shader (docs/performance.md, "Process start"), and a
+// program calls a handful of the 139 functions. The name index is sorted at compile time;
+// std::call_once per entry keeps concurrent compiles (cgc -batch) safe.
 #include "builtins.h"
 
 #include "ir.h"
 
+#include <algorithm>
+#include <array>
 #include <cstdlib>
-#include <map>
+#include <iterator>
 #include <mutex>
+#include <stdexcept>
+#include <string_view>
+#include <utility>
 
 namespace cgc::ir {
 
@@ -22,7 +32,7 @@ constexpr BuiltinStages Any = BuiltinStages::Any;
 [[maybe_unused]] constexpr BuiltinStages Vertex = BuiltinStages::Vertex;
 constexpr BuiltinStages Fragment = BuiltinStages::Fragment;
 
-const RawBuiltin kRaw[] = {
+constexpr RawBuiltin kRaw[] = {
 #define CG_BUILTIN(id, name, stages, sigs) {BuiltinFn::id, name, stages, sigs},
 #include "builtins.def"
 #undef CG_BUILTIN
@@ -123,43 +133,62 @@ void linkTexelOffsets(BuiltinInfo& info) {
     }
 }
 
-struct Tables {
-    std::vector<BuiltinInfo> infos;
-    std::map<std::string, size_t, std::less<>> byName;
+constexpr size_t kBuiltinCount = std::size(kRaw);
+
+// (name, index into kRaw), sorted by name.
+constexpr auto kByName = [] {
+    std::array<std::pair<std::string_view, size_t>, kBuiltinCount> a{};
+    for (size_t i = 0; i < kBuiltinCount; ++i) a[i] = {kRaw[i].name, i};
+    std::sort(a.begin(), a.end());
+    return a;
+}();
+
+struct LazyBuiltin {
+    std::once_flag parsed;
+    BuiltinInfo info{};
 };
 
-const Tables& tables() {
-    static const Tables t = [] {
-        Tables t;
-        for (const RawBuiltin& r : kRaw) {
-            BuiltinInfo info{r.id, r.name, r.stages, {}};
-            std::string_view sigs = r.signatures;
-            while (!sigs.empty()) {
-                size_t sp = sigs.find(' ');
-                std::string_view one = sigs.substr(0, sp);
-                if (!one.empty()) info.overloads.push_back(parseSignature(one));
-                if (sp == std::string_view::npos) break;
-                sigs.remove_prefix(sp + 1);
-            }
-            linkTexelOffsets(info);
-            t.byName.emplace(r.name, t.infos.size());
-            t.infos.push_back(std::move(info));
-        }
+// Never destroyed: the table lives as long as the process, and exit has nothing to free.
+LazyBuiltin* lazyTable() {
+    static LazyBuiltin* const table = [] {
+        auto* t = new LazyBuiltin[kBuiltinCount];
+        for (size_t i = 0; i < kBuiltinCount; ++i)
+            t[i].info = BuiltinInfo{kRaw[i].id, kRaw[i].name, kRaw[i].stages, {}};
         return t;
     }();
-    return t;
+    return table;
+}
+
+const BuiltinInfo& parsedBuiltin(size_t index) {
+    LazyBuiltin& b = lazyTable()[index];
+    std::call_once(b.parsed, [&] {
+        std::string_view sigs = kRaw[index].signatures;
+        while (!sigs.empty()) {
+            size_t sp = sigs.find(' ');
+            std::string_view one = sigs.substr(0, sp);
+            if (!one.empty()) b.info.overloads.push_back(parseSignature(one));
+            if (sp == std::string_view::npos) break;
+            sigs.remove_prefix(sp + 1);
+        }
+        linkTexelOffsets(b.info);
+    });
+    return b.info;
 }
 
 } // namespace
 
 const BuiltinInfo& builtinInfo(BuiltinFn fn) {
-    return tables().infos.at(static_cast<size_t>(fn));
+    size_t index = static_cast<size_t>(fn);
+    if (index >= kBuiltinCount) throw std::out_of_range("builtinInfo: no such builtin");
+    return parsedBuiltin(index);
 }
 
 const BuiltinInfo* findBuiltin(std::string_view name) {
-    const Tables& t = tables();
-    auto it = t.byName.find(name);
-    return it == t.byName.end() ? nullptr : &t.infos[it->second];
+    auto it =
+        std::lower_bound(kByName.begin(), kByName.end(), name,
+                         [](const auto& entry, std::string_view n) { return entry.first < n; });
+    if (it == kByName.end() || it->first != name) return nullptr;
+    return &parsedBuiltin(it->second);
 }
 
 BuiltinAlias findBuiltinAlias(std::string_view name) {
