@@ -4,6 +4,7 @@
 
 #include <cerrno>
 #include <climits>
+#include <cstdint>
 #include <cstdlib>
 #include <cstring>
 #include <vector>
@@ -111,7 +112,41 @@ std::optional<std::string> writeOutputFile(const std::string& path, const Output
     return std::nullopt;
 }
 
+namespace {
+
+// True when `path` leads to a regular file that holds exactly `data` and its times could be
+// set to now: the same outcome as replacing it, without a temporary file, a rename and the
+// writeback a file system such as ext4 starts when a file is renamed over another. Rebuilds
+// mostly reproduce their outputs, and replacing an unchanged output cost more than compiling
+// the shader (docs/performance.md, "Process start"). The times are set so that make & co see
+// the output as new, as they would after a replacement.
+bool alreadyHolds(const std::string& path, std::string_view data) {
+    std::optional<std::string> target = finalTarget(path);
+    if (!target || onSpecialFileSystem(*target)) return false;
+    struct stat st {};
+    if (::stat(target->c_str(), &st) != 0 || !S_ISREG(st.st_mode) ||
+        static_cast<uint64_t>(st.st_size) != data.size())
+        return false;
+    int fd = ::open(target->c_str(), O_RDONLY | O_CLOEXEC | O_NOCTTY);
+    if (fd < 0) return false;
+    std::string existing(data.size(), '\0');
+    size_t have = 0;
+    while (have < existing.size()) {
+        ssize_t n = ::read(fd, existing.data() + have, existing.size() - have);
+        if (n < 0 && errno == EINTR) continue;
+        if (n <= 0) break;
+        have += static_cast<size_t>(n);
+    }
+    char extra;
+    bool same = have == data.size() && ::read(fd, &extra, 1) == 0 && existing == data;
+    ::close(fd);
+    return same && ::utimensat(AT_FDCWD, target->c_str(), nullptr, 0) == 0;
+}
+
+} // namespace
+
 std::optional<std::string> writeOutputFile(const std::string& path, std::string_view data) {
+    if (alreadyHolds(path, data)) return std::nullopt;
     return writeOutputFile(path, [&](const std::string& p) -> std::optional<std::string> {
         int fd = ::open(p.c_str(), O_WRONLY | O_TRUNC | O_CLOEXEC | O_NOCTTY);
         if (fd < 0) return errnoText();

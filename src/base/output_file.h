@@ -10,6 +10,9 @@
 //   failed write leaves the old file whole and no temporary behind; the old file's mode
 //   is kept. No fsync: compilers leave durability to the file system (a crash right
 //   after a build loses the build anyway), and fsync makes every -o cost a disk flush.
+// - a regular file that already holds exactly the bytes (a rebuild that reproduces its
+//   output) only gets its times set to now: same content, and new to make, without a
+//   temporary and a rename (the bytes-in-memory overload only).
 #pragma once
 
 #include <functional>

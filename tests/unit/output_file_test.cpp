@@ -62,6 +62,27 @@ TEST(OutputFile, RegularFileIsReplacedKeepingItsMode) {
     EXPECT_EQ(d.names(), (std::vector<std::string>{"out.vert"}));
 }
 
+// A rebuild that reproduces the output: the file is left in place (same inode, no
+// temporary), only its modification time moves to now, as a replacement's would.
+TEST(OutputFile, UnchangedContentOnlyUpdatesTheTime) {
+    TempDir d;
+    { std::ofstream(d / "out.vert") << "same\n"; }
+    struct timespec old[2] = {{1000000000, 0}, {1000000000, 0}};
+    ASSERT_EQ(::utimensat(AT_FDCWD, (d / "out.vert").c_str(), old, 0), 0);
+    struct stat before {};
+    ::stat((d / "out.vert").c_str(), &before);
+    EXPECT_EQ(writeOutputFile(d / "out.vert", "same\n"), std::nullopt);
+    struct stat after {};
+    ::stat((d / "out.vert").c_str(), &after);
+    EXPECT_EQ(slurp(d / "out.vert"), "same\n");
+    EXPECT_EQ(before.st_ino, after.st_ino);
+    EXPECT_GT(after.st_mtime, before.st_mtime + 1000);
+    EXPECT_EQ(d.names(), (std::vector<std::string>{"out.vert"}));
+    // A prefix of the old content is a change: replaced.
+    EXPECT_EQ(writeOutputFile(d / "out.vert", "sam"), std::nullopt);
+    EXPECT_EQ(slurp(d / "out.vert"), "sam");
+}
+
 TEST(OutputFile, SymbolicLinkStaysALinkAndItsTargetIsWritten) {
     TempDir d;
     fs::create_directories(d.path / "real");
