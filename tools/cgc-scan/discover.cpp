@@ -96,6 +96,8 @@ bool addEffectJobs(Context& c, const fs::path& file, const std::string& text) {
     o.effects = cgc::CompileOptions::EffectSyntax::On;
     cgc::CompileResult r = cgc::compileSource(text, file.string(), o);
     bool any = false;
+    const size_t firstOfFile = c.plan.jobs.size(); // this file's jobs and links follow
+    const size_t firstLinkOfFile = c.plan.links.size();
     for (const cgc::ReflectedTechnique& t : r.reflection.techniques)
         for (const cgc::ReflectedPass& p : t.passes) {
             std::optional<size_t> vertex, fragment;
@@ -107,11 +109,9 @@ bool addEffectJobs(Context& c, const fs::path& file, const std::string& text) {
                 auto stage = isVertex ? cgc::ShaderStage::Vertex : cgc::ShaderStage::Fragment;
                 // The same entry in several passes is one job.
                 std::optional<size_t> index;
-                for (size_t k = 0; k < c.plan.jobs.size(); ++k) {
+                for (size_t k = firstOfFile; k < c.plan.jobs.size(); ++k) {
                     const Job& j = c.plan.jobs[k];
-                    if (j.file == file.lexically_normal() && j.entry == s.compileEntry &&
-                        j.stage == stage)
-                        index = k;
+                    if (j.entry == s.compileEntry && j.stage == stage) index = k;
                 }
                 if (!index) index = addJob(c, file, file, s.compileEntry, stage, Origin::CgFX);
                 (isVertex ? vertex : fragment) = index;
@@ -119,8 +119,9 @@ bool addEffectJobs(Context& c, const fs::path& file, const std::string& text) {
             }
             if (vertex && fragment) {
                 bool known = false;
-                for (const LinkPair& l : c.plan.links)
-                    known = known || (l.vertex == *vertex && l.fragment == *fragment);
+                for (size_t k = firstLinkOfFile; k < c.plan.links.size(); ++k)
+                    known = known || (c.plan.links[k].vertex == *vertex &&
+                                      c.plan.links[k].fragment == *fragment);
                 if (!known) c.plan.links.push_back({*vertex, *fragment});
             }
         }

@@ -86,6 +86,7 @@ void printUsage(std::ostream& os, bool longForm) {
           "\n"
           "----- Miscellaneous Options -----\n"
           "    -quiet | -q          no noise output\n"
+          "    -batch JOBS [-j N]   compile each line of JOBS (cgc options) in one process\n"
           "    -nocode              compile and check, write no code\n"
           "    -fx | -nofx          CgFX effect syntax on / off (default: on, as NVIDIA's cgc)\n"
           "    -ir                  print the intermediate representation instead of GLSL\n"
