@@ -5,7 +5,8 @@ set -euo pipefail
 # clang-14 with its sanitizer runtimes and libFuzzer: the sanitizer build and the fuzz targets
 # (docs/reliability.md).
 packages=(cmake ninja-build g++ libgtest-dev nlohmann-json3-dev glslang-dev glslang-tools spirv-tools spirv-headers libglm-dev clang-format
-          mesa-vulkan-drivers libvulkan-dev libopenimageio-dev clang clang-14 libclang-rt-14-dev libfuzzer-14-dev)
+          mesa-vulkan-drivers libvulkan-dev libopenimageio-dev clang clang-14 libclang-rt-14-dev libfuzzer-14-dev
+          python3) # python3: the cli_batch and scan tests read JSON and XML with it
 missing=()
 for p in "${packages[@]}"; do
     dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
