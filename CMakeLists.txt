@@ -98,9 +98,24 @@ target_link_libraries(cgc PUBLIC cgc_sema cgc_glsl cgc_spirv)
 target_include_directories(cgc PUBLIC $<BUILD_INTERFACE:${cgc_generated_include_dir}>)
 target_compile_features(cgc PUBLIC cxx_std_20)
 
-add_executable(cgc_cli tools/cgc/main.cpp)
+find_package(Threads REQUIRED)
+add_executable(cgc_cli tools/cgc/main.cpp tools/cgc/options.cpp tools/cgc/batch.cpp)
 set_target_properties(cgc_cli PROPERTIES OUTPUT_NAME cgc)
-target_link_libraries(cgc_cli PRIVATE cgc)
+target_link_libraries(cgc_cli PRIVATE cgc Threads::Threads)
+# cgc links statically where it can: a cold cgc process then costs about what an empty one
+# does, where dynamic linking (libstdc++'s symbols resolved at every start) cost 2-3x
+# (docs/performance.md, "Process start"). Sanitizer and fuzz builds need the dynamic runtime.
+include(CheckCXXSourceCompiles)
+set(CMAKE_REQUIRED_LINK_OPTIONS -static)
+check_cxx_source_compiles("#include <thread>\nint main() { std::thread t([]{}); t.join(); }"
+                          CGC_CAN_LINK_STATIC)
+unset(CMAKE_REQUIRED_LINK_OPTIONS)
+include(CMakeDependentOption)
+cmake_dependent_option(CGC_STATIC_CLI "Link the cgc executable statically (faster start)" ON
+                       "CGC_CAN_LINK_STATIC;NOT CGC_SANITIZE;NOT CGC_FUZZ" OFF)
+if(CGC_STATIC_CLI)
+  target_link_options(cgc_cli PRIVATE -static)
+endif()
 
 # cgrender: offscreen Vulkan renderer (lavapipe) that compiles Cg through the library.
 # tools/cgrender/core holds everything that needs no Vulkan (meshes, scene math, textures,
@@ -145,6 +160,21 @@ if(Vulkan_FOUND AND cgrender_image_library_found AND glm_FOUND AND glslang_FOUND
 else()
   message(STATUS "cgrender not built: needs Vulkan, GLM, glslang and (CGC_IMAGE_IO=oiio) "
                  "OpenImageIO development packages")
+endif()
+
+# cgc-scan: finds every shader of a source tree, translates, validates and links them in one
+# process (docs/ci.md). GLSL is checked with glslang through the test suite's own checker.
+find_package(nlohmann_json CONFIG)
+if(glslang_FOUND AND nlohmann_json_FOUND)
+  file(GLOB cgc_scan_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tools/cgc-scan/*.cpp)
+  add_executable(cgc_scan ${cgc_scan_srcs} tests/support/glslang_check.cpp)
+  set_target_properties(cgc_scan PROPERTIES OUTPUT_NAME cgc-scan)
+  target_include_directories(cgc_scan PRIVATE tests/support)
+  target_link_libraries(cgc_scan PRIVATE cgc glslang::glslang
+                        glslang::glslang-default-resource-limits nlohmann_json::nlohmann_json
+                        Threads::Threads)
+else()
+  message(STATUS "cgc-scan not built: needs glslang and nlohmann-json development packages")
 endif()
 
 include(cmake/CgcPackage.cmake)

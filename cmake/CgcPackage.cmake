@@ -17,7 +17,7 @@ install(TARGETS ${cgc_installed_libraries} EXPORT cgcTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(TARGETS cgc_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-foreach(tool cgrender cgimgdiff)
+foreach(tool cgrender cgimgdiff cgc_scan)
   if(TARGET ${tool})
     install(TARGETS ${tool} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
   endif()
