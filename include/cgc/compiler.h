@@ -13,7 +13,7 @@
 
 namespace cgc {
 
-enum class ShaderStage { Vertex, Fragment };
+enum class ShaderStage { Vertex, Fragment, Geometry };
 
 struct MacroDefinition {
     std::string name;

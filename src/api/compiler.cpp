@@ -162,8 +162,9 @@ CompileResult compileImpl(SourceManager& sm, uint32_t file, const CompileOptions
     if (diags.hasErrors()) return finish();
     result.reflection.techniques = reflectTechniques(*tu);
 
-    ir::Module module(profile->stage == TargetStage::Vertex ? ir::Stage::Vertex
-                                                            : ir::Stage::Fragment);
+    ir::Module module(profile->stage == TargetStage::Vertex     ? ir::Stage::Vertex
+                      : profile->stage == TargetStage::Geometry ? ir::Stage::Geometry
+                                                                : ir::Stage::Fragment);
     SemaOptions semaOptions;
     semaOptions.entry = options.entry;
     semaOptions.checkOnly = options.noEntry;
@@ -178,8 +179,9 @@ CompileResult compileImpl(SourceManager& sm, uint32_t file, const CompileOptions
     if (options.dumpIr) result.ir = ir::printModule(module);
     if (diags.hasErrors()) return finish();
 
-    result.reflection.stage =
-        profile->stage == TargetStage::Vertex ? ShaderStage::Vertex : ShaderStage::Fragment;
+    result.reflection.stage = profile->stage == TargetStage::Vertex     ? ShaderStage::Vertex
+                              : profile->stage == TargetStage::Geometry ? ShaderStage::Geometry
+                                                                        : ShaderStage::Fragment;
     // One reflection for either backend: from the raised module and the backend's names.
     EmittedNames names;
     glsl::GlslOutput glslOut;

@@ -100,7 +100,9 @@ std::vector<HeaderLeaf> uniformLeaves(const ReflectedVariable& v) {
 }
 
 std::string stageName(ShaderStage s) {
-    return s == ShaderStage::Vertex ? "vertex" : "fragment";
+    return s == ShaderStage::Vertex     ? "vertex"
+           : s == ShaderStage::Geometry ? "geometry"
+                                        : "fragment";
 }
 
 Json spirvPlacement(const ReflectedVariable& v, bool withOffset) {
@@ -249,8 +251,9 @@ std::string formatReflectionJson(const Reflection& r, const ReflectionContext& c
     const bool vertex = r.stage == ShaderStage::Vertex;
     for (const ReflectedVariable& v : r.inputs)
         (vertex ? attributes : varyings).push_back(variableJson(v, false, spirv));
+    const bool geometry = r.stage == ShaderStage::Geometry; // varyings in and out
     for (const ReflectedVariable& v : r.outputs)
-        (vertex ? varyings : outputs).push_back(variableJson(v, false, spirv));
+        (vertex || geometry ? varyings : outputs).push_back(variableJson(v, false, spirv));
     j["attributes"] = std::move(attributes);
     j["varyings"] = std::move(varyings);
     j["fragmentOutputs"] = std::move(outputs);

@@ -49,6 +49,10 @@ const char* opName(Op op) {
         return "return";
     case Op::Discard:
         return "discard";
+    case Op::EmitVertex:
+        return "emit_vertex";
+    case Op::EndPrimitive:
+        return "end_primitive";
     }
     return "?";
 }
@@ -130,6 +134,8 @@ bool Instruction::hasResult() const {
     case Op::Continue:
     case Op::Return:
     case Op::Discard:
+    case Op::EmitVertex:
+    case Op::EndPrimitive:
         return false;
     case Op::Call:
     case Op::Builtin:
@@ -366,6 +372,30 @@ void Builder::ret(Value* v) {
 
 void Builder::discard() {
     append(Op::Discard, types().voidType(), {});
+}
+
+void Builder::emitVertex() {
+    append(Op::EmitVertex, types().voidType(), {});
+}
+
+void Builder::endPrimitive() {
+    append(Op::EndPrimitive, types().voidType(), {});
+}
+
+int verticesPerPrimitive(InputPrimitive p) {
+    switch (p) {
+    case InputPrimitive::Points:
+        return 1;
+    case InputPrimitive::Lines:
+        return 2;
+    case InputPrimitive::LinesAdjacency:
+        return 4;
+    case InputPrimitive::Triangles:
+        return 3;
+    case InputPrimitive::TrianglesAdjacency:
+        return 6;
+    }
+    return 3;
 }
 
 Constant* Builder::constInt(int v) {

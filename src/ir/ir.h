@@ -122,6 +122,10 @@ enum class Op : uint8_t {
     Continue,
     Return, // operands: [value]
     Discard,
+    // geometry programs (docs/geometry.md): the stage outputs as written so far become one
+    // vertex of the current output primitive / the current strip ends. No operands.
+    EmitVertex,
+    EndPrimitive,
 };
 
 enum class UnaryOp : uint8_t { Negate, LogicalNot, BitNot };
@@ -163,6 +167,11 @@ enum class BuiltinVar : uint8_t {
     // vertex output float[K]: user clip distances (CLP0..CLP5, and CLPV where the target has
     // no clip vertex; passes/clip_distances.h)
     ClipDistance,
+    // geometry programs: input PRIMITIVEID / INSTANCEID (gl_PrimitiveIDIn), output PRIMITIVEID
+    // (gl_PrimitiveID), output LAYER (gl_Layer), output VIEWPORTINDEX (gl_ViewportIndex)
+    PrimitiveId,
+    Layer,
+    ViewportIndex,
 };
 
 // How a varying is interpolated: Cg's semantic modifiers `TEXCOORD0.FLAT`, `.NOPERSPECTIVE`,
@@ -278,7 +287,24 @@ private:
     bool isEntry_ = false;
 };
 
-enum class Stage : uint8_t { Vertex, Fragment };
+enum class Stage : uint8_t { Vertex, Fragment, Geometry };
+
+// A geometry program's primitives (gp4gp.txt: the entry's primitive modifiers or -po).
+enum class InputPrimitive : uint8_t {
+    Points,
+    Lines,
+    LinesAdjacency,
+    Triangles,
+    TrianglesAdjacency
+};
+enum class OutputPrimitive : uint8_t { Points, LineStrip, TriangleStrip };
+struct GeometryLayout {
+    InputPrimitive input = InputPrimitive::Triangles;
+    OutputPrimitive output = OutputPrimitive::TriangleStrip;
+    int maxVertices = 1;
+};
+// Vertices per input primitive: 1, 2, 4, 3, 6.
+int verticesPerPrimitive(InputPrimitive p);
 
 class Module {
 public:
@@ -287,6 +313,9 @@ public:
     Module& operator=(const Module&) = delete;
 
     Stage stage() const { return stage_; }
+    // Geometry programs only: the primitives and the vertex limit.
+    const GeometryLayout& geometry() const { return geometry_; }
+    void setGeometry(const GeometryLayout& g) { geometry_ = g; }
     TypeTable& types() { return types_; }
     const TypeTable& types() const { return types_; }
 
@@ -329,6 +358,7 @@ public:
 
 private:
     Stage stage_;
+    GeometryLayout geometry_;
     TypeTable types_;
     std::vector<Instruction*> globals_;
     std::vector<Function*> functions_;
@@ -376,6 +406,8 @@ public:
     void continueLoop();
     void ret(Value* v = nullptr);
     void discard();
+    void emitVertex();
+    void endPrimitive();
 
     Constant* constInt(int v);
     Constant* constFloat(double v);

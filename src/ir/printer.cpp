@@ -10,7 +10,8 @@
 // ------
 // A module prints as paragraphs separated by one blank line (empty ones are left out):
 //
-//   stage vertex                                   (or: stage fragment)
+//   stage vertex                                   (or: stage fragment; stage geometry
+//                                                  triangles triangle_strip 3)
 //
 //   struct VertexOut { float4 pos : POSITION; float3 color : COLOR0; }
 //   struct Light { float3 dir; float4 color; }     (members without semantic)
@@ -115,6 +116,12 @@ const char* builtinVarName(BuiltinVar b) {
         return "frag_depth";
     case BuiltinVar::ClipDistance:
         return "clip_distance";
+    case BuiltinVar::PrimitiveId:
+        return "primitive_id";
+    case BuiltinVar::Layer:
+        return "layer";
+    case BuiltinVar::ViewportIndex:
+        return "viewport_index";
     }
     return "?";
 }
@@ -487,8 +494,18 @@ std::string printModule(const Module& m) {
     for (const Instruction* g : m.globals()) globals.addGlobal(g);
 
     std::vector<std::string> paragraphs;
-    paragraphs.push_back(std::string("stage ") +
-                         (m.stage() == Stage::Vertex ? "vertex" : "fragment") + "\n");
+    if (m.stage() == Stage::Geometry) {
+        static const char* const inputs[] = {"points", "lines", "lines_adjacency", "triangles",
+                                             "triangles_adjacency"};
+        static const char* const outputs[] = {"points", "line_strip", "triangle_strip"};
+        const GeometryLayout& g = m.geometry();
+        paragraphs.push_back(std::string("stage geometry ") + inputs[static_cast<int>(g.input)] +
+                             " " + outputs[static_cast<int>(g.output)] + " " +
+                             std::to_string(g.maxVertices) + "\n");
+    } else {
+        paragraphs.push_back(std::string("stage ") +
+                             (m.stage() == Stage::Vertex ? "vertex" : "fragment") + "\n");
+    }
     if (!m.structs().empty()) {
         std::string s;
         for (const Type* t : m.structs()) s += structText(t) + "\n";

@@ -324,11 +324,28 @@ void Verifier::checkBuiltinVar(const Instruction& g, AddressSpace space) {
     case BuiltinVar::ClipDistance:
         name = "clip_distance";
         break;
+    case BuiltinVar::PrimitiveId:
+        // geometry input (gl_PrimitiveIDIn) or output (gl_PrimitiveID)
+        if (m_.stage() != Stage::Geometry)
+            error(g, "builtin primitive_id must be a geometry input or output variable");
+        return;
+    case BuiltinVar::Layer:
+        name = "layer", stage = Stage::Geometry;
+        break;
+    case BuiltinVar::ViewportIndex:
+        name = "viewport_index", stage = Stage::Geometry;
+        break;
     }
+    // Geometry programs read position / point size per vertex and write them.
+    if (m_.stage() == Stage::Geometry && (g.interface().builtin == BuiltinVar::Position ||
+                                          g.interface().builtin == BuiltinVar::PointSize))
+        return;
     if (space != want || m_.stage() != stage)
         error(g, std::string("builtin ") + name + " must be a " +
-                     (stage == Stage::Vertex ? "vertex" : "fragment") + " " +
-                     addressSpaceName(want) + " variable");
+                     (stage == Stage::Vertex     ? "vertex"
+                      : stage == Stage::Geometry ? "geometry"
+                                                 : "fragment") +
+                     " " + addressSpaceName(want) + " variable");
 }
 
 void Verifier::checkEntryPoint() {

@@ -162,7 +162,15 @@ void Verifier::checkTerminator(const Instruction& i, LoopPart part, bool usable)
         return;
     case Op::Discard:
         expectOperands(i, 0);
-        if (m_.stage() != Stage::Fragment) error(i, "discard in a vertex program");
+        if (m_.stage() != Stage::Fragment)
+            error(i, m_.stage() == Stage::Vertex ? "discard in a vertex program"
+                                                 : "discard in a geometry program");
+        return;
+    case Op::EmitVertex:
+    case Op::EndPrimitive:
+        expectOperands(i, 0);
+        if (m_.stage() != Stage::Geometry)
+            error(i, "emit_vertex / end_primitive outside a geometry program");
         return;
     default:
         break;

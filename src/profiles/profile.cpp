@@ -1,12 +1,14 @@
 // Profile parsing: the limits a target imposes are known before any code is made.
 #include "profile.h"
 
+#include "profile_geometry.h"
+
 #include <algorithm>
 
 namespace cgc {
 
 std::vector<std::string> knownProfileNames() {
-    return {"glslv", "glslf", "glesv", "glesf", "spirvv", "spirvf"};
+    return {"glslv", "glslf", "glslg", "glesv", "glesf", "spirvv", "spirvf", "spirvg"};
 }
 
 // "1.0" ... "1.6" -> 0x00MMmm00.
@@ -45,18 +47,24 @@ std::optional<Profile> parseProfile(const std::string& name,
         p.stage = TargetStage::Vertex;
     } else if (name == "glslf") {
         p.stage = TargetStage::Fragment;
+    } else if (name == "glslg") {
+        p.stage = TargetStage::Geometry;
+        p.glslVersion = 150; // geometry shaders are core from GLSL 1.50
     } else if (name == "glesv" || name == "glesf") {
         // cgc's OpenGL ES profiles: GLSL ES 1.00 unless -po version=300es asks for more.
         p.stage = name == "glesv" ? TargetStage::Vertex : TargetStage::Fragment;
         p.glslVersion = 100;
         p.es = true;
-    } else if (name == "spirvv" || name == "spirvf") {
+    } else if (name == "spirvv" || name == "spirvf" || name == "spirvg") {
         p.language = TargetLanguage::Spirv;
-        p.stage = name == "spirvv" ? TargetStage::Vertex : TargetStage::Fragment;
+        p.stage = name == "spirvv"   ? TargetStage::Vertex
+                  : name == "spirvf" ? TargetStage::Fragment
+                                     : TargetStage::Geometry;
     } else {
-        diags.error("C0001", {},
-                    "unknown or unsupported profile \"" + name +
-                        "\" (supported: glslv, glslf, glesv, glesf, spirvv, spirvf)");
+        diags.error(
+            "C0001", {},
+            "unknown or unsupported profile \"" + name +
+                "\" (supported: glslv, glslf, glslg, glesv, glesf, spirvv, spirvf, spirvg)");
         return std::nullopt;
     }
     bool ok = true;
@@ -68,6 +76,11 @@ std::optional<Profile> parseProfile(const std::string& name,
         if (key == "precision" && value == "cg") {
             p.cgPrecision = true;
             continue;
+        }
+        if (p.stage == TargetStage::Geometry) {
+            int geometryOk = parseGeometryOption(p, key, value, diags);
+            if (geometryOk < 0) ok = false;
+            if (geometryOk != 0) continue;
         }
         if (p.language == TargetLanguage::Spirv) {
             if (key == "version" && parseSpirvVersion(value)) {
@@ -109,6 +122,7 @@ std::optional<Profile> parseProfile(const std::string& name,
             ok = false;
         }
     }
+    if (ok && p.stage == TargetStage::Geometry && !checkGeometryVersion(p, diags)) ok = false;
     if (!ok) return std::nullopt;
     return p;
 }

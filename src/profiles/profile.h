@@ -11,7 +11,12 @@
 namespace cgc {
 
 enum class TargetLanguage { Glsl, Spirv };
-enum class TargetStage { Vertex, Fragment };
+enum class TargetStage { Vertex, Fragment, Geometry };
+
+// A geometry program's primitives as -po names them (gp4gp.txt: POINT ... TRIANGLE_ADJ,
+// POINT_OUT ...); None: the entry's primitive modifiers decide (docs/geometry.md).
+enum class GeometryInputOption { None, Point, Line, LineAdj, Triangle, TriangleAdj };
+enum class GeometryOutputOption { None, PointOut, LineOut, TriangleOut };
 
 struct Profile {
     std::string name; // "glslv"
@@ -26,6 +31,11 @@ struct Profile {
     // -po precision=cg: half -> mediump, fixed -> lowp on GLSL ES; RelaxedPrecision on
     // half/fixed values in SPIR-V. Desktop GLSL is unchanged (docs/precision.md).
     bool cgPrecision = false;
+    // glslg / spirvg: -po POINT ... TRIANGLE_ADJ, POINT_OUT ... TRIANGLE_OUT, and
+    // -po MaxVertices=N (cgc's gp4gp spelling Vertices=N too); 0: derived from the program.
+    GeometryInputOption geometryInput = GeometryInputOption::None;
+    GeometryOutputOption geometryOutput = GeometryOutputOption::None;
+    int maxVertices = 0;
     // What a GLSL version can express is asked of glsl::Target (backends/glsl/glsl_target.h),
     // built from the profile once by the pipeline.
 };
@@ -34,7 +44,8 @@ struct Profile {
 // profiles or options. glslv/glslf versions: 110 120 130 140 150 330 400 410 420 430 450
 // 460, and ES 100 and 300 (`version=100`, `version=300es` or `version=300`).
 // spirvv/spirvf (Vulkan): `version=1.0` ... `1.6` (default 1.0), `text`.
-// Every profile: `precision=cg` (Profile::cgPrecision).
+// glslg (default 1.50; 1.20 with GL_EXT_geometry_shader4; no ES) and spirvg: geometry
+// programs (docs/geometry.md). Every profile: `precision=cg` (Profile::cgPrecision).
 std::optional<Profile> parseProfile(const std::string& name,
                                     const std::vector<std::string>& options,
                                     DiagnosticEngine& diags);

@@ -28,7 +28,7 @@ void Checker::checkInterpolationModifier(const std::string& semantic, const std:
     if (mode.empty()) return;
     bool vertex = profile_.stage == TargetStage::Vertex;
     // Only values passed from the vertex to the fragment program are interpolated.
-    bool varying = vertex == output && varyingSemantic(c).has_value();
+    bool varying = (vertex == output || geometry()) && varyingSemantic(c).has_value();
     if (varying) return;
     diags_.warning("C1202", loc,
                    "interpolation modifier ." + mode + " on \"" + c + "\" is ignored: only " +

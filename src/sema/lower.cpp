@@ -106,10 +106,15 @@ void Lowerer::run() {
         return (hasGenericParam(f, sema_) && f != sema_.entry) ||
                (f->ownerStruct && f->ownerStruct->isInterface);
     };
+    // A geometry entry's AttribArray parameters have the input primitive's vertex count.
+    const ParamTypes entryTypes = geometryStage() ? geometryEntryParamTypes() : ParamTypes{};
+    auto concreteFor = [&](FunctionDecl* f) {
+        return f == sema_.entry ? entryTypes : ParamTypes{};
+    };
     for (FunctionDecl* f : sema_.reachable)
-        if (!generic(f)) functions_[f] = declareFunction(f);
+        if (!generic(f)) functions_[f] = declareFunction(f, concreteFor(f));
     for (FunctionDecl* f : sema_.reachable)
-        if (!generic(f)) lowerBody(f, functions_[f], {});
+        if (!generic(f)) lowerBody(f, functions_[f], concreteFor(f));
     while (!pendingBodies_.empty()) {
         auto [f, fn, concrete] = pendingBodies_.back();
         pendingBodies_.pop_back();
@@ -649,6 +654,10 @@ ir::Value* Lowerer::texelOffset(Expr* e, const std::string& callee) {
 }
 
 ir::Value* Lowerer::lowerCall(CallExpr* e) {
+    if (isGeometryCall(e)) {
+        lowerGeometryCall(e);
+        return nullptr;
+    }
     std::vector<bool> isOut;
     std::vector<std::pair<LValue, ir::Instruction*>> writeBacks;
     ir::Value* result;

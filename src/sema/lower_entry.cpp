@@ -26,6 +26,7 @@ ir::Instruction* Lowerer::interfaceVar(bool output, const ir::Type* t, const std
                                        const std::string& name) {
     std::string c = canonicalSemantic(semantic);
     if (c == "TEXCOORD") c = "TEXCOORD0";
+    if (geometryStage()) return geometryInterfaceVar(output, t, c, semantic, name);
     bool vertex = profile_.stage == TargetStage::Vertex;
     ir::InterfaceInfo info;
     info.semantic = c;
@@ -254,6 +255,10 @@ void Lowerer::buildEntryWrapper(FunctionDecl* entry) {
             }
             continue;
         }
+        if (geometryStage()) {
+            args.push_back(gatherGeometryInput(p));
+            continue;
+        }
         if (p->quals.direction == ParamDirection::Out ||
             p->quals.direction == ParamDirection::InOut) {
             ir::Value* init = p->quals.direction == ParamDirection::InOut
@@ -279,6 +284,7 @@ void Lowerer::buildEntryWrapper(FunctionDecl* entry) {
     b_.ret();
     if (profile_.stage == TargetStage::Vertex) placeGenericAttributes();
     placeUserVaryings();
+    if (geometryStage()) finishGeometryLayout();
 }
 
 } // namespace cgc::lowering

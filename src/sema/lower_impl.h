@@ -70,6 +70,17 @@ private:
     ir::Value* convertCarried(ir::Value* v, const ir::Type* to);
     void placeGenericAttributes();
     void placeUserVaryings();
+    // ---- lower_geometry.cpp: geometry programs (docs/geometry.md)
+    bool geometryStage() const { return profile_.stage == TargetStage::Geometry; }
+    ParamTypes geometryEntryParamTypes() const;
+    ir::Instruction* geometryInterfaceVar(bool output, const ir::Type* t, const std::string& c,
+                                          const std::string& semantic, const std::string& name);
+    ir::Value* gatherGeometryInput(const VarDecl* p);
+    bool isGeometryCall(const CallExpr* e) const;
+    void lowerGeometryCall(CallExpr* e);
+    void emitGeometryOutput(ir::Value* v, const ir::Type* t, const std::string& semantic,
+                            SourceLoc loc);
+    void finishGeometryLayout();
     bool isSplitParamMember(const Expr* e) const;
 
     // ---- statements

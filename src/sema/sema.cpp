@@ -326,15 +326,25 @@ void Checker::computeReachable(SemaResult& out) {
         for (auto& [fn, loc] : builtinUses_[f]) {
             const ir::BuiltinInfo& info = ir::builtinInfo(fn);
             bool vertex = profile_.stage == TargetStage::Vertex;
-            if ((info.stages == ir::BuiltinStages::Fragment && vertex) ||
+            bool fragment = profile_.stage == TargetStage::Fragment;
+            if ((info.stages == ir::BuiltinStages::Fragment && !fragment) ||
                 (info.stages == ir::BuiltinStages::Vertex && !vertex))
                 diags_.error("C3004", loc,
                              std::string("function \"") + info.name +
-                                 "\" not supported in this profile");
+                                 "\" not supported in this profile" +
+                                 (geometry() ? " (" + profile_.name +
+                                                   " compiles geometry programs, which have no "
+                                                   "derivatives)"
+                                             : std::string()));
         }
-        if (profile_.stage == TargetStage::Vertex)
+        if (profile_.stage != TargetStage::Fragment)
             for (SourceLoc loc : discardUses_[f])
-                diags_.error("C3004", loc, "function \"discard\" not supported in this profile");
+                diags_.error("C3004", loc,
+                             "function \"discard\" not supported in this profile" +
+                                 (geometry() ? " (" + profile_.name +
+                                                   " compiles geometry programs: a primitive is "
+                                                   "dropped by emitting no vertices)"
+                                             : std::string()));
         reportStageOnlyUses(f);
         state[f] = 2;
         out.reachable.push_back(f);
@@ -375,6 +385,7 @@ void Checker::checkUniformLimits(const SemaResult& out) {
 
 SemaResult Checker::run() {
     SemaResult out;
+    if (geometry()) prepareGeometry();
     pushScope(); // global scope
     for (TopLevel& top : tu_.decls) declareGlobal(top);
     for (FunctionDecl* f : functions_) checkFunctionBody(f);
@@ -403,6 +414,7 @@ SemaResult Checker::run() {
     }
     out.entry = candidates.front();
     if (!checkEntryStage(out.entry)) return out;
+    out.geometry = geometryLayout_;
     resolveEntryInterfaces(out.entry);
     out.entryParamUses = collectEntryParamUses(out.entry);
     checkEntrySemantics(out.entry);

@@ -11,6 +11,7 @@
 
 #include "entry_interface.h"
 #include "frontend/ast.h"
+#include "ir/ir.h"
 #include "ir/types.h"
 #include "profiles/profile.h"
 
@@ -43,6 +44,9 @@ struct SemaResult {
     // Global samplers resolved statically from `g = s;` in the entry (s: a uniform sampler,
     // an entry parameter or a global): every use of g is a use of s.
     std::map<const ast::VarDecl*, const ast::VarDecl*> samplerAliases;
+    // Geometry programs (geometry_entry.cpp): the primitives and the vertex limit;
+    // maxVertices 0 when no count was found (lowering picks the fallback, docs/geometry.md).
+    ir::GeometryLayout geometry;
 };
 
 SemaResult analyze(ast::TranslationUnit& tu, const Profile& profile, const SemaOptions& options,

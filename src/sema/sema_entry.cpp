@@ -131,6 +131,7 @@ std::string beyondTableHint(const std::string& canonical, bool vertex, bool outp
 } // namespace
 
 void Checker::checkEntrySemantics(FunctionDecl* entry) {
+    if (geometry()) return checkGeometryEntrySemantics(entry);
     bool vertex = profile_.stage == TargetStage::Vertex;
     bool hasPosition = false;
     std::map<std::string, std::string> seenIn, seenOut; // semantic -> what holds it

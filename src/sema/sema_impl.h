@@ -8,6 +8,7 @@
 #include "ir/builtins.h"
 
 #include <map>
+#include <optional>
 #include <unordered_map>
 
 namespace cgc {
@@ -78,6 +79,17 @@ public:
     bool checkEntryStage(ast::FunctionDecl* entry);
     void reportEntryNotAvailable();
     void warnPrecise(const ast::Qualifiers& q);
+
+    // ---- geometry_entry.cpp: geometry programs (glslg, spirvg; docs/geometry.md)
+    void prepareGeometry();
+    bool checkGeometryEntry(ast::FunctionDecl* entry);
+    void checkGeometryEntrySemantics(ast::FunctionDecl* entry);
+    bool checkGeometryCall(ast::CallExpr* e, const ir::Type*& result);
+    std::optional<long long> countEmittedVertices(const ast::Stmt* s, int depth);
+    bool geometry() const { return profile_.stage == TargetStage::Geometry; }
+    std::string stageWord() const;
+    int geometryVertices_ = 3; // the entry's vertices per input primitive (AttribArray length)
+    ir::GeometryLayout geometryLayout_;
     void keepReachedStructs(SemaResult& out);
     void replayDiagnostics(DiagnosticEngine& out, const SemaResult& result) const;
     // Diagnostics are collected first and then replayed (replayDiagnostics): those reported

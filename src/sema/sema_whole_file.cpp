@@ -55,7 +55,10 @@ int Checker::profileMatch(const FunctionDecl* f) const {
     bool vertex = profile_.stage == TargetStage::Vertex;
     for (const FunctionDecl::Prefix& p : f->profiles) {
         if (p.word == profile_.name) best = std::max(best, 2);
-        if ((p.word == "vs" && vertex) || (p.word == "ps" && !vertex)) best = std::max(best, 1);
+        bool fragment = profile_.stage == TargetStage::Fragment;
+        if ((p.word == "vs" && vertex) || (p.word == "ps" && fragment) ||
+            (p.word == "gs" && geometry()))
+            best = std::max(best, 1);
     }
     return best;
 }
@@ -124,12 +127,11 @@ const ir::Type* Checker::resolveTemplateType(TypeSpec& spec) {
     }
     const ir::Type* element = resolveType(spec.templateArgs.front());
     if (!element) return nullptr;
-    noteStageOnly(spec.loc, "C1082",
-                  "AttribArray<" + typeName(element) +
-                      "> is an input of geometry and tessellation programs; profile " +
-                      profile_.name + " compiles " +
-                      (profile_.stage == TargetStage::Vertex ? "vertex" : "fragment") +
-                      " programs");
+    if (!geometry())
+        noteStageOnly(spec.loc, "C1082",
+                      "AttribArray<" + typeName(element) +
+                          "> is an input of geometry and tessellation programs; profile " +
+                          profile_.name + " compiles " + stageWord() + " programs");
     return types_.array(element, 0);
 }
 
@@ -164,8 +166,8 @@ bool Checker::checkStageOnlyCall(CallExpr* e, const ir::Type*& result) {
         result = nullptr;
         return true;
     }
-    bool geometry = !e->object && isGeometryLibraryFunction(e->callee) && !lookup(e->callee);
-    if (!geometry) {
+    bool geometryCall = !e->object && isGeometryLibraryFunction(e->callee) && !lookup(e->callee);
+    if (!geometryCall) {
         for (const CallExpr::ArgSemantic& s : e->argSemantics)
             if (!s.name.empty()) {
                 diags_.error("C1082", s.loc,
@@ -175,22 +177,27 @@ bool Checker::checkStageOnlyCall(CallExpr* e, const ir::Type*& result) {
             }
         return false;
     }
+    if (geometry()) return checkGeometryCall(e, result);
     for (Expr*& a : e->args) checkExpr(a);
     noteStageOnly(e->calleeLoc.valid() ? e->calleeLoc : e->loc, "C3004",
                   "function \"" + e->callee + "\" not supported in this profile (" + e->callee +
-                      " is a function of geometry programs)");
+                      " is a function of geometry programs; profile " + profile_.name +
+                      " compiles " + stageWord() +
+                      " programs, glslg and spirvg compile geometry "
+                      "programs)");
     result = types_.voidType();
     return true;
 }
 
 // An entry with primitive modifiers is a geometry or tessellation program; false if so.
 bool Checker::checkEntryStage(FunctionDecl* entry) {
+    if (geometry()) return checkGeometryEntry(entry);
     if (entry->primitiveModifiers.empty()) return true;
     diags_.error("C1082", entry->primitiveModifiers.front().loc,
                  "entry \"" + entry->name + "\" is a geometry or tessellation program (" +
                      joinPrefixes(entry->primitiveModifiers) + "); profile " + profile_.name +
-                     " compiles " +
-                     (profile_.stage == TargetStage::Vertex ? "vertex" : "fragment") + " programs");
+                     " compiles " + stageWord() +
+                     " programs (geometry programs: -profile glslg or spirvg)");
     return false;
 }
 

@@ -9,7 +9,7 @@ using namespace cgc::ir;
 
 std::string builtinUnsupported(const Target& t, const Instruction& inst, bool shadow) {
     const BuiltinInfo& info = builtinInfo(inst.builtin());
-    if (info.stages == BuiltinStages::Fragment && t.vertex)
+    if (info.stages == BuiltinStages::Fragment && !t.fragment())
         return "it is only available in fragment programs";
     if (info.stages == BuiltinStages::Vertex && !t.vertex)
         return "it is only available in vertex programs";

@@ -67,12 +67,14 @@ public:
     Checker(const Module& m, const Target& t, DiagnosticEngine& d) : m_(m), t_(t), d_(d) {}
 
     void run() {
-        Stage want = t_.vertex ? Stage::Vertex : Stage::Fragment;
+        Stage want = t_.vertex ? Stage::Vertex : t_.geometry ? Stage::Geometry : Stage::Fragment;
+        auto word = [](Stage s) {
+            return s == Stage::Vertex ? "vertex" : s == Stage::Geometry ? "geometry" : "fragment";
+        };
         if (m_.stage() != want)
             error("C3500", {},
-                  std::string("a ") + (m_.stage() == Stage::Vertex ? "vertex" : "fragment") +
-                      " program cannot be compiled for a " + (t_.vertex ? "vertex" : "fragment") +
-                      " profile");
+                  std::string("a ") + word(m_.stage()) + " program cannot be compiled for a " +
+                      word(want) + " profile");
         for (const Instruction* g : m_.globals()) global(g);
         shadowSamplers();
         if (!t_.dynamicSamplerIndexing())
@@ -390,7 +392,10 @@ private:
             break;
         }
         case Op::Discard:
-            if (t_.vertex) error("C3503", loc, "discard is not allowed in a vertex program");
+            if (!t_.fragment())
+                error("C3503", loc,
+                      std::string("discard is not allowed in a ") +
+                          (t_.geometry ? "geometry" : "vertex") + " program");
             break;
         case Op::Unary:
             if (inst->unaryOp() == UnaryOp::BitNot && !t_.integerOps())

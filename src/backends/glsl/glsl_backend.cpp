@@ -18,6 +18,7 @@
 // "gl_TexCoord[0]"); generate() adds the variables the passes replaced, which stay valid
 // handles, by the name of their successor (RaisedModule::replacedGlobals).
 #include "glsl_backend.h"
+#include "geometry_interface.h"
 
 #include "glsl_emit.h"
 #include "glsl_interface.h"
@@ -191,6 +192,7 @@ GlslOutput print(Module& m, const Target& t) {
         out += "#extension " + name + (required ? " : require\n" : " : enable\n");
     out += precisionBlock(t, ctx.samplersUsed);
     out += "\n";
+    if (m.stage() == Stage::Geometry) out += geometryLayoutLines(m) + "\n";
     out += structText;
     bool any = false;
     for (const auto* group : {&uniforms, &interfaceDecls, &statics}) {

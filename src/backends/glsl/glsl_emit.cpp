@@ -165,6 +165,8 @@ void EmitContext::collectEffects(const Block* b, Effects& e,
                 if (op->type()->isPointer() && isMutableGlobal(rootOfPointer(op))) e.impure = true;
             break;
         case Op::Discard:
+        case Op::EmitVertex:
+        case Op::EndPrimitive:
             e.impure = true;
             break;
         case Op::Call: {

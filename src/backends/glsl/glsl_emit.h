@@ -128,6 +128,9 @@ public:
     NameSet names;                      // module scope
 
     std::unordered_map<const ir::Instruction*, std::string> globalName;
+    // Geometry inputs POSITION / PSIZE: globalName is gl_in, each vertex's member this
+    // (".gl_Position"), printed after the vertex index (geometry_interface.h).
+    std::unordered_map<const ir::Instruction*, std::string> perVertexMember;
     std::unordered_map<const ir::Function*, std::string> functionName;
     std::unordered_map<const ir::Type*, std::string> structName;
     std::unordered_map<const ir::Type*, std::vector<std::string>> memberNames;

@@ -1,5 +1,6 @@
 // Stage-interface naming and declarations (see glsl_interface.h, docs/semantics.md).
 #include "glsl_interface.h"
+#include "geometry_interface.h"
 
 #include "ir/passes/split_interface.h"
 #include "ir/semantics.h"
@@ -90,7 +91,9 @@ int colorIndex(const std::string& sem) {
 bool isVaryingVar(const Module& m, const Instruction* g) {
     AddressSpace s = g->type()->addressSpace();
     return (m.stage() == Stage::Vertex && s == AddressSpace::Output) ||
-           (m.stage() == Stage::Fragment && s == AddressSpace::Input);
+           (m.stage() == Stage::Fragment && s == AddressSpace::Input) ||
+           (m.stage() == Stage::Geometry &&
+            (s == AddressSpace::Input || s == AddressSpace::Output));
 }
 
 // A binding without a semantic is named after its Cg path: "light.dir" -> "light_dir".
@@ -169,7 +172,9 @@ std::vector<passes::InterfaceRetype> interfaceRetypes(Module& m, const Target& t
             want = floatOf(1);
             break;
         case BuiltinVar::ClipDistance:
-            break;
+        case BuiltinVar::PrimitiveId:
+        case BuiltinVar::Layer:
+        case BuiltinVar::ViewportIndex:
         case BuiltinVar::None:
             break;
         }
@@ -231,7 +236,11 @@ std::vector<std::string> planInterface(EmitContext& ctx) {
         std::string decl;
         int location = -1;
         int group = space == AddressSpace::Input ? 0 : 1;
-        switch (info.builtin) {
+        // Geometry programs name every stage variable themselves (a non-empty name skips
+        // the branches below).
+        bool geometryVar =
+            m.stage() == Stage::Geometry && planGeometryVar(ctx, g, name, decl, location);
+        switch (geometryVar ? BuiltinVar::None : info.builtin) {
         case BuiltinVar::Position:
             name = "gl_Position";
             break;
@@ -255,6 +264,9 @@ std::vector<std::string> planInterface(EmitContext& ctx) {
                 name = "gl_FragDepth";
             }
             break;
+        case BuiltinVar::PrimitiveId:
+        case BuiltinVar::Layer:
+        case BuiltinVar::ViewportIndex:
         case BuiltinVar::None:
             break;
         }

@@ -16,15 +16,16 @@ struct Target {
     bool vertex = true;
     bool userTexCoord = false;
     bool cgPrecision = false; // -po precision=cg
+    bool geometry = false;    // glslg (vertex is false)
 
     static Target of(const Profile& p) {
-        return Target{p.glslVersion, p.es, p.stage == TargetStage::Vertex, p.userTexCoord,
-                      p.cgPrecision};
+        return Target{p.glslVersion,  p.es,          p.stage == TargetStage::Vertex,
+                      p.userTexCoord, p.cgPrecision, p.stage == TargetStage::Geometry};
     }
     // half -> mediump, fixed -> lowp in declarations (GLSL ES with precision=cg only).
     bool cgPrecisionQualifiers() const { return es && cgPrecision; }
 
-    bool fragment() const { return !vertex; }
+    bool fragment() const { return !vertex && !geometry; }
     bool desktopAtLeast(int v) const { return !es && version >= v; }
     bool esAtLeast(int v) const { return es && version >= v; }
 

@@ -325,10 +325,13 @@ Expr FunctionPrinter::peekPointer(const Value* p) {
         Expr e = base;
         e.text = operand(base, kPostfix);
         const Type* t = i->operand(0)->type()->element();
+        // gl_in[i].gl_Position: a geometry input built-in is a member of each vertex.
+        auto perVertex = ctx_.perVertexMember.find(asInst(i->operand(0)));
         for (size_t k = 1; k < i->operands().size(); ++k) {
             const Value* idx = i->operand(k);
             Expr ie = peekValue(idx);
             e.text += indexSuffix(t, idx);
+            if (k == 1 && perVertex != ctx_.perVertexMember.end()) e.text += perVertex->second;
             if (idx->valueKind() != Value::Kind::Constant) {
                 e.absorb(ie);
                 e.cheap = e.cheap && ie.cheap;
@@ -476,6 +479,11 @@ void FunctionPrinter::visit(const Instruction* inst) {
         emit(std::move(s));
         break;
     }
+    case Op::EmitVertex:
+    case Op::EndPrimitive:
+        flushAll(); // the vertex is what the outputs hold now
+        statement(inst->op() == Op::EmitVertex ? "EmitVertex()" : "EndPrimitive()");
+        break;
     }
 }
 

@@ -120,6 +120,9 @@ public:
         };
         bool isF4 = t->isVector() && t->vectorSize() == 4 && isFloatKind(t->scalarKind());
         bool isF = t->isScalar() && isFloatKind(t->scalarKind());
+        if (m.stage() == Stage::Geometry) { // made by lowering per gp4gp (lower_geometry.cpp)
+            if (info.builtin != BuiltinVar::None) return;
+        }
         switch (info.builtin) {
         case BuiltinVar::Position:
             want(!in && m.stage() == Stage::Vertex && isF4, "a float4 vertex output");
@@ -137,6 +140,9 @@ public:
             want(in && m.stage() == Stage::Fragment && t->isScalar(), "a scalar fragment input");
             return;
         case BuiltinVar::ClipDistance: // made by ClipDistances, after this check
+        case BuiltinVar::PrimitiveId:
+        case BuiltinVar::Layer:
+        case BuiltinVar::ViewportIndex:
             return;
         case BuiltinVar::None:
             break;
@@ -217,7 +223,9 @@ public:
                 error("C3605", i->loc(), "FACE may only be read whole");
         }
         if (i->op() == Op::Discard && m.stage() != Stage::Fragment)
-            error("C3607", i->loc(), "discard in a vertex program");
+            error("C3607", i->loc(),
+                  m.stage() == Stage::Geometry ? "discard in a geometry program"
+                                               : "discard in a vertex program");
         if (i->op() == Op::Builtin) {
             std::string why;
             if (!builtinSupported(*i, m.stage(), why)) error("C3611", i->loc(), why);

@@ -73,14 +73,20 @@ SpirvOutput print(Module& m, const Profile& profile) {
     ModuleWriter w(m);
     w.version = profile.spirvVersion;
     w.relaxedPrecision = profile.cgPrecision;
-    w.model = m.stage() == Stage::Vertex ? spv::ExecutionModelVertex : spv::ExecutionModelFragment;
+    w.model = m.stage() == Stage::Vertex     ? spv::ExecutionModelVertex
+              : m.stage() == Stage::Geometry ? spv::ExecutionModelGeometry
+                                             : spv::ExecutionModelFragment;
     w.capabilities.insert(spv::CapabilityShader);
+    if (m.stage() == Stage::Geometry) w.capabilities.insert(spv::CapabilityGeometry);
     w.glslExt = w.id();
     bool depthReplacing = false;
     std::vector<uint32_t> allGlobals;
     // One descriptor set per stage, so a vertex and a fragment module compiled separately
     // never claim the same binding with different layouts.
-    const uint32_t descriptorSet = m.stage() == Stage::Vertex ? 0 : 1;
+    // Geometry programs: set 2 (docs/geometry.md).
+    const uint32_t descriptorSet = m.stage() == Stage::Vertex     ? 0
+                                   : m.stage() == Stage::Geometry ? 2
+                                                                  : 1;
 
     // Uniform block members.
     std::vector<const Instruction*> blockMembers;
@@ -242,6 +248,16 @@ SpirvOutput print(Module& m, const Profile& profile) {
             bi = spv::BuiltInClipDistance;
             w.capabilities.insert(spv::CapabilityClipDistance);
             break;
+        case BuiltinVar::PrimitiveId:
+            bi = spv::BuiltInPrimitiveId;
+            break;
+        case BuiltinVar::Layer:
+            bi = spv::BuiltInLayer;
+            break;
+        case BuiltinVar::ViewportIndex:
+            bi = spv::BuiltInViewportIndex;
+            w.capabilities.insert(spv::CapabilityMultiViewport);
+            break;
         case BuiltinVar::None:
             break;
         }
@@ -253,7 +269,8 @@ SpirvOutput print(Module& m, const Profile& profile) {
         const Type* t = g->type()->element();
         while (t->isArray()) t = t->element();
         bool varying = (m.stage() == Stage::Fragment && s == AddressSpace::Input) ||
-                       (m.stage() == Stage::Vertex && s == AddressSpace::Output);
+                       (m.stage() == Stage::Vertex && s == AddressSpace::Output) ||
+                       m.stage() == Stage::Geometry;
         bool integer = t->isNumeric() && !isFloatKind(t->scalarKind());
         Interpolation mode = varying ? g->interface().interpolation : Interpolation::Default;
         // Cg's semantic modifiers (`TEXCOORD0.FLAT`); integer varyings are always Flat.
@@ -284,6 +301,7 @@ SpirvOutput print(Module& m, const Profile& profile) {
     else
         ops.insert(ops.end(), w.interfaceIds.begin(), w.interfaceIds.end());
     emitOp(r, spv::OpEntryPoint, ops);
+    if (m.stage() == Stage::Geometry) emitGeometryExecutionModes(r, m, mainId);
     if (m.stage() == Stage::Fragment) {
         emitOp(r, spv::OpExecutionMode, {mainId, spv::ExecutionModeOriginUpperLeft});
         if (depthReplacing)

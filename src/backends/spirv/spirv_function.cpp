@@ -625,6 +625,12 @@ void FunctionEmitter::emitInstruction(const Instruction& inst) {
     case Op::Discard:
         kill();
         return;
+    case Op::EmitVertex:
+        opVoid(spv::OpEmitVertex, {});
+        return;
+    case Op::EndPrimitive:
+        opVoid(spv::OpEndPrimitive, {});
+        return;
     }
     if (r) {
         ids_[&inst] = r;

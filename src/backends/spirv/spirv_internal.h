@@ -194,6 +194,10 @@ private:
 // (-1 when neither knows it; canGenerate reports that).
 int interfaceLocation(const ir::Module& m, const ir::Instruction* g);
 
+// Geometry entry points (geometry.cpp): the input and output primitive, OutputVertices N and
+// Invocations 1, from Module::geometry().
+void emitGeometryExecutionModes(Words& out, const ir::Module& m, uint32_t entry);
+
 // The Vulkan environment for a SPIR-V version: validation, disassembly and -O agree.
 spv_target_env targetEnvFor(uint32_t version);
 

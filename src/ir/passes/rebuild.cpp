@@ -207,6 +207,12 @@ void ModuleRebuilder::copyInstruction(Instruction* old) {
     case Op::Discard:
         b_.discard();
         break;
+    case Op::EmitVertex:
+        b_.emitVertex();
+        break;
+    case Op::EndPrimitive:
+        b_.endPrimitive();
+        break;
     }
     if (result) {
         bool fresh = std::find(ops.begin(), ops.end(), result) == ops.end();

@@ -26,8 +26,10 @@ bool isWidenedVaryingSemantic(std::string_view s) {
 
 bool WidenVaryings(Module& m, const WidenVaryingsConfig& config) {
     verifyBeforePass(m, "WidenVaryings");
+    // Geometry programs: the outputs here; the per-vertex input arrays are widened where
+    // lowering makes them (lower_geometry.cpp), element by element.
     AddressSpace varyingSpace =
-        m.stage() == Stage::Vertex ? AddressSpace::Output : AddressSpace::Input;
+        m.stage() == Stage::Fragment ? AddressSpace::Input : AddressSpace::Output;
     RetypeInterfaceConfig retype;
     retype.replaced = config.replaced;
     for (Instruction* g : m.globals()) {
