@@ -1,0 +1,24 @@
+#version 150
+
+layout(triangles) in;
+layout(triangle_strip, max_vertices = 3) out;
+
+in vec4 cg_v_COLOR0[3];
+in vec4 cg_v_TEXCOORD0[3];
+out vec4 cg_g_COLOR0;
+out vec4 cg_g_TEXCOORD0;
+
+void gs_passthrough(vec4 position[3], vec4 color[3], vec2 uv[3], int primitive) {
+    for (int i = 0; i < 3; i++) {
+        gl_Position = position[i];
+        cg_g_COLOR0 = color[i];
+        cg_g_TEXCOORD0 = vec4(uv[i], 0.0, 1.0);
+        gl_Layer = primitive % 6;
+        gl_PrimitiveID = primitive;
+        EmitVertex();
+    }
+}
+
+void main() {
+    gs_passthrough(vec4[3](gl_in[0].gl_Position, gl_in[1].gl_Position, gl_in[2].gl_Position), vec4[3](cg_v_COLOR0[0], cg_v_COLOR0[1], cg_v_COLOR0[2]), vec2[3](cg_v_TEXCOORD0[0].xy, cg_v_TEXCOORD0[1].xy, cg_v_TEXCOORD0[2].xy), gl_PrimitiveIDIn);
+}
