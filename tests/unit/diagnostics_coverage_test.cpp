@@ -353,6 +353,40 @@ const Case kCases[] = {
      "float4 main_f(float4 c : TEXCOORD0) : COLOR { bool b = false;\n"
      "  if (b = c.x > 0) return 1; return c; }\n",
      2, "b = c"},
+    // Geometry programs (docs/geometry.md).
+    {"C1300", "glslg", "gs", "MaxVertices=0",
+     "POINT void gs(AttribArray<float4> p : POSITION) {\n  emitVertex(p[0] : POSITION); }\n", 0,
+     nullptr},
+    {"C1301", "glslg", "gs", "",
+     "TRIANGLE\nLINE void gs(AttribArray<float4> p : POSITION) {\n  emitVertex(p[0] : POSITION); "
+     "}\n",
+     2, "LINE"},
+    {"C1302", "glslg", "gs", "",
+     "PATCH_3 void gs(AttribArray<float4> p : POSITION) {\n  emitVertex(p[0] : POSITION); }\n", 1,
+     "PATCH_3"},
+    {"C1303", "glslg", "gs", "",
+     "POINT void gs(AttribArray<float4> p : POSITION,\n  out float4 o : COLOR0) {\n"
+     "  o = p[0]; emitVertex(p[0] : POSITION); }\n",
+     2, nullptr},
+    {"C1304", "glslg", "gs", "",
+     "POINT void gs(AttribArray<float4> p : POSITION,\n  AttribArray<float4> q : DEPTH) {\n"
+     "  emitVertex(p[0] : POSITION); }\n",
+     2, nullptr},
+    {"C1305", "glslg", "gs", "",
+     "POINT void gs(AttribArray<float4> p : POSITION) {\n"
+     "  for (int i = 0; i < 2000; i++) emitVertex(p[0] : POSITION); }\n",
+     1, nullptr},
+    {"C1306", "glslg", "gs", "",
+     "POINT void gs(AttribArray<float4> p : POSITION) {\n  emitVertex(p[0] : POSITION);\n"
+     "  restartStrip(1); }\n",
+     3, "restartStrip"},
+    {"C1307", "spirvg", "gs", "",
+     "POINT void gs(AttribArray<float4> p : POSITION) {\n  emitVertex(p[0] : POSITION, "
+     "p[0].xy : TEXCOORD0);\n  emitVertex(p[0] : POSITION, p[0] : TEXCOORD0); }\n",
+     3, nullptr},
+    {"C3520", "glslg", "gs", "version=120",
+     "POINT void gs(AttribArray<float4> p : POSITION) {\n  emitVertex(p[0] : POSITION); }\n", 0,
+     nullptr},
 };
 
 #undef F
