@@ -117,7 +117,8 @@ struct BuiltinCallEmitter {
         return op(isInt(i) ? spv::OpINotEqual : spv::OpFUnordNotEqual,
                   w.type(w.module.types().boolLike(t)), {arg(i), splat(t, 0)});
     }
-    bool vertex() const { return w.model == spv::ExecutionModelVertex; }
+    // No implicit level of detail outside fragment programs (vertex and geometry: level 0).
+    bool vertex() const { return w.model != spv::ExecutionModelFragment; }
     // Lanes of an integer vector (one lane: an int scalar).
     uint32_t intLanes(uint32_t v, std::vector<uint32_t> l) {
         if (l.size() == 1) return op(spv::OpCompositeExtract, w.intType(), {v, l[0]});
