@@ -247,6 +247,20 @@ case_spirv_binary() {
     # SPIR-V magic number 0x07230203, little-endian.
     expect_rc 0 && [ "$(od -An -tx1 -N4 a.spv | tr -d ' ')" = 03022307 ] || why "a.spv is not SPIR-V"
 }
+# Geometry programs (docs/geometry.md): -profile glslg / spirvg, primitives and the vertex
+# limit from -po, version 1.20 refused (C3520).
+case_geometry_profiles() {
+    cat >g.cg <<'CG'
+void gs(AttribArray<float4> p : POSITION) { emitVertex(p[0] : POSITION); }
+CG
+    cgc -profile glslg -entry gs -po LINE,LINE_OUT,MaxVertices=4 g.cg &&
+        expect_rc 0 && out_has '^layout\(lines\) in;' &&
+        out_has '^layout\(line_strip, max_vertices = 4\) out;' &&
+        cgc -profile spirvg -entry gs -po text g.cg && expect_rc 0 &&
+        out_has 'OpEntryPoint Geometry' && out_has 'OutputVertices 1' &&
+        cgc -profile glslg -entry gs -po version=120 g.cg && expect_rc 1 && err_has 'error C3520' &&
+        cgc -profiles && out_has '^glslg$' && out_has '^spirvg$'
+}
 case_spirv_text() {
     write_vp a.cg
     cgc -profile spirvv -po text a.cg
@@ -645,7 +659,7 @@ for c in help long_help version version_short profiles unknown_option missing_ar
     output_dash_is_stdout output_unwritable compile_error compile_error_stdout listing_file \
     listing_file_success preprocess_define preprocess_define_separate preprocess_undefine \
     include_dir profile_option_version profileopts_long_form spirv_binary spirv_text entry_select \
-    not_implemented_options spirv_optimize spirv_optimize_names glsl_ignores_optimize \
+    geometry_profiles not_implemented_options spirv_optimize spirv_optimize_names glsl_ignores_optimize \
     nowarn_numbers nowarn werror_unreached_function quiet nocode nocode_error cgfx_on_by_default ir \
     compat_warnings werror strict_warns_without_failing werror_compat_warning \
     input_dev_zero input_directory input_fifo input_too_large stdin_too_large input_bom \
