@@ -93,7 +93,10 @@ ir::Instruction* Lowerer::geometryInterfaceVar(bool output, const ir::Type* t, c
 }
 
 ir::Value* Lowerer::gatherGeometryInput(const VarDecl* p) {
-    const ir::Type* t = paramType(p);
+    // The entry's own parameter types (concreteParams_ is the last body lowered's).
+    ParamTypes entryTypes = geometryEntryParamTypes();
+    auto concrete = entryTypes.find(p);
+    const ir::Type* t = concrete != entryTypes.end() ? concrete->second : p->type;
     ir::Instruction* var = interfaceVar(false, t, p->semantic, p->name);
     const ir::Type* varType = var->type()->element();
     if (!t->isArray()) return convertValue(b_.load(var), t);

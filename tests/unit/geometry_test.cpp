@@ -46,6 +46,8 @@ const Program kPrograms[] = {
      "main_volume"},
     {"normals", "gs_normals", 6, "layout(triangles) in;\nlayout(line_strip, max_vertices = 6) out;",
      "main_lines"},
+    {"helper_struct", "gs", 3,
+     "layout(triangles) in;\nlayout(triangle_strip, max_vertices = 3) out;", "main_lines"},
 };
 
 TEST(Geometry, ProgramsCompileToValidGlslAndSpirv) {
