@@ -300,5 +300,29 @@ else
     notok "-o: link target rewritten (mode kept), FIFO written through" "$out$(ls -laR "$out_dir")"
 fi
 
+# A geometry program (--gs; docs/geometry.md): the Toolkit's shrinky on the quad, worked out by
+# hand. The quad's triangles (-1,-1) (1,-1) (1,1) and (-1,-1) (1,1) (-1,1), each vertex coloured
+# (u, v, 0.25, 1) with uv = ((x+1)/2, (y+1)/2), are shrunk halfway toward their centroids
+# (1/3,-1/3) and (-1/3,1/3); the colours stay at the moved vertices. So each centroid (pixels
+# 42,42 and 21,21 of 64x64, clip y up) is still covered, with the mean of its triangle's vertex
+# colours, (2/3, 1/3, 0.25) and (1/3, 2/3, 0.25) (within 0.02: the pixel centre is 0.005 off the
+# centroid and the colour changes by 1 per clip unit there); the centre of the quad, on the
+# diagonal both triangles left, and a corner pixel (2,61) are the clear colour.
+ROOT=$(cd "$(dirname "$0")/../.." && pwd)
+for path in spirv glsl; do
+    out=$(timeout 60 "$CGRENDER" --path $path --vs "$ROOT/tests/geometry/render_stages.cg:main_v" \
+          --gs "$ROOT/tests/geometry/shrinky.cg:gs_shrinky" \
+          --fs "$ROOT/tests/geometry/render_stages.cg:main_f" --set shrinkFactor=0.5 --size 64x64 \
+          --probe 42,42 --probe 21,21 --probe 32,32 --probe 2,61 -o "$SCRATCH/shrinky.$path.png" 2>&1)
+    rc=$?
+    if [ $rc -eq 0 ] && probe_near "$out" 42,42 "0.6667 0.3333 0.25 1" 0.02 &&
+       probe_near "$out" 21,21 "0.3333 0.6667 0.25 1" 0.02 &&
+       probe_near "$out" 32,32 "0 0 0 1" 0.001 && probe_near "$out" 2,61 "0 0 0 1" 0.001; then
+        ok "--gs shrinky ($path): centroids keep their mean colour, the gaps are clear"
+    else
+        notok "--gs shrinky ($path): centroids keep their mean colour, the gaps are clear" "$out"
+    fi
+done
+
 echo "$pass passed, $fail failed"
 [ $fail -eq 0 ]

@@ -37,7 +37,7 @@ TEST(SceneFile, ParsesPassesDrawsAndSettings) {
         "pass shadow\nview light\nformat rgba32f\nsize 128x128\nclear 1,1,1,1\ncull front\n"
         "vs prog.cg:main_v\nfs /abs/prog.cg:main_f\n"
         "draw plane scale=2 translate=0,-1,0 set:Kd=0,1,0\ndraw sphere texcoords=object\n"
-        "pass main\nfs prog.cg:frag\ntexture shadowMap pass:shadow\n"
+        "pass main\nfs prog.cg:frag\ngs geo.cg:gs_shrinky\ntexture shadowMap pass:shadow\n"
         "texture decal image:pics/a.png\ntexture values data:in.exr\nblend alpha\ndepth off\n",
         err);
     ASSERT_TRUE(s) << err;
@@ -63,6 +63,9 @@ TEST(SceneFile, ParsesPassesDrawsAndSettings) {
     EXPECT_EQ(a.draws[1].texcoords, TexcoordMode::Object);
     const Pass& b = s->passes[1];
     EXPECT_TRUE(b.vs.file.empty()); // built-in pass-through
+    EXPECT_TRUE(a.gs.file.empty()); // no geometry program
+    EXPECT_EQ(b.gs.file, "/base/geo.cg");
+    EXPECT_EQ(b.gs.entry, "gs_shrinky");
     ASSERT_EQ(b.textures.size(), 3u);
     EXPECT_EQ(b.textures[2].spec, "data:/base/in.exr");
     EXPECT_EQ(b.textures[0].spec, "pass:shadow");
@@ -115,6 +118,9 @@ TEST(SceneFile, EveryBookSceneParsesAndNamesExistingPrograms) {
             EXPECT_TRUE(fs::exists(p.fs.file)) << e.path() << ": " << p.fs.file;
             if (!p.vs.file.empty()) {
                 EXPECT_TRUE(fs::exists(p.vs.file)) << e.path() << ": " << p.vs.file;
+            }
+            if (!p.gs.file.empty()) {
+                EXPECT_TRUE(fs::exists(p.gs.file)) << e.path() << ": " << p.gs.file;
             }
         }
     }

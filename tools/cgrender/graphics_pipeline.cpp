@@ -52,7 +52,7 @@ VkPipeline createGraphicsPipeline(VkDevice device, const GraphicsPipelineState& 
     cb.pAttachments = &cba;
     VkGraphicsPipelineCreateInfo pi{};
     pi.sType = VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO;
-    pi.stageCount = 2;
+    pi.stageCount = s.stageCount;
     pi.pStages = s.stages;
     pi.pVertexInputState = s.vertexInput ? s.vertexInput : &noVertices;
     pi.pInputAssemblyState = &ia;

@@ -14,7 +14,8 @@
 namespace cgrender {
 
 struct GraphicsPipelineState {
-    const VkPipelineShaderStageCreateInfo* stages = nullptr; // vertex, then fragment
+    const VkPipelineShaderStageCreateInfo* stages = nullptr; // vertex, [geometry,] fragment
+    uint32_t stageCount = 2;
     // Vertex buffers and attributes; null: none (the shader makes its vertices).
     const VkPipelineVertexInputStateCreateInfo* vertexInput = nullptr;
     uint32_t width = 0, height = 0; // viewport and scissor: the whole target

@@ -19,7 +19,8 @@ namespace {
 using namespace cgrender;
 
 const char* kUsage =
-    "usage: cgrender [SCENE_FILE] [--vs FILE:ENTRY] [--fs FILE:ENTRY] [options]\n"
+    "usage: cgrender [SCENE_FILE] [--vs FILE:ENTRY] [--gs FILE:ENTRY] [--fs FILE:ENTRY] "
+    "[options]\n"
     "  --path spirv|glsl     compile through cgc's SPIR-V (default) or cgc's GLSL + glslang\n"
     "                        (glsl:VERSION: that desktop GLSL version, e.g. glsl:330; default "
     "450)\n"
@@ -72,8 +73,8 @@ CommandLine parseArgs(int argc, char** argv) {
             return argv[++i];
         };
         std::string err;
-        if (a == "--vs" || a == "--fs") {
-            ProgramRef& r = a == "--vs" ? c.pass.vs : c.pass.fs;
+        if (a == "--vs" || a == "--fs" || a == "--gs") {
+            ProgramRef& r = a == "--vs" ? c.pass.vs : a == "--fs" ? c.pass.fs : c.pass.gs;
             std::string v = next();
             if (!parseProgramRef(v, r)) usageError("expected FILE:ENTRY, got '" + v + "'");
             c.passGiven = true;

@@ -42,10 +42,9 @@ void initGlslang() {
 
 // `cgcGlsl`: cgc's GLSL, compiled under glslang's relaxed Vulkan rules into `set` (see the
 // top of this file); otherwise cgrender's own Vulkan GLSL, compiled as written.
-std::vector<uint32_t> glslToSpirv(const std::string& glsl, bool vertex, uint32_t set,
+std::vector<uint32_t> glslToSpirv(const std::string& glsl, EShLanguage stage, uint32_t set,
                                   const std::string& what, bool cgcGlsl = true) {
     initGlslang();
-    EShLanguage stage = vertex ? EShLangVertex : EShLangFragment;
     glslang::TShader shader(stage);
     const char* src = glsl.c_str();
     shader.setStrings(&src, 1);
@@ -96,18 +95,20 @@ std::vector<uint32_t> glslToSpirv(const std::string& glsl, bool vertex, uint32_t
 
 std::vector<uint32_t> compileVulkanGlsl(const std::string& glsl, bool vertex,
                                         const std::string& what) {
-    return glslToSpirv(glsl, vertex, 0, what, false);
+    return glslToSpirv(glsl, vertex ? EShLangVertex : EShLangFragment, 0, what, false);
 }
 
-CompiledStage compileStage(const std::string& file, const std::string& entry, bool vertex,
-                           CompilePath path, bool optimize, int glslVersion) {
+namespace {
+
+CompiledStage compileAnyStage(const std::string& file, const std::string& entry, bool vertex,
+                              bool geometry, CompilePath path, bool optimize, int glslVersion) {
     cgc::CompileOptions opts;
     opts.entry = entry;
     if (path == CompilePath::Spirv) {
-        opts.profile = vertex ? "spirvv" : "spirvf";
-        opts.optimize = optimize;
+        opts.profile = geometry ? "spirvg" : vertex ? "spirvv" : "spirvf";
+        opts.optimize = optimize && !geometry; // -O is for spirvv / spirvf
     } else {
-        opts.profile = vertex ? "glslv" : "glslf";
+        opts.profile = geometry ? "glslg" : vertex ? "glslv" : "glslf";
         opts.profileOptions.push_back("version=" + std::to_string(glslVersion));
     }
     std::string name = file.empty() ? "<builtin-vs>" : file;
@@ -119,10 +120,12 @@ CompiledStage compileStage(const std::string& file, const std::string& entry, bo
 
     CompiledStage out;
     out.vertex = vertex;
-    out.descriptorSet = vertex ? 0 : 1;
+    out.geometry = geometry;
+    out.descriptorSet = geometry ? 2 : vertex ? 0 : 1;
     out.reflection = r.reflection;
+    EShLanguage stage = geometry ? EShLangGeometry : vertex ? EShLangVertex : EShLangFragment;
     out.spirv = path == CompilePath::Spirv ? r.spirv
-                                           : glslToSpirv(r.output, vertex, out.descriptorSet, what);
+                                           : glslToSpirv(r.output, stage, out.descriptorSet, what);
     if (out.spirv.empty()) throw std::runtime_error("compiling " + what + " produced no code");
     out.layout = readModuleLayout(out.spirv);
     for (const UniformBlock& b : out.layout.blocks)
@@ -135,6 +138,21 @@ CompiledStage compileStage(const std::string& file, const std::string& entry, bo
             throw std::runtime_error(what + ": sampler " + s.name + " in set " +
                                      std::to_string(s.set));
     return out;
+}
+
+} // namespace
+
+CompiledStage compileStage(const std::string& file, const std::string& entry, bool vertex,
+                           CompilePath path, bool optimize, int glslVersion) {
+    return compileAnyStage(file, entry, vertex, false, path, optimize, glslVersion);
+}
+
+CompiledStage compileGeometryStage(const std::string& file, const std::string& entry,
+                                   CompilePath path, bool optimize, int glslVersion) {
+    if (path == CompilePath::Glsl && glslVersion < 410)
+        throw std::runtime_error("a geometry program on the GLSL path needs glsl:410 or later "
+                                 "(its varyings link by location; docs/geometry.md)");
+    return compileAnyStage(file, entry, false, true, path, optimize, glslVersion);
 }
 
 } // namespace cgrender

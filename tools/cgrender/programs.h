@@ -16,6 +16,7 @@ enum class CompilePath { Spirv, Glsl };
 
 struct CompiledStage {
     bool vertex = true;
+    bool geometry = false;
     std::vector<uint32_t> spirv;
     cgc::Reflection reflection; // cgc's (Cg names, semantics, locations, defaults)
     ModuleLayout layout;        // from the final SPIR-V (block offsets, sampler bindings)
@@ -27,6 +28,11 @@ struct CompiledStage {
 // desktop GLSL version of the GLSL path (glslang compiles it under relaxed Vulkan rules).
 CompiledStage compileStage(const std::string& file, const std::string& entry, bool vertex,
                            CompilePath path, bool optimize, int glslVersion = 450);
+
+// A geometry program (spirvg, or glslg + glslang at version >= 410 so that its varyings carry
+// locations); its resources live in set 2 (docs/geometry.md).
+CompiledStage compileGeometryStage(const std::string& file, const std::string& entry,
+                                   CompilePath path, bool optimize, int glslVersion = 450);
 
 // cgrender's own helper shaders (Vulkan GLSL 4.50, e.g. the multisample texture fill): glslang
 // to SPIR-V 1.0, validated; throws std::runtime_error naming `what` on an error.

@@ -172,14 +172,17 @@ private:
             warnings_.push_back(w);
     }
 
-    const CompiledStage& program(const ProgramRef& ref, bool vertex) {
-        std::string key = (vertex ? "v:" : "f:") + ref.file + ":" + ref.entry;
+    const CompiledStage& program(const ProgramRef& ref, bool vertex, bool geometry = false) {
+        std::string key = (geometry ? "g:" : vertex ? "v:" : "f:") + ref.file + ":" + ref.entry;
         auto it = programs_.find(key);
         if (it != programs_.end()) return it->second;
         it = programs_
-                 .emplace(key,
-                          compileStage(ref.file, ref.file.empty() ? "main_v" : ref.entry, vertex,
-                                       options_.path, options_.optimize, options_.glslVersion))
+                 .emplace(key, geometry
+                                   ? compileGeometryStage(ref.file, ref.entry, options_.path,
+                                                          options_.optimize, options_.glslVersion)
+                                   : compileStage(ref.file, ref.file.empty() ? "main_v" : ref.entry,
+                                                  vertex, options_.path, options_.optimize,
+                                                  options_.glslVersion))
                  .first;
         if (options_.verbose) {
             const ModuleLayout& l = it->second.layout;
@@ -452,7 +455,11 @@ private:
                     std::set<std::string>& givenSettings) {
         const CompiledStage& vs = program(pass.vs, true);
         const CompiledStage& fs = program(pass.fs, false);
-        for (const CompiledStage* st : {&vs, &fs})
+        // Stages by descriptor set: 0 vertex, 1 fragment, 2 geometry (when the pass has one).
+        std::vector<const CompiledStage*> stages{&vs, &fs};
+        if (!pass.gs.file.empty()) stages.push_back(&program(pass.gs, false, true));
+        const uint32_t setCount = uint32_t(stages.size());
+        for (const CompiledStage* st : stages)
             for (const SamplerBinding& s : st->layout.samplers)
                 // Multisample samplers are 2D ones (sampler2DMS, sampler2DMSARRAY, samplerRBUF).
                 if (s.dim == SamplerDim::Rect || s.dim == SamplerDim::Other ||
@@ -464,7 +471,7 @@ private:
         // Textures first: uploading submits work of its own.
         std::set<std::string> matched;
         std::map<std::pair<uint32_t, uint32_t>, std::vector<BoundTexture>> bound;
-        for (const CompiledStage* st : {&vs, &fs})
+        for (const CompiledStage* st : stages)
             for (const SamplerBinding& s : st->layout.samplers)
                 for (uint32_t e = 0; e < s.count; ++e) {
                     BoundTexture t =
@@ -484,13 +491,13 @@ private:
 
         PassTarget& t = target(pass);
 
-        // Descriptor set layouts: set 0 vertex, set 1 fragment.
-        VkDescriptorSetLayout layouts[2];
-        const CompiledStage* stages[2] = {&vs, &fs};
-        for (int i = 0; i < 2; ++i) {
+        // Descriptor set layouts: set 0 vertex, set 1 fragment, set 2 geometry.
+        VkDescriptorSetLayout layouts[3];
+        for (uint32_t i = 0; i < setCount; ++i) {
             std::vector<VkDescriptorSetLayoutBinding> bindings;
-            VkShaderStageFlags flag =
-                i == 0 ? VK_SHADER_STAGE_VERTEX_BIT : VK_SHADER_STAGE_FRAGMENT_BIT;
+            VkShaderStageFlags flag = i == 0   ? VK_SHADER_STAGE_VERTEX_BIT
+                                      : i == 1 ? VK_SHADER_STAGE_FRAGMENT_BIT
+                                               : VK_SHADER_STAGE_GEOMETRY_BIT;
             for (const UniformBlock& b : stages[i]->layout.blocks)
                 bindings.push_back(
                     {b.binding, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, flag, nullptr});
@@ -505,12 +512,12 @@ private:
         }
         VkPipelineLayoutCreateInfo pli{};
         pli.sType = VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO;
-        pli.setLayoutCount = 2;
+        pli.setLayoutCount = setCount;
         pli.pSetLayouts = layouts;
         VkPipelineLayout pipelineLayout;
         CGR_VK(vkCreatePipelineLayout(vk_.device(), &pli, nullptr, &pipelineLayout));
         vk_.own(pipelineLayout);
-        VkPipeline pipeline = createPipeline(pass, vs, fs, pipelineLayout, t.renderPass);
+        VkPipeline pipeline = createPipeline(pass, stages, pipelineLayout, t.renderPass);
 
         // One descriptor set per stage per draw.
         uint32_t draws = uint32_t(pass.draws.size());
@@ -519,12 +526,12 @@ private:
             for (const SamplerBinding& s : st->layout.samplers)
                 (s.texelBuffer() ? texelBufferDescriptors : samplerDescriptors) += s.count;
         VkDescriptorPoolSize sizes[3] = {
-            {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 2 * draws},
+            {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, setCount * draws},
             {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, samplerDescriptors * draws},
             {VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER, texelBufferDescriptors * draws}};
         VkDescriptorPoolCreateInfo pci{};
         pci.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO;
-        pci.maxSets = 2 * draws;
+        pci.maxSets = setCount * draws;
         pci.poolSizeCount = 3;
         pci.pPoolSizes = sizes;
         VkDescriptorPool pool;
@@ -543,7 +550,7 @@ private:
         rbi.pClearValues = clears;
 
         // Fill every draw's uniforms and descriptor sets before recording.
-        std::vector<std::array<VkDescriptorSet, 2>> sets(draws);
+        std::vector<std::array<VkDescriptorSet, 3>> sets(draws);
         for (uint32_t d = 0; d < draws; ++d) {
             const Draw& draw = pass.draws[d];
             SceneState state;
@@ -559,10 +566,10 @@ private:
             VkDescriptorSetAllocateInfo ai{};
             ai.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO;
             ai.descriptorPool = pool;
-            ai.descriptorSetCount = 2;
+            ai.descriptorSetCount = setCount;
             ai.pSetLayouts = layouts;
             CGR_VK(vkAllocateDescriptorSets(vk_.device(), &ai, sets[d].data()));
-            for (int i = 0; i < 2; ++i) {
+            for (uint32_t i = 0; i < setCount; ++i) {
                 std::vector<VkWriteDescriptorSet> writes;
                 std::deque<VkDescriptorBufferInfo> bufferInfos;
                 std::deque<VkDescriptorImageInfo> imageInfos;
@@ -622,8 +629,8 @@ private:
         for (uint32_t d = 0; d < draws; ++d) {
             const Draw& draw = pass.draws[d];
             const MeshBuffers& m = mesh(draw.mesh, draw.texcoords);
-            vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelineLayout, 0, 2,
-                                    sets[d].data(), 0, nullptr);
+            vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelineLayout, 0,
+                                    setCount, sets[d].data(), 0, nullptr);
             VkDeviceSize off = 0;
             vkCmdBindVertexBuffers(cmd, 0, 1, &m.vertices->buffer, &off);
             vkCmdBindIndexBuffer(cmd, m.indices->buffer, 0, VK_INDEX_TYPE_UINT32);
@@ -632,13 +639,15 @@ private:
         vkCmdEndRenderPass(cmd);
     }
 
-    VkPipeline createPipeline(const Pass& pass, const CompiledStage& vs, const CompiledStage& fs,
+    VkPipeline createPipeline(const Pass& pass, const std::vector<const CompiledStage*>& programs,
                               VkPipelineLayout layout, VkRenderPass renderPass) {
-        VkPipelineShaderStageCreateInfo stages[2]{};
-        const CompiledStage* programs[2] = {&vs, &fs};
-        for (int i = 0; i < 2; ++i) {
+        const CompiledStage& vs = *programs[0];
+        VkPipelineShaderStageCreateInfo stages[3]{};
+        for (size_t i = 0; i < programs.size(); ++i) {
             stages[i].sType = VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO;
-            stages[i].stage = i == 0 ? VK_SHADER_STAGE_VERTEX_BIT : VK_SHADER_STAGE_FRAGMENT_BIT;
+            stages[i].stage = i == 0   ? VK_SHADER_STAGE_VERTEX_BIT
+                              : i == 1 ? VK_SHADER_STAGE_FRAGMENT_BIT
+                                       : VK_SHADER_STAGE_GEOMETRY_BIT;
             stages[i].module = vk_.createShaderModule(programs[i]->spirv);
             stages[i].pName = "main"; // both paths name the entry point "main"
         }
@@ -661,6 +670,7 @@ private:
         const PassTarget& t = targets_.at(pass.name);
         GraphicsPipelineState state;
         state.stages = stages;
+        state.stageCount = uint32_t(programs.size());
         state.vertexInput = &vi;
         state.width = t.width;
         state.height = t.height;

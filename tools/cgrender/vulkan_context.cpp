@@ -97,6 +97,8 @@ VulkanContext::VulkanContext(const std::string& wanted) {
         supported.shaderSampledImageArrayDynamicIndexing;
     // User clip planes (CLPV, CLP0..CLP5: the ClipDistance built-in).
     enabled.shaderClipDistance = supported.shaderClipDistance;
+    // Geometry programs (--gs, `gs` in scene files; docs/geometry.md).
+    enabled.geometryShader = supported.geometryShader;
     // Cube array textures (samplerCUBEARRAY: SPIR-V SampledCubeArray, CUBE_ARRAY views); the
     // renderer refuses a cube array texture when the device lacks it.
     enabled.imageCubeArray = supported.imageCubeArray;

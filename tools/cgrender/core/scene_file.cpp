@@ -221,9 +221,9 @@ private:
             return fail("unknown scene directive '" + k +
                         "' (pass directives come after 'pass NAME')");
         }
-        if (k == "vs" || k == "fs") {
+        if (k == "vs" || k == "fs" || k == "gs") {
             if (!wantArgs(w, 1)) return false;
-            ProgramRef& r = k == "vs" ? pass_->vs : pass_->fs;
+            ProgramRef& r = k == "vs" ? pass_->vs : k == "fs" ? pass_->fs : pass_->gs;
             if (!parseProgramRef(w[1], r)) return fail("expected FILE:ENTRY, got '" + w[1] + "'");
             r.file = joinPath(baseDir_, r.file);
             return true;

@@ -41,6 +41,7 @@ enum class CullMode { None, Back, Front };
 struct Pass {
     std::string name = "main";
     ProgramRef vs, fs;
+    ProgramRef gs; // optional geometry program (file empty: none; docs/geometry.md)
     TargetFormat format = TargetFormat::RGBA8;
     int width = 0, height = 0; // 0: the scene's size
     float clear[4] = {0, 0, 0, 1};
