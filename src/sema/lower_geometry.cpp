@@ -161,6 +161,16 @@ void Lowerer::lowerGeometryCall(CallExpr* e) {
 }
 
 void Lowerer::finishGeometryLayout() {
+    // emitVertex has no place for a semantic modifier: an output takes the interpolation of
+    // the input of its semantic (`AttribArray<float4> c : COLOR0.FLAT` makes COLOR0 flat on
+    // both sides), which the fragment program's input must match.
+    for (ir::Instruction* out : m_.globals()) {
+        if (out->space() != ir::AddressSpace::Output) continue;
+        for (const ir::Instruction* in : m_.globals())
+            if (in->space() == ir::AddressSpace::Input &&
+                in->interface().semantic == out->interface().semantic)
+                m_.interfaceOf(out).interpolation = in->interface().interpolation;
+    }
     ir::GeometryLayout layout = sema_.geometry;
     if (layout.maxVertices == 0) {
         int components = 0;

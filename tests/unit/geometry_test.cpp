@@ -140,6 +140,36 @@ TEST(Geometry, VertexLimitFromOptionsOrCount) {
     EXPECT_NE(dumped.ir.find("emit_vertex"), std::string::npos) << dumped.ir;
 }
 
+// Point input and output, every per-vertex input kind: a float3 POSITION, PSIZE in and out,
+// FOG (a float4 varying), an int TEXCOORD (flat), COLOR0.FLAT (its output flat as well),
+// INSTANCEID in and VIEWPORTINDEX out.
+TEST(Geometry, InputAndOutputKinds) {
+    const char* src =
+        "POINT POINT_OUT void gs(AttribArray<float3> p : POSITION, AttribArray<float> ps : PSIZE,\n"
+        "    AttribArray<float> fog : FOG, AttribArray<int2> id : TEXCOORD3,\n"
+        "    AttribArray<float4> c : COLOR0.FLAT, int prim : INSTANCEID) {\n"
+        "  emitVertex(float4(p[0], 1) : POSITION, ps[0] * 2 : PSIZE, fog[0] : FOG,\n"
+        "             id[0] : TEXCOORD3, c[0] : COLOR0, prim : VIEWPORTINDEX); }\n";
+    for (const char* version : {"150", "410"}) {
+        auto r = CgCompile("glslg", "gs").version(version).run(src);
+        ASSERT_TRUE(r.success) << r.diagnosticText;
+        auto check = cgc::test::compileGeometryGlsl(r.output);
+        EXPECT_TRUE(check.ok) << check.log << r.output;
+        for (const char* line :
+             {"flat in vec4 cg_v_COLOR0[1];", "flat out vec4 cg_g_COLOR0;", "in vec4 cg_v_FOG[1];",
+              "flat out ivec2 cg_g_TEXCOORD3;", "gl_in[0].gl_PointSize", "gl_PointSize = ",
+              "gl_ViewportIndex = prim;", "gl_PrimitiveIDIn", "gl_in[0].gl_Position.xyz"})
+            EXPECT_NE(r.output.find(line), std::string::npos) << line << "\n" << r.output;
+    }
+    EXPECT_NE(CgCompile("glslg", "gs").run(src).output.find("GL_ARB_viewport_array"),
+              std::string::npos);
+    auto s = CgCompile("spirvg", "gs").profileOption("text").run(src);
+    ASSERT_TRUE(s.success) << s.diagnosticText;
+    for (const char* word : {"BuiltIn ViewportIndex", "BuiltIn PrimitiveId", "BuiltIn PointSize",
+                             "Capability MultiViewport", "InputPoints", "OutputPoints"})
+        EXPECT_NE(s.output.find(word), std::string::npos) << word << "\n" << s.output;
+}
+
 TEST(Geometry, Diagnostics) {
     std::string shrinky = programFile("shrinky");
     // The geometry program for a vertex profile; emitVertex in a fragment program.
