@@ -170,6 +170,27 @@ TEST(Geometry, InputAndOutputKinds) {
         EXPECT_NE(s.output.find(word), std::string::npos) << word << "\n" << s.output;
 }
 
+// Cg_language, "Overloading Of Functions By Profile": glslg's own version wins over the `gs`
+// wildcard, which wins over the open-profile one; `vs` / `ps` versions are for other stages.
+TEST(Geometry, ProfileNamesSelectAFunctionsVersion) {
+    const char* src = "float shade() { return 0.125; }\n"
+                      "gs float shade() { return 0.25; }\n"
+                      "glslg float shade() { return 0.5; }\n"
+                      "float level() { return 0.0625; }\n"
+                      "gs float level() { return 0.375; }\n"
+                      "ps float level() { return 0.75; }\n"
+                      "TRIANGLE void gs(AttribArray<float4> p : POSITION) {\n"
+                      "  emitVertex(p[0] * shade() * level() : POSITION); }\n";
+    auto r = CgCompile("glslg", "gs").run(src);
+    ASSERT_TRUE(r.success) << r.diagnosticText;
+    EXPECT_NE(r.output.find("0.5"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("0.375"), std::string::npos) << r.output;
+    for (const char* other : {"0.125", "0.25", "0.0625", "0.75"})
+        EXPECT_EQ(r.output.find(other), std::string::npos) << other << "\n" << r.output;
+    auto s = CgCompile("spirvg", "gs").run(src); // spirvg: the gs wildcard, not glslg's
+    EXPECT_TRUE(s.success) << s.diagnosticText;
+}
+
 TEST(Geometry, Diagnostics) {
     std::string shrinky = programFile("shrinky");
     // The geometry program for a vertex profile; emitVertex in a fragment program.
