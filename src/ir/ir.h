@@ -267,6 +267,9 @@ public:
     ParamDirection paramDirection(size_t i) const { return directions_.at(i); }
     Block* body() const { return body_; }
     bool isEntryPoint() const { return isEntry_; }
+    // A helper that spells out a library function (passes/builtin_polyfill.h): its name is the
+    // backends' own (`cg_lit`), kept as is, and helpers of one name are overloads.
+    bool isLibraryHelper() const { return isLibraryHelper_; }
 
 private:
     friend class Module;
@@ -276,6 +279,7 @@ private:
     std::vector<ParamDirection> directions_;
     Block* body_ = nullptr;
     bool isEntry_ = false;
+    bool isLibraryHelper_ = false;
 };
 
 enum class Stage : uint8_t { Vertex, Fragment };
@@ -304,6 +308,7 @@ public:
                              const std::vector<std::pair<const Type*, ParamDirection>>& params,
                              const std::vector<std::string>& paramNames);
     void setEntryPoint(Function* f);
+    void markLibraryHelper(Function* f) { f->isLibraryHelper_ = true; }
 
     Constant* constant(const Type* t, std::vector<double> components);
     Constant* splatConstant(const Type* t, double v);

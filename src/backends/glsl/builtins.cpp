@@ -1,23 +1,26 @@
 // Builtin lowerings (see builtins.h). The cg_* helpers they emit are in builtin_helpers.cpp,
-// which builtins a target cannot express in builtins_unsupported.cpp.
+// which builtins a target cannot express in builtins_unsupported.cpp. What Cg means
+// independent of the target (lit, Cg's smoothstep, log10, ldexp, isfinite, floatToIntBits,
+// inverse, fmod, and where GLSL lacks them transpose, determinant, the bit operations and the
+// Appendix B pack formulas) is raise's BuiltinPolyfill pass (ir/passes/builtin_polyfill.h,
+// switched on per version by polyfillsFor below): those calls arrive as cg_* helper functions.
 //
 // Decisions, per Cg function (reference: shared/cg-docs/reference/<name>.txt):
 //   atan2(y, x)   -> atan(y, x)            rsqrt -> inversesqrt     frac -> fract (x - floor x)
 //   lerp(a, b, w) -> mix(a, b, w)          saturate(x) -> clamp(x, 0.0, 1.0)
-//   fmod(x, y)    -> cg_fmod: x - y * trunc(x / y) (sign of x; GLSL mod() uses floor)
+//   fmod(x, y)    -> cg_fmod (BuiltinPolyfill; sign of x, GLSL mod() uses floor)
 //   mod(x, y)     -> mod (GLSL's spelling leaking into Cg, warning C7503: floor's meaning)
-//   smoothstep    -> cg_smoothstep: Cg's formula, defined also for a > b (GLSL's is not)
+//   smoothstep    -> cg_smoothstep (BuiltinPolyfill), defined also for a > b (GLSL's is not)
 //   step(a, x)    -> step(a, x): same argument order (1 where x >= a)
-//   lit           -> cg_lit, lit.txt's reference implementation
+//   lit           -> cg_lit (BuiltinPolyfill), lit.txt's reference implementation
 //   round         -> roundEven at 1.30+ / ES 3.00 (Cg: nearest-even on profiles with a
 //                    native round), floor(x + 0.5) before (Cg: "round-to-nearest up" on
 //                    profiles without one)
 //   trunc, isnan, isinf, sinh, cosh, tanh, modf: GLSL's at 1.30+ / ES 3.00, else helpers
 //                    (cg_trunc = sign(x) * floor(abs(x)); cg_isnan = x != x, which an
 //                    optimising driver may fold; isinf = abs(x) > FLT_MAX)
-//   isfinite      -> abs(x) <= FLT_MAX (false for inf and NaN)
-//   log10(x)      -> log2(x) * 0.30103 (1 / log2(10))
-//   ldexp(x, n)   -> x * exp2(n) (Cg's n is a float; GLSL's ldexp wants an int)
+//   isfinite, log10, ldexp -> BuiltinPolyfill: abs(x) <= FLT_MAX, log2(x) * 0.30103,
+//                    x * exp2(n) (Cg's n is a float; GLSL's ldexp wants an int)
 //   frexp(x, e)   -> cg_frexp (exponent as float): frexp + conversion at 4.00+, else
 //                    computed from log2 with a correction step; 0 -> (0, 0)
 //   sincos(a,s,c) -> s = sin(a); c = cos(a);
@@ -29,24 +32,25 @@
 //   all/any on float/int -> all(bvecN(x)); on a scalar bool(x)
 //   mul(M, v) -> v * m   mul(v, M) -> m * v   mul(A, B) -> b * a   (docs/matrices.md)
 //   transpose -> transpose (1.20+ / ES 3.00) else cg_transpose; determinant ->
-//                determinant (1.50+ / ES 3.00) else cg_determinant
+//                determinant (1.50+ / ES 3.00) else cg_determinant (BuiltinPolyfill)
 //   ddx/ddy/fwidth -> dFdx/dFdy/fwidth (+ GL_OES_standard_derivatives on ES 1.00)
 //   clip(x)   -> if (any(lessThan(x, vecN(0.0)))) discard;     debug(x) -> nothing
 //   bitCount, bitfieldExtract/Insert/Reverse, findLSB, findMSB -> GLSL's at 4.00 / ES 3.10;
-//                    cg_* helpers of integer bit operations at 1.30-3.30 / ES 3.00; before:
+//                    BuiltinPolyfill's cg_* helpers at 1.30-3.30 / ES 3.00; before:
 //                    C3004 (no bit operations). bitfieldExtract/Insert follow gpu_shader5
 //                    (sign-extended int extract, insert masked to its width; the .txt pages'
 //                    sketches shift by offset - 1 and leave insert unmasked:
 //                    docs/stdlib-accuracy.md)
 //   floatToRawIntBits -> floatBitsToInt, intBitsToFloat -> intBitsToFloat, floatToIntBits ->
-//                    cg_floatToIntBits (NaN -> 0x7fc00000): 3.30 / ES 3.00, before C3004
+//                    cg_floatToIntBits (BuiltinPolyfill; NaN -> 0x7fc00000): 3.30 / ES 3.00,
+//                    before C3004
 //   pack_2half/unpack_2half -> uintBitsToFloat(packHalf2x16(a)) / unpackHalf2x16(
 //                floatBitsToUint(a)): 4.20 / ES 3.00; emulated before (glsl_pack_emulation.h)
-//   pack_2ushort, pack_4byte, pack_4ubyte, unpack_*: Appendix B's formulas as cg_* helpers
+//   pack_2ushort, pack_4byte, pack_4ubyte, unpack_*: Appendix B's formulas (BuiltinPolyfill)
 //                (pack_4byte is biased by 128, not GLSL's two's-complement packSnorm4x8;
 //                round = roundEven): 3.30 / ES 3.00; float arithmetic before (C7208)
-//   inverse   -> cg_inverse: adjugate / determinant (every version; GLSL's inverse is
-//                undefined for a singular matrix, Cg's gives inf/NaN)
+//   inverse   -> cg_inverse (BuiltinPolyfill): adjugate / determinant (every version; GLSL's
+//                inverse is undefined for a singular matrix, Cg's gives inf/NaN)
 // Textures (1.30+ / ES 3.00: the overloaded texture*() family; before: texture2D & co):
 //   tex1D/2D/3D/CUBE/RECT(s, t)  -> texture(s, t) / texture1D, texture2D, texture3D,
 //                                   textureCube, texture2DRect
@@ -218,6 +222,19 @@ R emulatedPack(Call& c) {
     return c.fn(helper, {c.arg(0)});
 }
 
+// A function raise's BuiltinPolyfill pass replaces on every GLSL target (polyfillsFor): no
+// GLSL spelling of its own, so a call left here is a module printed without raise.
+R polyfilled(Call& c) {
+    return Expr("0 /* " + std::string(builtinName(c.inst.builtin())) + ": not polyfilled */",
+                kPostfix, true);
+}
+
+// pack_2ushort & co: float-arithmetic helpers before 3.30, BuiltinPolyfill's cg_* after.
+R emulatedPackOrPolyfilled(Call& c) {
+    if (auto e = emulatedPack(c)) return e;
+    return polyfilled(c);
+}
+
 R direct(Call& c, const char* name) {
     return c.all(name);
 }
@@ -247,16 +264,16 @@ R hyperbolic(Call& c, const char* name) {
     return c.fn(simpleHelper(c.ctx, "cg_" + n, c.type(0), "@ x", body), {c.arg(0)});
 }
 
-// The float FLT_MAX literal used by isinf / isfinite.
+// The float FLT_MAX literal used by isinf.
 const char* kFltMax = "3.40282347e+38";
 
-R finiteTest(Call& c, bool isInfTest) {
+// isinf before GLSL 1.30: abs(x) > FLT_MAX.
+R infTest(Call& c) {
     const Type* ty = c.type(0);
     Expr absx = c.fn("abs", {c.arg(0)});
-    if (ty->isScalar())
-        return binaryExpr(absx, isInfTest ? ">" : "<=", Expr(kFltMax, kPostfix, true), kRelational);
+    if (ty->isScalar()) return binaryExpr(absx, ">", Expr(kFltMax, kPostfix, true), kRelational);
     Expr limit(c.floatTn(ty) + "(" + kFltMax + ")", kPostfix, true);
-    return c.fn(isInfTest ? "greaterThan" : "lessThanEqual", {absx, limit});
+    return c.fn("greaterThan", {absx, limit});
 }
 
 std::string textureName(Call& c, const char* legacy, const char* modern = "texture") {
@@ -458,15 +475,13 @@ constexpr Lowering kLowerings[] = {
     {BuiltinFn::Degrees, [](Call& c) -> R { return direct(c, "degrees"); }},
     {BuiltinFn::Determinant,
      [](Call& c) -> R {
-         const Type* m = c.type(0);
-         if (m->rows() == 1) return c.fn("float", {c.arg(0)});
-         if (c.t.determinantFn()) return direct(c, "determinant");
-         return c.fn(requireDeterminant(c.ctx, m), {c.arg(0)});
+         if (c.type(0)->rows() == 1) return c.fn("float", {c.arg(0)});
+         return direct(c, "determinant");
      }},
     {BuiltinFn::Exp, [](Call& c) -> R { return direct(c, "exp"); }},
     {BuiltinFn::Exp2, [](Call& c) -> R { return direct(c, "exp2"); }},
     {BuiltinFn::Floor, [](Call& c) -> R { return direct(c, "floor"); }},
-    {BuiltinFn::Fmod, [](Call& c) -> R { return c.all(requireFmodHelper(c.ctx, c.type(0))); }},
+    {BuiltinFn::Fmod, polyfilled},
     {BuiltinFn::Frac, [](Call& c) -> R { return direct(c, "fract"); }},
     {BuiltinFn::Frexp,
      [](Call& c) -> R {
@@ -475,11 +490,11 @@ constexpr Lowering kLowerings[] = {
          Expr e = c.out(1);
          return c.withWrites(c.fn(name, {x, e}));
      }},
-    {BuiltinFn::IsFinite, [](Call& c) -> R { return finiteTest(c, false); }},
+    {BuiltinFn::IsFinite, polyfilled},
     {BuiltinFn::IsInf,
      [](Call& c) -> R {
          if (c.t.nanInfFns()) return direct(c, "isinf");
-         return finiteTest(c, true);
+         return infTest(c);
      }},
     {BuiltinFn::IsNan,
      [](Call& c) -> R {
@@ -490,27 +505,12 @@ constexpr Lowering kLowerings[] = {
              ty->isScalar() ? "    return x != x;\n" : "    return notEqual(x, x);\n";
          return c.fn(simpleHelper(c.ctx, "cg_isnan", ty, "@ x", body, B), {c.arg(0)});
      }},
-    {BuiltinFn::Ldexp,
-     [](Call& c) -> R {
-         return binaryExpr(c.arg(0), "*", c.fn("exp2", {c.arg(1)}), kMultiplicative);
-     }},
+    {BuiltinFn::Ldexp, polyfilled},
     {BuiltinFn::Lerp, [](Call& c) -> R { return direct(c, "mix"); }},
-    {BuiltinFn::Lit,
-     [](Call& c) -> R {
-         c.ctx.helpers.add("cg_lit",
-                           "vec4 cg_lit(float NdotL, float NdotH, float m) {\n"
-                           "    float specular = (NdotL > 0.0) ? pow(max(0.0, NdotH), m) : 0.0;\n"
-                           "    return vec4(1.0, max(0.0, NdotL), specular, 1.0);\n"
-                           "}\n");
-         return c.all("cg_lit");
-     }},
+    {BuiltinFn::Lit, polyfilled},
     {BuiltinFn::Log, [](Call& c) -> R { return direct(c, "log"); }},
     {BuiltinFn::Log2, [](Call& c) -> R { return direct(c, "log2"); }},
-    {BuiltinFn::Log10,
-     [](Call& c) -> R {
-         return binaryExpr(c.fn("log2", {c.arg(0)}), "*", c.lit(0.30102999566398120),
-                           kMultiplicative);
-     }},
+    {BuiltinFn::Log10, polyfilled},
     {BuiltinFn::Max, [](Call& c) -> R { return intAware(c, "max"); }},
     {BuiltinFn::Min, [](Call& c) -> R { return intAware(c, "min"); }},
     {BuiltinFn::Modf,
@@ -556,21 +556,12 @@ constexpr Lowering kLowerings[] = {
          return std::nullopt;
      }},
     {BuiltinFn::Sinh, [](Call& c) -> R { return hyperbolic(c, "sinh"); }},
-    {BuiltinFn::Smoothstep,
-     [](Call& c) -> R {
-         return c.all(simpleHelper(c.ctx, "cg_smoothstep", c.type(2), "@ a, @ b, @ x",
-                                   "    @ t = clamp((x - a) / (b - a), 0.0, 1.0);\n"
-                                   "    return t * t * (3.0 - 2.0 * t);\n"));
-     }},
+    {BuiltinFn::Smoothstep, polyfilled},
     {BuiltinFn::Sqrt, [](Call& c) -> R { return direct(c, "sqrt"); }},
     {BuiltinFn::Step, [](Call& c) -> R { return direct(c, "step"); }},
     {BuiltinFn::Tan, [](Call& c) -> R { return direct(c, "tan"); }},
     {BuiltinFn::Tanh, [](Call& c) -> R { return hyperbolic(c, "tanh"); }},
-    {BuiltinFn::Transpose,
-     [](Call& c) -> R {
-         if (c.t.transposeFn()) return direct(c, "transpose");
-         return c.fn(requireTranspose(c.ctx, c.type(0)), {c.arg(0)});
-     }},
+    {BuiltinFn::Transpose, [](Call& c) -> R { return direct(c, "transpose"); }},
     {BuiltinFn::Trunc, [](Call& c) -> R { return c.all(requireTrunc(c.ctx, c.type(0))); }},
     {BuiltinFn::Cross, [](Call& c) -> R { return direct(c, "cross"); }},
     {BuiltinFn::Distance, [](Call& c) -> R { return direct(c, "distance"); }},
@@ -585,42 +576,16 @@ constexpr Lowering kLowerings[] = {
     {BuiltinFn::Normalize, [](Call& c) -> R { return direct(c, "normalize"); }},
     {BuiltinFn::Reflect, [](Call& c) -> R { return direct(c, "reflect"); }},
     {BuiltinFn::Refract, [](Call& c) -> R { return direct(c, "refract"); }},
-    {BuiltinFn::BitCount,
-     [](Call& c) -> R {
-         if (nativeBitFns(c.t)) return direct(c, "bitCount");
-         return c.all(requireBitCount(c.ctx, c.type(0)));
-     }},
-    {BuiltinFn::BitfieldExtract,
-     [](Call& c) -> R {
-         if (nativeBitFns(c.t)) return direct(c, "bitfieldExtract");
-         return c.all(requireBitfieldExtract(c.ctx, c.type(0)));
-     }},
-    {BuiltinFn::BitfieldInsert,
-     [](Call& c) -> R {
-         if (nativeBitFns(c.t)) return direct(c, "bitfieldInsert");
-         return c.all(requireBitfieldInsert(c.ctx, c.type(0)));
-     }},
-    {BuiltinFn::BitfieldReverse,
-     [](Call& c) -> R {
-         if (nativeBitFns(c.t)) return direct(c, "bitfieldReverse");
-         return c.all(requireBitfieldReverse(c.ctx, c.type(0)));
-     }},
-    {BuiltinFn::FindLSB,
-     [](Call& c) -> R {
-         if (nativeBitFns(c.t)) return direct(c, "findLSB");
-         return c.all(requireFindLSB(c.ctx, c.type(0)));
-     }},
-    {BuiltinFn::FindMSB,
-     [](Call& c) -> R {
-         if (nativeBitFns(c.t)) return direct(c, "findMSB");
-         return c.all(requireFindMSB(c.ctx, c.type(0)));
-     }},
-    {BuiltinFn::FloatToIntBits,
-     [](Call& c) -> R { return c.all(requireFloatToIntBits(c.ctx, c.type(0))); }},
+    {BuiltinFn::BitCount, [](Call& c) -> R { return direct(c, "bitCount"); }},
+    {BuiltinFn::BitfieldExtract, [](Call& c) -> R { return direct(c, "bitfieldExtract"); }},
+    {BuiltinFn::BitfieldInsert, [](Call& c) -> R { return direct(c, "bitfieldInsert"); }},
+    {BuiltinFn::BitfieldReverse, [](Call& c) -> R { return direct(c, "bitfieldReverse"); }},
+    {BuiltinFn::FindLSB, [](Call& c) -> R { return direct(c, "findLSB"); }},
+    {BuiltinFn::FindMSB, [](Call& c) -> R { return direct(c, "findMSB"); }},
+    {BuiltinFn::FloatToIntBits, polyfilled},
     {BuiltinFn::FloatToRawIntBits, [](Call& c) -> R { return direct(c, "floatBitsToInt"); }},
     {BuiltinFn::IntBitsToFloat, [](Call& c) -> R { return direct(c, "intBitsToFloat"); }},
-    {BuiltinFn::Inverse,
-     [](Call& c) -> R { return c.fn(requireInverse(c.ctx, c.type(0)), {c.arg(0)}); }},
+    {BuiltinFn::Inverse, polyfilled},
     {BuiltinFn::Pack2Half,
      [](Call& c) -> R {
          if (auto e = emulatedPack(c)) return e;
@@ -631,41 +596,12 @@ constexpr Lowering kLowerings[] = {
          if (auto e = emulatedPack(c)) return e;
          return c.fn("unpackHalf2x16", {c.fn("floatBitsToUint", {c.arg(0)})});
      }},
-    {BuiltinFn::Pack2Ushort,
-     [](Call& c) -> R {
-         if (auto e = emulatedPack(c)) return e;
-         return c.all(requirePack(c.ctx, "cg_pack_2ushort", 2, "65535.0 * clamp(a, 0.0, 1.0)"));
-     }},
-    {BuiltinFn::Unpack2Ushort,
-     [](Call& c) -> R {
-         if (auto e = emulatedPack(c)) return e;
-         return c.all(requireUnpack(c.ctx, "cg_unpack_2ushort", 2,
-                                    "vec2(uvec2(v, v >> 16u) & 0xFFFFu) / 65535.0"));
-     }},
-    {BuiltinFn::Pack4Byte,
-     [](Call& c) -> R {
-         if (auto e = emulatedPack(c)) return e;
-         return c.all(requirePack(c.ctx, "cg_pack_4byte", 4,
-                                  "127.0 * clamp(a, -128.0 / 127.0, 1.0) + 128.0"));
-     }},
-    {BuiltinFn::Unpack4Byte,
-     [](Call& c) -> R {
-         if (auto e = emulatedPack(c)) return e;
-         return c.all(requireUnpack(
-             c.ctx, "cg_unpack_4byte", 4,
-             "(vec4((uvec4(v) >> uvec4(0u, 8u, 16u, 24u)) & 0xFFu) - 128.0) / 127.0"));
-     }},
-    {BuiltinFn::Pack4Ubyte,
-     [](Call& c) -> R {
-         if (auto e = emulatedPack(c)) return e;
-         return c.all(requirePack(c.ctx, "cg_pack_4ubyte", 4, "255.0 * clamp(a, 0.0, 1.0)"));
-     }},
-    {BuiltinFn::Unpack4Ubyte,
-     [](Call& c) -> R {
-         if (auto e = emulatedPack(c)) return e;
-         return c.all(requireUnpack(c.ctx, "cg_unpack_4ubyte", 4,
-                                    "vec4((uvec4(v) >> uvec4(0u, 8u, 16u, 24u)) & 0xFFu) / 255.0"));
-     }},
+    {BuiltinFn::Pack2Ushort, emulatedPackOrPolyfilled},
+    {BuiltinFn::Unpack2Ushort, emulatedPackOrPolyfilled},
+    {BuiltinFn::Pack4Byte, emulatedPackOrPolyfilled},
+    {BuiltinFn::Unpack4Byte, emulatedPackOrPolyfilled},
+    {BuiltinFn::Pack4Ubyte, emulatedPackOrPolyfilled},
+    {BuiltinFn::Unpack4Ubyte, emulatedPackOrPolyfilled},
     {BuiltinFn::Tex1D,
      [](Call& c) -> R {
          if (isShadow(c) && c.overload() == 1)
@@ -876,6 +812,17 @@ constexpr bool loweringsInOrder() {
 static_assert(loweringsInOrder(), "kLowerings must list the builtins in builtins.def order");
 
 } // namespace
+
+passes::BuiltinPolyfillConfig polyfillsFor(const Target& t) {
+    passes::BuiltinPolyfillConfig c;
+    c.lit = c.smoothstep = c.log10 = c.ldexp = c.isfinite = true;
+    c.floatToIntBits = c.inverse = c.fmod = true;
+    c.determinant = !t.determinantFn();
+    c.transpose = !t.transposeFn();
+    c.bitfieldOps = !nativeBitFns(t);
+    c.packUnpack = t.bitsToFloat(); // before: glsl_pack_emulation.h
+    return c;
+}
 
 std::optional<Expr> lowerBuiltin(FunctionPrinter& fp, const Instruction& inst) {
     auto index = static_cast<size_t>(inst.builtin());

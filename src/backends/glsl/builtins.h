@@ -10,6 +10,7 @@
 #pragma once
 
 #include "glsl_emit.h"
+#include "ir/passes/builtin_polyfill.h"
 #include "printer.h"
 
 #include <optional>
@@ -20,6 +21,10 @@ namespace cgc::glsl {
 // Prints one Builtin instruction; returns its value, or nullopt when it printed
 // statements instead (sincos, clip, debug).
 std::optional<Expr> lowerBuiltin(FunctionPrinter& fp, const ir::Instruction& inst);
+
+// The library functions raise spells out for `t` (ir/passes/builtin_polyfill.h): those GLSL
+// has no function of the Cg meaning for.
+ir::passes::BuiltinPolyfillConfig polyfillsFor(const Target& t);
 
 // Why `inst` cannot be printed for `t` (empty: it can). Stage rules included. `shadow`: the
 // lookup compares (its sampler will be a shadow sampler, passes/shadow_samplers.h).

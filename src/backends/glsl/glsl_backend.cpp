@@ -24,6 +24,7 @@
 #include "glsl_names.h"
 #include "printer.h"
 
+#include <algorithm>
 #include <functional>
 #include <unordered_set>
 
@@ -107,6 +108,10 @@ GlslOutput print(Module& m, const Target& t) {
     EmitContext ctx(m, t);
     std::vector<std::string> interfaceDecls = planInterface(ctx);
     std::vector<const Function*> order = printOrder(m);
+    // Library helpers (passes/builtin_polyfill.h) first, with the printer's own cg_* helpers:
+    // they call no user function.
+    std::stable_partition(order.begin(), order.end(),
+                          [](const Function* f) { return f->isLibraryHelper(); });
 
     std::vector<const Type*> structs;
     std::unordered_set<const Type*> seenTypes;
@@ -144,10 +149,14 @@ GlslOutput print(Module& m, const Target& t) {
             ctx.globalName[g] = ctx.names.claim(g->name(), "g");
     }
     // Function names in definition order (so the first of two overloads keeps the name).
+    // Library helpers (passes/builtin_polyfill.h) keep theirs, in this backend's own cg_
+    // namespace, as GLSL overloads.
     std::unordered_set<const Function*> printed(order.begin(), order.end());
     for (const Function* f : m.functions())
         if (printed.count(f))
-            ctx.functionName[f] = f->isEntryPoint() ? "main" : ctx.names.claim(f->name(), "f");
+            ctx.functionName[f] = f->isEntryPoint()      ? "main"
+                                  : f->isLibraryHelper() ? f->name()
+                                                         : ctx.names.claim(f->name(), "f");
 
     // ---- Print
     std::vector<std::string> functionTexts;

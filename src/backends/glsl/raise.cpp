@@ -32,9 +32,12 @@
 //      (ES 3.00: sampler1DARRAY a sampler2DArray likewise);
 //      after ShadowSamplers, which classifies the Cg 1D forms (sampler1DShadow becomes
 //      sampler2DShadow); reflection keeps the Cg type (RaisedModule::cgTypes).
+//   5. BuiltinPolyfill (ir/passes/builtin_polyfill.h): the library functions GLSL has no
+//      function of the Cg meaning for become cg_* helper functions (builtins.cpp polyfillsFor).
 // Each pass that replaces globals reports old -> new; raise keeps one map from every
 // replaced global to the global that holds its value at the end (RaisedModule::
 // replacedGlobals), updated as each pass runs, rather than composing the maps afterwards.
+#include "builtins.h"
 #include "glsl_backend.h"
 #include "glsl_interface.h"
 #include "ir/passes/clip_distances.h"
@@ -135,6 +138,7 @@ RaisedModule raise(Module& m, const Target& t) {
         sc.arrays = t.modern(); // ES 3.00: sampler1DARRAY as sampler2DArray
         passes::Sampler1DAs2D(m, sc);
     }
+    passes::BuiltinPolyfill(m, polyfillsFor(t));
     return raised;
 }
 

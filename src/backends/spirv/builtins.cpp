@@ -4,12 +4,12 @@
 //   fmod -> OpFRem (sign of x, = x - y * trunc(x / y))   frac -> Fract (x - floor x)
 //   mod (GLSL's, C7503) -> OpFMod (sign of y, = x - y * floor(x / y))
 //   lerp -> FMix (scalar weight splatted)    saturate -> FClamp(x, 0, 1)
-//   round -> RoundEven    rsqrt -> InverseSqrt    log10 -> Log2(x) * 0.30103
-//   ldexp(x, n) -> x * Exp2(n)    frexp -> FrexpStruct, exponent converted to float
+//   round -> RoundEven    rsqrt -> InverseSqrt    frexp -> FrexpStruct, exponent as float
 //   modf(x, i) -> i = Trunc(x); x - i        sincos -> Sin, Cos stored
-//   smoothstep -> t = clamp((x - a) / (b - a), 0, 1); t * t * (3 - 2t) (valid for a > b)
-//   lit -> (1, max(0, NdotL), NdotL > 0 ? pow(max(0, NdotH), m) : 0, 1)
-//   isfinite -> !(isinf || isnan); all/any on float/int: compare with 0 first
+//   lit, smoothstep (Cg's, valid for a > b), log10, ldexp, isfinite, floatToIntBits, inverse
+//   and pack/unpack_2ushort, 4byte, 4ubyte: raise's BuiltinPolyfill pass
+//   (ir/passes/builtin_polyfill.h) made them calls of cg_* helper functions
+//   all/any on float/int: compare with 0 first
 //   dot: OpDot (float vectors), multiply-add chain (int, scalars)
 //   mul(M, v) -> OpVectorTimesMatrix(v, m); mul(v, M) -> OpMatrixTimesVector(m, v);
 //   mul(A, B) -> OpMatrixTimesMatrix(b, a) (Cg RxC matrix = R columns of C-vectors)
@@ -27,10 +27,8 @@
 //   ddx/ddy/fwidth -> OpDPdx/OpDPdy/OpFwidth; clip(x) -> if (any(x < 0)) OpKill;
 //   debug -> nothing. bitCount, bitfield*, findLSB/MSB -> OpBitCount, OpBitField{S,U}Extract,
 //   OpBitFieldInsert, OpBitReverse, FindILsb/FindSMsb/FindUMsb; floatToRawIntBits and
-//   intBitsToFloat -> OpBitcast, floatToIntBits -> IsNan ? 0x7fc00000 : OpBitcast; inverse ->
-//   adjugate / determinant (cofactors by Laplace expansion, as GLSL's cg_inverse);
-//   pack_2half/unpack_2half -> PackHalf2x16/UnpackHalf2x16 + OpBitcast; the other pack/unpack
-//   functions: Appendix B's formulas (RoundEven), fields packed x lowest.
+//   intBitsToFloat -> OpBitcast; pack_2half/unpack_2half -> PackHalf2x16/UnpackHalf2x16 +
+//   OpBitcast.
 //   RECT samplers: 2D images read with normalised coordinates, texel
 //   coordinates (and explicit derivatives) divided by OpImageQuerySizeLod(image, 0);
 //   texRECTproj: Proj lookups of (xy / size, q); texRECTlod/bias: plain lookups (one level);
@@ -204,98 +202,6 @@ struct BuiltinCallEmitter {
         return op(spv::OpImageSampleImplicitLod, resultType(),
                   {arg(0), lanes(t, std::move(l)), spv::ImageOperandsBiasMask, lanes(t, {3})});
     }
-    // The determinant of a minor of the square matrix argument 0 (element (r, c) = component c
-    // of column r), by Laplace expansion along its first row: the GLSL backend's cg_inverse.
-    uint32_t minorDet(uint32_t m, uint32_t f, const std::vector<uint32_t>& rows,
-                      const std::vector<uint32_t>& cols) {
-        auto el = [&](uint32_t r, uint32_t c) { return op(spv::OpCompositeExtract, f, {m, r, c}); };
-        if (rows.size() == 1) return el(rows[0], cols[0]);
-        uint32_t sum = 0;
-        for (size_t k = 0; k < cols.size(); ++k) {
-            std::vector<uint32_t> r2(rows.begin() + 1, rows.end()), c2 = cols;
-            c2.erase(c2.begin() + long(k));
-            uint32_t minor = minorDet(m, f, r2, c2);
-            uint32_t term = op(spv::OpFMul, f, {el(rows[0], cols[k]), minor});
-            sum = k == 0 ? term : op(k % 2 ? spv::OpFSub : spv::OpFAdd, f, {sum, term});
-        }
-        return sum;
-    }
-    // inverse(M) = adjugate(M) / determinant(M) (inverse.txt; inf/NaN for a singular M, where
-    // GLSL.std.450 MatrixInverse is undefined).
-    uint32_t inverse() {
-        const Type* mt = argType(0);
-        const uint32_t n = uint32_t(mt->rows());
-        uint32_t m = arg(0);
-        uint32_t f = w.type(w.module.types().scalar(mt->scalarKind()));
-        uint32_t colT = w.vectorType(f, int(n));
-        std::vector<uint32_t> cof(n * n);
-        for (uint32_t i = 0; i < n; ++i)
-            for (uint32_t j = 0; j < n; ++j) {
-                std::vector<uint32_t> rows, cols;
-                for (uint32_t k = 0; k < n; ++k) {
-                    if (k != i) rows.push_back(k);
-                    if (k != j) cols.push_back(k);
-                }
-                uint32_t d = minorDet(m, f, rows, cols);
-                cof[i * n + j] = (i + j) % 2 ? op(spv::OpFNegate, f, {d}) : d;
-            }
-        uint32_t det = 0;
-        for (uint32_t j = 0; j < n; ++j) {
-            uint32_t term = op(spv::OpFMul, f, {op(spv::OpCompositeExtract, f, {m, 0, j}), cof[j]});
-            det = j == 0 ? term : op(spv::OpFAdd, f, {det, term});
-        }
-        uint32_t detV = op(spv::OpCompositeConstruct, colT, std::vector<uint32_t>(n, det));
-        std::vector<uint32_t> columns;
-        for (uint32_t i = 0; i < n; ++i) {
-            std::vector<uint32_t> lanes;
-            for (uint32_t j = 0; j < n; ++j) lanes.push_back(cof[j * n + i]);
-            uint32_t col = op(spv::OpCompositeConstruct, colT, lanes);
-            columns.push_back(op(spv::OpFDiv, colT, {col, detV}));
-        }
-        return op(spv::OpCompositeConstruct, resultType(), columns);
-    }
-    // pack_2ushort / pack_4byte / pack_4ubyte: u = RoundEven(a * mul + add) clamped first
-    // (Appendix B), as uints packed x lowest, the bits as a float.
-    uint32_t pack(int n, float lo, float hi, float mul, float add) {
-        uint32_t f = w.floatType(), fv = w.vectorType(f, n);
-        uint32_t u = w.intType(false), uv = w.vectorType(u, n);
-        auto splatF = [&](float v) {
-            return w.constComposite(fv, std::vector<uint32_t>(size_t(n), w.constFloat(v)));
-        };
-        uint32_t x = ext(GLSLstd450FClamp, fv, {arg(0), splatF(lo), splatF(hi)});
-        x = op(spv::OpFMul, fv, {x, splatF(mul)});
-        if (add != 0) x = op(spv::OpFAdd, fv, {x, splatF(add)});
-        uint32_t q = op(spv::OpConvertFToU, uv, {ext(GLSLstd450RoundEven, fv, {x})});
-        uint32_t bits = op(spv::OpCompositeExtract, u, {q, 0});
-        const uint32_t shift = n == 2 ? 16 : 8;
-        for (int i = 1; i < n; ++i) {
-            uint32_t c = op(spv::OpCompositeExtract, u, {q, uint32_t(i)});
-            c = op(spv::OpShiftLeftLogical, u, {c, w.constUInt(shift * uint32_t(i))});
-            bits = op(spv::OpBitwiseOr, u, {bits, c});
-        }
-        return op(spv::OpBitcast, f, {bits});
-    }
-    // unpack_2ushort / unpack_4byte / unpack_4ubyte: (fields of a's bits - sub) / div.
-    uint32_t unpack(int n, float sub, float div) {
-        uint32_t f = w.floatType(), fv = w.vectorType(f, n);
-        uint32_t u = w.intType(false), uv = w.vectorType(u, n);
-        const uint32_t width = n == 2 ? 16 : 8;
-        uint32_t v = op(spv::OpBitcast, u, {arg(0)});
-        std::vector<uint32_t> shifts, masks;
-        for (int i = 0; i < n; ++i) {
-            shifts.push_back(w.constUInt(width * uint32_t(i)));
-            masks.push_back(w.constUInt((1u << width) - 1u));
-        }
-        uint32_t vv = op(spv::OpCompositeConstruct, uv, std::vector<uint32_t>(size_t(n), v));
-        vv = op(spv::OpShiftRightLogical, uv, {vv, w.constComposite(uv, shifts)});
-        vv = op(spv::OpBitwiseAnd, uv, {vv, w.constComposite(uv, masks)});
-        uint32_t x = op(spv::OpConvertUToF, fv, {vv});
-        auto splatF = [&](float c) {
-            return w.constComposite(fv, std::vector<uint32_t>(size_t(n), w.constFloat(c)));
-        };
-        if (sub != 0) x = op(spv::OpFSub, fv, {x, splatF(sub)});
-        return op(spv::OpFDiv, fv, {x, splatF(div)});
-    }
     // Shadow-compare lookups (the sampler's image has Depth = 1): coordinate lanes `l` of
     // argument 1 (one lane: a scalar), the compare value in lane `ref`; the float result is
     // smeared to float4. `extra`: Grad (dx, dy = arguments 2, 3), Lod or Bias (lane 3).
@@ -408,44 +314,20 @@ uint32_t lower(BuiltinCallEmitter& call) {
                                       call.op(spv::OpConvertSToF, call.resultType(), {e})});
         return call.op(spv::OpCompositeExtract, call.resultType(), {r, 0});
     }
-    case BuiltinFn::IsFinite: {
-        uint32_t bt = call.resultType();
-        uint32_t x = call.arg(0);
-        uint32_t bad = call.op(spv::OpLogicalOr, bt,
-                               {call.op(spv::OpIsInf, bt, {x}), call.op(spv::OpIsNan, bt, {x})});
-        return call.op(spv::OpLogicalNot, bt, {bad});
-    }
     case BuiltinFn::IsInf:
         return call.op(spv::OpIsInf, call.resultType(), {call.arg(0)});
     case BuiltinFn::IsNan:
         return call.op(spv::OpIsNan, call.resultType(), {call.arg(0)});
-    case BuiltinFn::Ldexp:
-        return call.op(spv::OpFMul, call.resultType(),
-                       {call.arg(0), call.ext(GLSLstd450Exp2, call.resultType(), {call.arg(1)})});
     case BuiltinFn::Lerp: {
         uint32_t wgt = call.arg(2);
         if (!call.argType(2)->isVector() && in.type()->isVector())
             wgt = call.fe.splat(in.type(), wgt);
         return call.ext(GLSLstd450FMix, call.resultType(), {call.arg(0), call.arg(1), wgt});
     }
-    case BuiltinFn::Lit: {
-        uint32_t f = w.floatType();
-        uint32_t zero = w.constFloat(0), one = w.constFloat(1);
-        uint32_t ndotl = call.arg(0), ndoth = call.arg(1), m = call.arg(2);
-        uint32_t diff = call.ext(GLSLstd450FMax, f, {zero, ndotl});
-        uint32_t spec = call.ext(GLSLstd450Pow, f, {call.ext(GLSLstd450FMax, f, {zero, ndoth}), m});
-        uint32_t pos = call.op(spv::OpFOrdGreaterThan, w.boolType(), {ndotl, zero});
-        spec = call.op(spv::OpSelect, f, {pos, spec, zero});
-        return call.op(spv::OpCompositeConstruct, call.resultType(), {one, diff, spec, one});
-    }
     case BuiltinFn::Log:
         return call.extOnAllArgs(GLSLstd450Log);
     case BuiltinFn::Log2:
         return call.extOnAllArgs(GLSLstd450Log2);
-    case BuiltinFn::Log10:
-        return call.op(spv::OpFMul, call.resultType(),
-                       {call.ext(GLSLstd450Log2, call.resultType(), {call.arg(0)}),
-                        call.splat(in.type(), 0.30102999566398120)});
     case BuiltinFn::Max:
         return call.extOnAllArgs(call.isInt(0) ? GLSLstd450SMax : GLSLstd450FMax);
     case BuiltinFn::Min:
@@ -490,17 +372,6 @@ uint32_t lower(BuiltinCallEmitter& call) {
     }
     case BuiltinFn::Sinh:
         return call.extOnAllArgs(GLSLstd450Sinh);
-    case BuiltinFn::Smoothstep: {
-        const Type* t = in.type();
-        uint32_t T = call.resultType();
-        uint32_t lo = call.arg(0), hi = call.arg(1), x = call.arg(2);
-        uint32_t q = call.op(spv::OpFDiv, T,
-                             {call.op(spv::OpFSub, T, {x, lo}), call.op(spv::OpFSub, T, {hi, lo})});
-        uint32_t s = call.ext(GLSLstd450FClamp, T, {q, call.splat(t, 0), call.splat(t, 1)});
-        uint32_t k = call.op(spv::OpFSub, T,
-                             {call.splat(t, 3), call.op(spv::OpFMul, T, {call.splat(t, 2), s})});
-        return call.op(spv::OpFMul, T, {call.op(spv::OpFMul, T, {s, s}), k});
-    }
     case BuiltinFn::Sqrt:
         return call.extOnAllArgs(GLSLstd450Sqrt);
     case BuiltinFn::Step:
@@ -561,34 +432,12 @@ uint32_t lower(BuiltinCallEmitter& call) {
     case BuiltinFn::FloatToRawIntBits:
     case BuiltinFn::IntBitsToFloat:
         return call.op(spv::OpBitcast, call.resultType(), {call.arg(0)});
-    case BuiltinFn::FloatToIntBits: {
-        // floatToIntBits.txt: every NaN is 0x7fc00000.
-        uint32_t x = call.arg(0);
-        uint32_t bits = call.op(spv::OpBitcast, call.resultType(), {x});
-        uint32_t nan = call.op(spv::OpIsNan, w.type(w.module.types().boolLike(t0)), {x});
-        return call.op(spv::OpSelect, call.resultType(),
-                       {nan, call.splat(in.type(), double(0x7fc00000)), bits});
-    }
-    case BuiltinFn::Inverse:
-        return call.inverse();
     case BuiltinFn::Pack2Half:
         return call.op(spv::OpBitcast, call.resultType(),
                        {call.ext(GLSLstd450PackHalf2x16, w.intType(false), {call.arg(0)})});
     case BuiltinFn::Unpack2Half:
         return call.ext(GLSLstd450UnpackHalf2x16, call.resultType(),
                         {call.op(spv::OpBitcast, w.intType(false), {call.arg(0)})});
-    case BuiltinFn::Pack2Ushort:
-        return call.pack(2, 0, 1, 65535, 0);
-    case BuiltinFn::Unpack2Ushort:
-        return call.unpack(2, 0, 65535);
-    case BuiltinFn::Pack4Byte:
-        return call.pack(4, float(-128.0 / 127.0), 1, 127, 128);
-    case BuiltinFn::Unpack4Byte:
-        return call.unpack(4, 128, 127);
-    case BuiltinFn::Pack4Ubyte:
-        return call.pack(4, 0, 1, 255, 0);
-    case BuiltinFn::Unpack4Ubyte:
-        return call.unpack(4, 0, 255);
     case BuiltinFn::Tex1D:
         if (call.shadow() && call.overload() == 1) return call.dref({0}, 1, false);
         if (call.shadow() && call.overload() == 3)

@@ -11,9 +11,11 @@
 // exactly as the GLSL backend does (COLOR/TEXCOORD/FOG varyings become float4), so the
 // SPIR-V and GLSL interfaces match; ShadowSamplers (samplers read by shadow-compare lookups
 // get Depth = 1 images); MatricesAsRowArrays for bool matrices only (no OpTypeMatrix of
-// bool).
+// bool); BuiltinPolyfill for the library functions SPIR-V has no instruction of the Cg
+// meaning for (ir/passes/builtin_polyfill.h).
 #include "spirv_backend.h"
 
+#include "ir/passes/builtin_polyfill.h"
 #include "ir/passes/clip_distances.h"
 #include "ir/passes/inline_sampler_array_calls.h"
 #include "ir/passes/matrix_rows.h"
@@ -42,6 +44,14 @@ void raise(Module& m) {
     passes::MatricesAsRowArraysConfig boolRows; // bool matrices only: no OpTypeMatrix of bool
     boolRows.nonSquareFloat = false;
     passes::MatricesAsRowArrays(m, boolRows);
+    passes::BuiltinPolyfill(m, {.lit = true,
+                                .smoothstep = true,
+                                .log10 = true,
+                                .ldexp = true,
+                                .isfinite = true,
+                                .floatToIntBits = true,
+                                .inverse = true,
+                                .packUnpack = true});
 }
 
 } // namespace cgc::spirv

@@ -92,6 +92,7 @@ void ModuleRebuilder::run() {
         const Type* ret = newType(f->returnType());
         if (signature) signature(f, ret, params, names);
         Function* nf = m_.createFunction(f->name(), ret, params, names);
+        if (f->isLibraryHelper()) m_.markLibraryHelper(nf);
         functions_[f] = nf;
         for (size_t i = 0; i < f->params().size(); ++i) map(f->params()[i], nf->params()[i]);
     }

@@ -22,7 +22,7 @@ attribute vec3 cg_in_TANGENT;
 attribute vec3 cg_in_BINORMAL;
 
 mat3 cg_transpose(mat3 m) {
-    return mat3(m[0][0], m[1][0], m[2][0], m[0][1], m[1][1], m[2][1], m[0][2], m[1][2], m[2][2]);
+    return mat3(vec3(m[0].x, m[1].x, m[2].x), vec3(m[0].y, m[1].y, m[2].y), vec3(m[0].z, m[1].z, m[2].z));
 }
 
 VsOut parallax_vs(VsIn IN) {

@@ -12,21 +12,22 @@ uniform mat4 modelView;
 uniform mat4 projection;
 
 mat3 cg_inverse(mat3 m) {
-    float c00 = (m[1][1] * m[2][2] - m[1][2] * m[2][1]);
-    float c01 = -(m[1][0] * m[2][2] - m[1][2] * m[2][0]);
-    float c02 = (m[1][0] * m[2][1] - m[1][1] * m[2][0]);
-    float c10 = -(m[0][1] * m[2][2] - m[0][2] * m[2][1]);
-    float c11 = (m[0][0] * m[2][2] - m[0][2] * m[2][0]);
-    float c12 = -(m[0][0] * m[2][1] - m[0][1] * m[2][0]);
-    float c20 = (m[0][1] * m[1][2] - m[0][2] * m[1][1]);
-    float c21 = -(m[0][0] * m[1][2] - m[0][2] * m[1][0]);
-    float c22 = (m[0][0] * m[1][1] - m[0][1] * m[1][0]);
-    float det = m[0][0] * c00 + m[0][1] * c01 + m[0][2] * c02;
-    return mat3(c00, c10, c20, c01, c11, c21, c02, c12, c22) / det;
+    float c00 = m[1].y * m[2].z - m[1].z * m[2].y;
+    float c01 = -(m[1].x * m[2].z - m[1].z * m[2].x);
+    float c02 = m[1].x * m[2].y - m[1].y * m[2].x;
+    float c10 = -(m[0].y * m[2].z - m[0].z * m[2].y);
+    float c11 = m[0].x * m[2].z - m[0].z * m[2].x;
+    float c12 = -(m[0].x * m[2].y - m[0].y * m[2].x);
+    float c20 = m[0].y * m[1].z - m[0].z * m[1].y;
+    float c21 = -(m[0].x * m[1].z - m[0].z * m[1].x);
+    float c22 = m[0].x * m[1].y - m[0].y * m[1].x;
+    float det = m[0].x * c00 + m[0].y * c01 + m[0].z * c02;
+    vec3 _t1 = vec3(det);
+    return mat3(vec3(c00, c10, c20) / _t1, vec3(c01, c11, c21) / _t1, vec3(c02, c12, c22) / _t1);
 }
 
 mat3 cg_transpose(mat3 m) {
-    return mat3(m[0][0], m[1][0], m[2][0], m[0][1], m[1][1], m[2][1], m[0][2], m[1][2], m[2][2]);
+    return mat3(vec3(m[0].x, m[1].x, m[2].x), vec3(m[0].y, m[1].y, m[2].y), vec3(m[0].z, m[1].z, m[2].z));
 }
 
 NmOut nm_vs(vec4 position, vec3 normal, vec2 uv) {

@@ -18,9 +18,7 @@ uniform mat4 modelViewProj;
 uniform mat4 modelToWorld;
 
 float cg_determinant(mat3 m) {
-    return m[0][0] * (m[1][1] * m[2][2] - m[2][1] * m[1][2])
-         - m[1][0] * (m[0][1] * m[2][2] - m[2][1] * m[0][2])
-         + m[2][0] * (m[0][1] * m[1][2] - m[1][1] * m[0][2]);
+    return m[0].x * (m[1].y * m[2].z - m[1].z * m[2].y) - m[0].y * (m[1].x * m[2].z - m[1].z * m[2].x) + m[0].z * (m[1].x * m[2].y - m[1].y * m[2].x);
 }
 
 mat3 inverse_transpose(mat3 m) {
