@@ -383,6 +383,27 @@ Value* bitfieldInsertBody(Code& c, const std::vector<Param*>& p) {
     return c.as(t->scalarKind(), c.bor(kept, put));
 }
 
+// ---- formulas expanded where the call was (one expression, as the backends printed them):
+// they get the call's arguments and result type.
+using InPlace = std::function<Value*(Code&, const std::vector<Value*>&, const Type*)>;
+
+Value* log10InPlace(Code& c, const std::vector<Value*>& a, const Type* result) {
+    // log10(x) = log2(x) / log2(10)
+    return c.mul(c.same(BuiltinFn::Log2, {a[0]}), c.k(result, 0.30102999566398120));
+}
+
+Value* ldexpInPlace(Code& c, const std::vector<Value*>& a, const Type*) {
+    // ldexp.txt: x * 2^n, n a float
+    return c.mul(a[0], c.same(BuiltinFn::Exp2, {a[1]}));
+}
+
+Value* isfiniteInPlace(Code& c, const std::vector<Value*>& a, const Type*) {
+    // neither inf nor NaN: |x| <= FLT_MAX (false for NaN)
+    Value* x = a[0];
+    return c.op(BinaryOp::LessEqual, c.same(BuiltinFn::Abs, {x}),
+                c.k(x->type(), 3.40282346638528859812e+38));
+}
+
 // ---------------------------------------------------------------- the table
 
 enum class Shape { Float, Integer }; // helper parameters: as float, or as they are
@@ -391,40 +412,49 @@ struct Polyfill {
     BuiltinFn fn;
     bool BuiltinPolyfillConfig::*enabled;
     Shape shape;
-    Body body; // null: expanded in place (expandInPlace)
+    Body body;       // the helper's body, or
+    InPlace inPlace; // the formula in place of the call
 };
+
+// A row whose call becomes a helper, and one whose formula replaces the call.
+Polyfill helperRow(BuiltinFn fn, bool BuiltinPolyfillConfig::*enabled, Shape shape, Body body) {
+    return {fn, enabled, shape, std::move(body), nullptr};
+}
+Polyfill inPlaceRow(BuiltinFn fn, bool BuiltinPolyfillConfig::*enabled, InPlace formula) {
+    return {fn, enabled, Shape::Float, nullptr, std::move(formula)};
+}
 
 const std::vector<Polyfill>& polyfills() {
     using C = BuiltinPolyfillConfig;
     static const std::vector<Polyfill> table = {
-        {BuiltinFn::Lit, &C::lit, Shape::Float, litBody},
-        {BuiltinFn::Smoothstep, &C::smoothstep, Shape::Float, smoothstepBody},
-        {BuiltinFn::Log10, &C::log10, Shape::Float, nullptr},
-        {BuiltinFn::Ldexp, &C::ldexp, Shape::Float, nullptr},
-        {BuiltinFn::IsFinite, &C::isfinite, Shape::Float, nullptr},
-        {BuiltinFn::FloatToIntBits, &C::floatToIntBits, Shape::Float, floatToIntBitsBody},
-        {BuiltinFn::Inverse, &C::inverse, Shape::Float, inverseBody},
-        {BuiltinFn::Fmod, &C::fmod, Shape::Float, fmodBody},
-        {BuiltinFn::Determinant, &C::determinant, Shape::Float, determinantBody},
-        {BuiltinFn::Transpose, &C::transpose, Shape::Float, transposeBody},
-        {BuiltinFn::BitCount, &C::bitfieldOps, Shape::Integer, bitCountBody},
-        {BuiltinFn::BitfieldExtract, &C::bitfieldOps, Shape::Integer, bitfieldExtractBody},
-        {BuiltinFn::BitfieldInsert, &C::bitfieldOps, Shape::Integer, bitfieldInsertBody},
-        {BuiltinFn::BitfieldReverse, &C::bitfieldOps, Shape::Integer, bitfieldReverseBody},
-        {BuiltinFn::FindLSB, &C::bitfieldOps, Shape::Integer, findLSBBody},
-        {BuiltinFn::FindMSB, &C::bitfieldOps, Shape::Integer, findMSBBody},
-        {BuiltinFn::Pack2Ushort, &C::packUnpack, Shape::Float,
-         packBody(packFormat(BuiltinFn::Pack2Ushort))},
-        {BuiltinFn::Unpack2Ushort, &C::packUnpack, Shape::Float,
-         unpackBody(packFormat(BuiltinFn::Unpack2Ushort))},
-        {BuiltinFn::Pack4Byte, &C::packUnpack, Shape::Float,
-         packBody(packFormat(BuiltinFn::Pack4Byte))},
-        {BuiltinFn::Unpack4Byte, &C::packUnpack, Shape::Float,
-         unpackBody(packFormat(BuiltinFn::Unpack4Byte))},
-        {BuiltinFn::Pack4Ubyte, &C::packUnpack, Shape::Float,
-         packBody(packFormat(BuiltinFn::Pack4Ubyte))},
-        {BuiltinFn::Unpack4Ubyte, &C::packUnpack, Shape::Float,
-         unpackBody(packFormat(BuiltinFn::Unpack4Ubyte))},
+        helperRow(BuiltinFn::Lit, &C::lit, Shape::Float, litBody),
+        helperRow(BuiltinFn::Smoothstep, &C::smoothstep, Shape::Float, smoothstepBody),
+        inPlaceRow(BuiltinFn::Log10, &C::log10, log10InPlace),
+        inPlaceRow(BuiltinFn::Ldexp, &C::ldexp, ldexpInPlace),
+        inPlaceRow(BuiltinFn::IsFinite, &C::isfinite, isfiniteInPlace),
+        helperRow(BuiltinFn::FloatToIntBits, &C::floatToIntBits, Shape::Float, floatToIntBitsBody),
+        helperRow(BuiltinFn::Inverse, &C::inverse, Shape::Float, inverseBody),
+        helperRow(BuiltinFn::Fmod, &C::fmod, Shape::Float, fmodBody),
+        helperRow(BuiltinFn::Determinant, &C::determinant, Shape::Float, determinantBody),
+        helperRow(BuiltinFn::Transpose, &C::transpose, Shape::Float, transposeBody),
+        helperRow(BuiltinFn::BitCount, &C::bitfieldOps, Shape::Integer, bitCountBody),
+        helperRow(BuiltinFn::BitfieldExtract, &C::bitfieldOps, Shape::Integer, bitfieldExtractBody),
+        helperRow(BuiltinFn::BitfieldInsert, &C::bitfieldOps, Shape::Integer, bitfieldInsertBody),
+        helperRow(BuiltinFn::BitfieldReverse, &C::bitfieldOps, Shape::Integer, bitfieldReverseBody),
+        helperRow(BuiltinFn::FindLSB, &C::bitfieldOps, Shape::Integer, findLSBBody),
+        helperRow(BuiltinFn::FindMSB, &C::bitfieldOps, Shape::Integer, findMSBBody),
+        helperRow(BuiltinFn::Pack2Ushort, &C::packUnpack, Shape::Float,
+                  packBody(packFormat(BuiltinFn::Pack2Ushort))),
+        helperRow(BuiltinFn::Unpack2Ushort, &C::packUnpack, Shape::Float,
+                  unpackBody(packFormat(BuiltinFn::Unpack2Ushort))),
+        helperRow(BuiltinFn::Pack4Byte, &C::packUnpack, Shape::Float,
+                  packBody(packFormat(BuiltinFn::Pack4Byte))),
+        helperRow(BuiltinFn::Unpack4Byte, &C::packUnpack, Shape::Float,
+                  unpackBody(packFormat(BuiltinFn::Unpack4Byte))),
+        helperRow(BuiltinFn::Pack4Ubyte, &C::packUnpack, Shape::Float,
+                  packBody(packFormat(BuiltinFn::Pack4Ubyte))),
+        helperRow(BuiltinFn::Unpack4Ubyte, &C::packUnpack, Shape::Float,
+                  unpackBody(packFormat(BuiltinFn::Unpack4Ubyte))),
     };
     return table;
 }
@@ -461,11 +491,12 @@ class Polyfiller {
 public:
     explicit Polyfiller(Module& m) : m_(m) {}
 
-    // The replacement of `call` (arguments already mapped), emitted through r's builder.
+    // The replacement of `call` (arguments already mapped), emitted through b; null for a
+    // call without a result.
     Value* expand(const Polyfill& p, Instruction* call, std::vector<Value*> args, Builder& b) {
         Code c(b);
         const Type* result = call->type();
-        if (!p.body) return expandInPlace(p.fn, c, args, result);
+        if (p.inPlace) return p.inPlace(c, args, result);
         std::vector<const Type*> params;
         for (Value*& a : args) {
             if (p.shape == Shape::Float && isFloatKind(a->type()->scalarKind()))
@@ -481,22 +512,6 @@ public:
     }
 
 private:
-    Value* expandInPlace(BuiltinFn fn, Code& c, const std::vector<Value*>& a, const Type* result) {
-        switch (fn) {
-        case BuiltinFn::Log10: // log10(x) = log2(x) / log2(10)
-            return c.mul(c.same(BuiltinFn::Log2, {a[0]}), c.k(result, 0.30102999566398120));
-        case BuiltinFn::Ldexp: // ldexp.txt: x * 2^n, n a float
-            return c.mul(a[0], c.same(BuiltinFn::Exp2, {a[1]}));
-        case BuiltinFn::IsFinite: { // neither inf nor NaN: |x| <= FLT_MAX (false for NaN)
-            Value* x = a[0];
-            return c.op(BinaryOp::LessEqual, c.same(BuiltinFn::Abs, {x}),
-                        c.k(x->type(), 3.40282346638528859812e+38));
-        }
-        default:
-            return nullptr;
-        }
-    }
-
     Function* helper(const Polyfill& p, const Type* ret, const std::vector<const Type*>& params) {
         std::string name = polyfillHelperName(p.fn);
         std::string key = name + "(";
@@ -563,9 +578,7 @@ bool BuiltinPolyfill(Module& m, const BuiltinPolyfillConfig& config) {
         if (!p) return false;
         std::vector<Value*> args;
         for (Value* v : old->operands()) args.push_back(rb.lookup(v));
-        Value* v = polyfiller.expand(*p, old, std::move(args), rb.builder());
-        if (!v) return false;
-        rb.map(old, v);
+        if (Value* v = polyfiller.expand(*p, old, std::move(args), rb.builder())) rb.map(old, v);
         return true;
     };
     r.run();
