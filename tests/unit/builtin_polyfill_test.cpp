@@ -76,10 +76,11 @@ BuiltinPolyfillConfig allBut(bool BuiltinPolyfillConfig::*off) {
     for (bool BuiltinPolyfillConfig::*b :
          {&BuiltinPolyfillConfig::lit, &BuiltinPolyfillConfig::smoothstep,
           &BuiltinPolyfillConfig::log10, &BuiltinPolyfillConfig::ldexp,
-          &BuiltinPolyfillConfig::isfinite, &BuiltinPolyfillConfig::floatToIntBits,
-          &BuiltinPolyfillConfig::inverse, &BuiltinPolyfillConfig::fmod,
-          &BuiltinPolyfillConfig::determinant, &BuiltinPolyfillConfig::transpose,
-          &BuiltinPolyfillConfig::bitfieldOps, &BuiltinPolyfillConfig::packUnpack})
+          &BuiltinPolyfillConfig::isfinite, &BuiltinPolyfillConfig::sincos,
+          &BuiltinPolyfillConfig::floatToIntBits, &BuiltinPolyfillConfig::inverse,
+          &BuiltinPolyfillConfig::fmod, &BuiltinPolyfillConfig::determinant,
+          &BuiltinPolyfillConfig::transpose, &BuiltinPolyfillConfig::bitfieldOps,
+          &BuiltinPolyfillConfig::packUnpack})
         c.*b = b != off;
     return c;
 }
@@ -114,6 +115,11 @@ const Case kCases[] = {
      "return isfinite(a) ? a : b;",
      "builtin isfinite#",
      {"builtin abs#", ":bool4 = le %", "float4(3.4028235e+38, 3.4028235e+38"}},
+    {"Sincos",
+     &BuiltinPolyfillConfig::sincos,
+     "float2 s, c;\nsincos(a.xy, s, c);\nreturn float4(s, c);",
+     "builtin sincos#",
+     {"builtin sin#0 %", "builtin cos#0 %", "store %s, %", "store %c, %"}},
     {"FloatToIntBits",
      &BuiltinPolyfillConfig::floatToIntBits,
      "return float4(floatToIntBits(a.xy), 0, 0);",
@@ -272,6 +278,9 @@ TEST(BuiltinPolyfill, MathHelpersCompileOnEveryTarget) {
                    "float4 r = lit(a.x, a.y, a.z) + mul(inverse(n), a) + log10(b) + ldexp(a, b);\n"
                    "r.xyz += smoothstep(a.xyz, b.xyz, a.xyz) + fmod(a.xyz, b.xyz);\n"
                    "r.xyz += mul(transpose(m), b.xyz) + determinant(m);\n"
+                   "float2 s, c;\n"
+                   "sincos(a.zw, s, c);\n"
+                   "r.xy += s * c;\n"
                    "return isfinite(r.x) ? r : b;",
                    {{"glslf", "110"},
                     {"glslf", "130"},
@@ -286,7 +295,8 @@ TEST(BuiltinPolyfill, MathHelpersCompileOnEveryTarget) {
                     "    vec3 t = clamp((x - a) / (b - a), 0.0, 1.0);\n"
                     "    return t * t * (3.0 - 2.0 * t);\n}\n",
                     "mat4 cg_inverse(mat4 m) {\n", "    float det = m[0].x * c00 + ",
-                    "log2(b) * 0.30103", "a * exp2(b)", "cg_fmod(a.xyz, b.xyz)"});
+                    "log2(b) * 0.30103", "a * exp2(b)", "cg_fmod(a.xyz, b.xyz)",
+                    "    s = sin(a.zw);\n    c = cos(a.zw);\n"});
 }
 
 TEST(BuiltinPolyfill, BitAndPackHelpersCompileWhereTheyArePolyfilled) {

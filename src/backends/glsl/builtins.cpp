@@ -23,7 +23,7 @@
 //                    x * exp2(n) (Cg's n is a float; GLSL's ldexp wants an int)
 //   frexp(x, e)   -> cg_frexp (exponent as float): frexp + conversion at 4.00+, else
 //                    computed from log2 with a correction step; 0 -> (0, 0)
-//   sincos(a,s,c) -> s = sin(a); c = cos(a);
+//   sincos(a,s,c) -> s = sin(a); c = cos(a); (BuiltinPolyfill)
 //   refract       -> refract (Cg zeroes the result when 1 - eta^2 (1 - cos^2) <= 0,
 //                    GLSL when < 0: they differ only at exactly 0)
 //   faceforward, reflect, distance, length, normalize, cross, step, pow, exp2, ...: same
@@ -545,16 +545,7 @@ constexpr Lowering kLowerings[] = {
      }},
     {BuiltinFn::Sign, [](Call& c) -> R { return intAware(c, "sign"); }},
     {BuiltinFn::Sin, [](Call& c) -> R { return direct(c, "sin"); }},
-    {BuiltinFn::Sincos,
-     [](Call& c) -> R {
-         Expr a = c.cheap(0);
-         Expr s = c.out(1);
-         Expr co = c.out(2);
-         c.withWrites(Expr());
-         c.fp.statement(s.text + " = " + c.fn("sin", {a}).text);
-         c.fp.statement(co.text + " = " + c.fn("cos", {a}).text);
-         return std::nullopt;
-     }},
+    {BuiltinFn::Sincos, polyfilled},
     {BuiltinFn::Sinh, [](Call& c) -> R { return hyperbolic(c, "sinh"); }},
     {BuiltinFn::Smoothstep, polyfilled},
     {BuiltinFn::Sqrt, [](Call& c) -> R { return direct(c, "sqrt"); }},
@@ -815,7 +806,7 @@ static_assert(loweringsInOrder(), "kLowerings must list the builtins in builtins
 
 passes::BuiltinPolyfillConfig polyfillsFor(const Target& t) {
     passes::BuiltinPolyfillConfig c;
-    c.lit = c.smoothstep = c.log10 = c.ldexp = c.isfinite = true;
+    c.lit = c.smoothstep = c.log10 = c.ldexp = c.isfinite = c.sincos = true;
     c.floatToIntBits = c.inverse = c.fmod = true;
     c.determinant = !t.determinantFn();
     c.transpose = !t.transposeFn();

@@ -5,9 +5,9 @@
 //   mod (GLSL's, C7503) -> OpFMod (sign of y, = x - y * floor(x / y))
 //   lerp -> FMix (scalar weight splatted)    saturate -> FClamp(x, 0, 1)
 //   round -> RoundEven    rsqrt -> InverseSqrt    frexp -> FrexpStruct, exponent as float
-//   modf(x, i) -> i = Trunc(x); x - i        sincos -> Sin, Cos stored
-//   lit, smoothstep (Cg's, valid for a > b), log10, ldexp, isfinite, floatToIntBits, inverse
-//   and pack/unpack_2ushort, 4byte, 4ubyte: raise's BuiltinPolyfill pass
+//   modf(x, i) -> i = Trunc(x); x - i
+//   sincos, lit, smoothstep (Cg's, valid for a > b), log10, ldexp, isfinite, floatToIntBits,
+//   inverse and pack/unpack_2ushort, 4byte, 4ubyte: raise's BuiltinPolyfill pass
 //   (ir/passes/builtin_polyfill.h) made them calls of cg_* helper functions
 //   all/any on float/int: compare with 0 first
 //   dot: OpDot (float vectors), multiply-add chain (int, scalars)
@@ -361,15 +361,6 @@ uint32_t lower(BuiltinCallEmitter& call) {
         return call.extOnAllArgs(call.isInt(0) ? GLSLstd450SSign : GLSLstd450FSign);
     case BuiltinFn::Sin:
         return call.extOnAllArgs(GLSLstd450Sin);
-    case BuiltinFn::Sincos: {
-        uint32_t x = call.arg(0);
-        uint32_t ft = w.type(t0);
-        call.fe.opVoid(spv::OpStore,
-                       {call.fe.pointer(in.operand(1)), call.ext(GLSLstd450Sin, ft, {x})});
-        call.fe.opVoid(spv::OpStore,
-                       {call.fe.pointer(in.operand(2)), call.ext(GLSLstd450Cos, ft, {x})});
-        return 0;
-    }
     case BuiltinFn::Sinh:
         return call.extOnAllArgs(GLSLstd450Sinh);
     case BuiltinFn::Sqrt:

@@ -49,6 +49,7 @@ void raise(Module& m) {
                                 .log10 = true,
                                 .ldexp = true,
                                 .isfinite = true,
+                                .sincos = true,
                                 .floatToIntBits = true,
                                 .inverse = true,
                                 .packUnpack = true});

@@ -404,6 +404,14 @@ Value* isfiniteInPlace(Code& c, const std::vector<Value*>& a, const Type*) {
                 c.k(x->type(), 3.40282346638528859812e+38));
 }
 
+Value* sincosInPlace(Code& c, const std::vector<Value*>& a, const Type*) {
+    // sincos(x, out s, out c): s = sin(x); c = cos(x).
+    Value* x = a[0];
+    c.b.store(a[1], c.same(BuiltinFn::Sin, {x}));
+    c.b.store(a[2], c.same(BuiltinFn::Cos, {x}));
+    return nullptr;
+}
+
 // ---------------------------------------------------------------- the table
 
 enum class Shape { Float, Integer }; // helper parameters: as float, or as they are
@@ -432,6 +440,7 @@ const std::vector<Polyfill>& polyfills() {
         inPlaceRow(BuiltinFn::Log10, &C::log10, log10InPlace),
         inPlaceRow(BuiltinFn::Ldexp, &C::ldexp, ldexpInPlace),
         inPlaceRow(BuiltinFn::IsFinite, &C::isfinite, isfiniteInPlace),
+        inPlaceRow(BuiltinFn::Sincos, &C::sincos, sincosInPlace),
         helperRow(BuiltinFn::FloatToIntBits, &C::floatToIntBits, Shape::Float, floatToIntBitsBody),
         helperRow(BuiltinFn::Inverse, &C::inverse, Shape::Float, inverseBody),
         helperRow(BuiltinFn::Fmod, &C::fmod, Shape::Float, fmodBody),

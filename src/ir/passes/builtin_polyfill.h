@@ -30,6 +30,7 @@ struct BuiltinPolyfillConfig {
     bool log10 = false;      // log2(x) * (1 / log2(10))
     bool ldexp = false;      // x * exp2(n) (Cg's n is a float)
     bool isfinite = false;   // abs(x) <= FLT_MAX (false for inf and NaN)
+    bool sincos = false;     // sincos(x, out s, out c): s = sin(x); c = cos(x)
     bool floatToIntBits = false; // cg_floatToIntBits: the raw bits, every NaN 0x7fc00000
     bool inverse = false;        // cg_inverse: adjugate / determinant (cofactors by Laplace)
     bool fmod = false;           // cg_fmod: x - y * trunc(x / y) (the sign of x)

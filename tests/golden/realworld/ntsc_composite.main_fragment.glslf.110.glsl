@@ -48,8 +48,7 @@ vec4 main_fragment(out_vertex VAR) {
     float chroma_phase = 0.6667 * PI * (cg_fmod(VAR.d.pix_no.y, 3.0) + VAR.d.phase);
     float mod_phase = chroma_phase + VAR.d.pix_no.x * (PI / 3.0) + 0.0;
     float i_mod;
-    float q_mod;
-    q_mod = sin(mod_phase);
+    float q_mod = sin(mod_phase);
     i_mod = cos(mod_phase);
     yiq.yz *= vec2(i_mod, q_mod);
     mat3 mix_mat = mat3(vec3(1.0, 1.0, 1.0), vec3(1.0, 2.0 * 1.0, 0.0), vec3(1.0, 0.0, 2.0 * 1.0));
