@@ -92,7 +92,7 @@ std::string requirePackEmulation(EmitContext& ctx, BuiltinFn fn) {
     const Target& t = ctx.target;
     if (t.esAtLeast(300) || t.desktopAtLeast(420)) return "";
     if (t.bitsToFloat()) {
-        // The other pack functions have their bit-cast helpers (builtins.cpp).
+        // The other pack functions: BuiltinPolyfill's helpers (ir/passes/builtin_polyfill.h).
         if (fn == BuiltinFn::Pack2Half) {
             add(ctx, "cg_half_bits", kHalfBitsInt);
             add(ctx, "cg_pack_2half", kPack2HalfInt);

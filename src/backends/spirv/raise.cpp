@@ -44,15 +44,10 @@ void raise(Module& m) {
     passes::MatricesAsRowArraysConfig boolRows; // bool matrices only: no OpTypeMatrix of bool
     boolRows.nonSquareFloat = false;
     passes::MatricesAsRowArrays(m, boolRows);
-    passes::BuiltinPolyfill(m, {.lit = true,
-                                .smoothstep = true,
-                                .log10 = true,
-                                .ldexp = true,
-                                .isfinite = true,
-                                .sincos = true,
-                                .floatToIntBits = true,
-                                .inverse = true,
-                                .packUnpack = true});
+    passes::BuiltinPolyfillConfig pc; // what SPIR-V has no instruction of Cg's meaning for
+    pc.lit = pc.smoothstep = pc.log10 = pc.ldexp = pc.isfinite = pc.sincos = true;
+    pc.floatToIntBits = pc.inverse = pc.packUnpack = true;
+    passes::BuiltinPolyfill(m, pc);
 }
 
 } // namespace cgc::spirv
