@@ -79,7 +79,8 @@ BuiltinPolyfillConfig allBut(bool BuiltinPolyfillConfig::*off) {
           &BuiltinPolyfillConfig::isfinite, &BuiltinPolyfillConfig::sincos,
           &BuiltinPolyfillConfig::floatToIntBits, &BuiltinPolyfillConfig::inverse,
           &BuiltinPolyfillConfig::fmod, &BuiltinPolyfillConfig::determinant,
-          &BuiltinPolyfillConfig::transpose, &BuiltinPolyfillConfig::bitfieldOps,
+          &BuiltinPolyfillConfig::transpose, &BuiltinPolyfillConfig::hyperbolic,
+          &BuiltinPolyfillConfig::isnan, &BuiltinPolyfillConfig::bitfieldOps,
           &BuiltinPolyfillConfig::packUnpack})
         c.*b = b != off;
     return c;
@@ -147,6 +148,19 @@ const Case kCases[] = {
      "float3x3 m = float3x3(a.xyz, b.xyz, a.zxy);\nreturn float4(transpose(m)[1], 1);",
      "builtin transpose#",
      {"func cg_transpose(%m: float3x3) -> float3x3 {", "= call cg_transpose(%"}},
+    {"Hyperbolic",
+     &BuiltinPolyfillConfig::hyperbolic,
+     "half2 h = a.xy;\nreturn sinh(a) + cosh(a) + tanh(a) + float4(tanh(h), 0, 0);",
+     "builtin tanh#",
+     {"func cg_sinh(%x: float4) -> float4 {", "func cg_cosh(%x: float4) -> float4 {",
+      "func cg_tanh(%x: float4) -> float4 {", "func cg_tanh(%x: float2) -> float2 {",
+      "%e:float4 = builtin exp#0 %", "builtin sign#"}},
+    {"IsNan",
+     &BuiltinPolyfillConfig::isnan,
+     "return isnan(a.x) || any(isnan(b)) ? a : b;",
+     "builtin isnan#",
+     {"func cg_isnan(%x: float) -> bool {", "func cg_isnan(%x: float4) -> bool4 {",
+      ":bool4 = ne %x, %x"}},
     {"BitfieldOps",
      &BuiltinPolyfillConfig::bitfieldOps,
      "uint3 u = uint3(q.xyz);\n"
@@ -281,6 +295,7 @@ TEST(BuiltinPolyfill, MathHelpersCompileOnEveryTarget) {
                    "float2 s, c;\n"
                    "sincos(a.zw, s, c);\n"
                    "r.xy += s * c;\n"
+                   "r += sinh(a) + cosh(b) + tanh(a) + (isnan(b.x) ? 1 : 0);\n"
                    "return isfinite(r.x) ? r : b;",
                    {{"glslf", "110"},
                     {"glslf", "130"},
@@ -297,6 +312,12 @@ TEST(BuiltinPolyfill, MathHelpersCompileOnEveryTarget) {
                     "mat4 cg_inverse(mat4 m) {\n", "    float det = m[0].x * c00 + ",
                     "log2(b) * 0.30103", "a * exp2(b)", "cg_fmod(a.xyz, b.xyz)",
                     "    s = sin(a.zw);\n    c = cos(a.zw);\n"});
+    // GLSL 1.10's helpers for what 1.30 has (unchanged from the backend's former text).
+    expectCompiles("return sinh(a) + cosh(b) + tanh(a) + (isnan(b.x) ? 1 : 0);", {{"glslf", "110"}},
+                   {"vec4 cg_tanh(vec4 x) {\n    vec4 e = exp(-2.0 * abs(x));\n"
+                    "    return sign(x) * (1.0 - e) / (1.0 + e);\n}\n",
+                    "vec4 cg_sinh(vec4 x) {\n    return (exp(x) - exp(-x)) * 0.5;\n}\n",
+                    "bool cg_isnan(float x) {\n    return x != x;\n}\n"});
 }
 
 TEST(BuiltinPolyfill, BitAndPackHelpersCompileWhereTheyArePolyfilled) {

@@ -17,8 +17,8 @@
 //                    native round), floor(x + 0.5) before (Cg: "round-to-nearest up" on
 //                    profiles without one)
 //   trunc, isnan, isinf, sinh, cosh, tanh, modf: GLSL's at 1.30+ / ES 3.00, else helpers
-//                    (cg_trunc = sign(x) * floor(abs(x)); cg_isnan = x != x, which an
-//                    optimising driver may fold; isinf = abs(x) > FLT_MAX)
+//                    (cg_trunc = sign(x) * floor(abs(x)); cg_isnan, cg_sinh/cosh/tanh:
+//                    BuiltinPolyfill; isinf = abs(x) > FLT_MAX)
 //   isfinite, log10, ldexp -> BuiltinPolyfill: abs(x) <= FLT_MAX, log2(x) * 0.30103,
 //                    x * exp2(n) (Cg's n is a float; GLSL's ldexp wants an int)
 //   frexp(x, e)   -> cg_frexp (exponent as float): frexp + conversion at 4.00+, else
@@ -253,17 +253,6 @@ R allAny(Call& c, const char* name) {
     return c.fn(name, {x});
 }
 
-R hyperbolic(Call& c, const char* name) {
-    if (c.t.hyperbolicFns()) return c.all(name);
-    std::string n(name);
-    std::string body;
-    if (n == "sinh") body = "    return (exp(x) - exp(-x)) * 0.5;\n";
-    if (n == "cosh") body = "    return (exp(x) + exp(-x)) * 0.5;\n";
-    if (n == "tanh")
-        body = "    @ e = exp(-2.0 * abs(x));\n    return sign(x) * (1.0 - e) / (1.0 + e);\n";
-    return c.fn(simpleHelper(c.ctx, "cg_" + n, c.type(0), "@ x", body), {c.arg(0)});
-}
-
 // The float FLT_MAX literal used by isinf.
 const char* kFltMax = "3.40282347e+38";
 
@@ -471,7 +460,7 @@ constexpr Lowering kLowerings[] = {
     {BuiltinFn::Ceil, [](Call& c) -> R { return direct(c, "ceil"); }},
     {BuiltinFn::Clamp, [](Call& c) -> R { return intAware(c, "clamp"); }},
     {BuiltinFn::Cos, [](Call& c) -> R { return direct(c, "cos"); }},
-    {BuiltinFn::Cosh, [](Call& c) -> R { return hyperbolic(c, "cosh"); }},
+    {BuiltinFn::Cosh, [](Call& c) -> R { return direct(c, "cosh"); }},
     {BuiltinFn::Degrees, [](Call& c) -> R { return direct(c, "degrees"); }},
     {BuiltinFn::Determinant,
      [](Call& c) -> R {
@@ -496,15 +485,7 @@ constexpr Lowering kLowerings[] = {
          if (c.t.nanInfFns()) return direct(c, "isinf");
          return infTest(c);
      }},
-    {BuiltinFn::IsNan,
-     [](Call& c) -> R {
-         if (c.t.nanInfFns()) return direct(c, "isnan");
-         const Type* ty = c.type(0);
-         std::string B = ty->isScalar() ? "bool" : "bvec" + std::to_string(ty->vectorSize());
-         std::string body =
-             ty->isScalar() ? "    return x != x;\n" : "    return notEqual(x, x);\n";
-         return c.fn(simpleHelper(c.ctx, "cg_isnan", ty, "@ x", body, B), {c.arg(0)});
-     }},
+    {BuiltinFn::IsNan, [](Call& c) -> R { return direct(c, "isnan"); }},
     {BuiltinFn::Ldexp, polyfilled},
     {BuiltinFn::Lerp, [](Call& c) -> R { return direct(c, "mix"); }},
     {BuiltinFn::Lit, polyfilled},
@@ -546,12 +527,12 @@ constexpr Lowering kLowerings[] = {
     {BuiltinFn::Sign, [](Call& c) -> R { return intAware(c, "sign"); }},
     {BuiltinFn::Sin, [](Call& c) -> R { return direct(c, "sin"); }},
     {BuiltinFn::Sincos, polyfilled},
-    {BuiltinFn::Sinh, [](Call& c) -> R { return hyperbolic(c, "sinh"); }},
+    {BuiltinFn::Sinh, [](Call& c) -> R { return direct(c, "sinh"); }},
     {BuiltinFn::Smoothstep, polyfilled},
     {BuiltinFn::Sqrt, [](Call& c) -> R { return direct(c, "sqrt"); }},
     {BuiltinFn::Step, [](Call& c) -> R { return direct(c, "step"); }},
     {BuiltinFn::Tan, [](Call& c) -> R { return direct(c, "tan"); }},
-    {BuiltinFn::Tanh, [](Call& c) -> R { return hyperbolic(c, "tanh"); }},
+    {BuiltinFn::Tanh, [](Call& c) -> R { return direct(c, "tanh"); }},
     {BuiltinFn::Transpose, [](Call& c) -> R { return direct(c, "transpose"); }},
     {BuiltinFn::Trunc, [](Call& c) -> R { return c.all(requireTrunc(c.ctx, c.type(0))); }},
     {BuiltinFn::Cross, [](Call& c) -> R { return direct(c, "cross"); }},
@@ -808,6 +789,8 @@ passes::BuiltinPolyfillConfig polyfillsFor(const Target& t) {
     passes::BuiltinPolyfillConfig c;
     c.lit = c.smoothstep = c.log10 = c.ldexp = c.isfinite = c.sincos = true;
     c.floatToIntBits = c.inverse = c.fmod = true;
+    c.hyperbolic = !t.hyperbolicFns();
+    c.isnan = !t.nanInfFns();
     c.determinant = !t.determinantFn();
     c.transpose = !t.transposeFn();
     c.bitfieldOps = !nativeBitFns(t);

@@ -233,6 +233,35 @@ Value* inverseBody(Code& c, const std::vector<Param*>& p) {
     return c.b.construct(m->type(), rows);
 }
 
+// ---- GLSL before 1.30 / ES 3.00: no hyperbolic functions, no isnan.
+Value* sinhBody(Code& c, const std::vector<Param*>& p) {
+    Value* up = c.same(BuiltinFn::Exp, {p[0]});
+    Value* down = c.same(BuiltinFn::Exp, {c.b.unary(UnaryOp::Negate, p[0])});
+    return c.mul(c.sub(up, down), c.k(p[0]->type(), 0.5));
+}
+
+Value* coshBody(Code& c, const std::vector<Param*>& p) {
+    Value* up = c.same(BuiltinFn::Exp, {p[0]});
+    Value* down = c.same(BuiltinFn::Exp, {c.b.unary(UnaryOp::Negate, p[0])});
+    return c.mul(c.add(up, down), c.k(p[0]->type(), 0.5));
+}
+
+// tanh(x) = sign(x) (1 - e) / (1 + e) with e = exp(-2|x|), which cannot overflow.
+Value* tanhBody(Code& c, const std::vector<Param*>& p) {
+    Value* x = p[0];
+    const Type* t = x->type();
+    Value* e =
+        c.named(c.same(BuiltinFn::Exp, {c.mul(c.k(t, -2), c.same(BuiltinFn::Abs, {x}))}), "e");
+    Value* sign = c.same(BuiltinFn::Sign, {x});
+    Value* num = c.mul(sign, c.sub(c.k(t, 1), e));
+    return c.div(num, c.add(c.k(t, 1), e));
+}
+
+// isnan(x): x != x (an optimising driver may fold it; GLSL 1.30 has isnan).
+Value* isnanBody(Code& c, const std::vector<Param*>& p) {
+    return c.op(BinaryOp::NotEqual, p[0], p[0]);
+}
+
 // ---- pack_* / unpack_*: Appendix B, fields packed x lowest, round = roundEven.
 struct PackFormat {
     int n;         // fields
@@ -446,6 +475,10 @@ const std::vector<Polyfill>& polyfills() {
         helperRow(BuiltinFn::Fmod, &C::fmod, Shape::Float, fmodBody),
         helperRow(BuiltinFn::Determinant, &C::determinant, Shape::Float, determinantBody),
         helperRow(BuiltinFn::Transpose, &C::transpose, Shape::Float, transposeBody),
+        helperRow(BuiltinFn::Sinh, &C::hyperbolic, Shape::Float, sinhBody),
+        helperRow(BuiltinFn::Cosh, &C::hyperbolic, Shape::Float, coshBody),
+        helperRow(BuiltinFn::Tanh, &C::hyperbolic, Shape::Float, tanhBody),
+        helperRow(BuiltinFn::IsNan, &C::isnan, Shape::Float, isnanBody),
         helperRow(BuiltinFn::BitCount, &C::bitfieldOps, Shape::Integer, bitCountBody),
         helperRow(BuiltinFn::BitfieldExtract, &C::bitfieldOps, Shape::Integer, bitfieldExtractBody),
         helperRow(BuiltinFn::BitfieldInsert, &C::bitfieldOps, Shape::Integer, bitfieldInsertBody),
