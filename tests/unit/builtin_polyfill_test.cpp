@@ -79,7 +79,8 @@ BuiltinPolyfillConfig allBut(bool BuiltinPolyfillConfig::*off) {
           &BuiltinPolyfillConfig::isfinite, &BuiltinPolyfillConfig::sincos,
           &BuiltinPolyfillConfig::floatToIntBits, &BuiltinPolyfillConfig::inverse,
           &BuiltinPolyfillConfig::fmod, &BuiltinPolyfillConfig::determinant,
-          &BuiltinPolyfillConfig::transpose, &BuiltinPolyfillConfig::hyperbolic,
+          &BuiltinPolyfillConfig::transpose, &BuiltinPolyfillConfig::trunc,
+          &BuiltinPolyfillConfig::modf, &BuiltinPolyfillConfig::hyperbolic,
           &BuiltinPolyfillConfig::isnan, &BuiltinPolyfillConfig::bitfieldOps,
           &BuiltinPolyfillConfig::packUnpack})
         c.*b = b != off;
@@ -148,6 +149,20 @@ const Case kCases[] = {
      "float3x3 m = float3x3(a.xyz, b.xyz, a.zxy);\nreturn float4(transpose(m)[1], 1);",
      "builtin transpose#",
      {"func cg_transpose(%m: float3x3) -> float3x3 {", "= call cg_transpose(%"}},
+    {"Trunc",
+     &BuiltinPolyfillConfig::trunc,
+     "return trunc(a);",
+     "builtin trunc#",
+     {"func cg_trunc(%x: float4) -> float4 {", "builtin sign#", "builtin floor#"}},
+    {"Modf",
+     &BuiltinPolyfillConfig::modf,
+     // A half out argument goes through a float local (one helper per GLSL signature).
+     "float i;\nhalf2 hx = a.xy, hi;\nfloat2 r = modf(hx, hi);\nreturn float4(r, modf(a.z, i), i + "
+     "hi.x);",
+     "builtin modf#",
+     {"func cg_modf(%x: float2, %i: ptr<function, float2> out) -> float2 {",
+      "func cg_modf(%x: float, %i: ptr<function, float> out) -> float {",
+      "%outCopy = var function float2", "builtin trunc#"}},
     {"Hyperbolic",
      &BuiltinPolyfillConfig::hyperbolic,
      "half2 h = a.xy;\nreturn sinh(a) + cosh(a) + tanh(a) + float4(tanh(h), 0, 0);",
@@ -230,6 +245,20 @@ TEST(BuiltinPolyfill, OneHelperPerArgumentType) {
     EXPECT_NE(after.find("builtin transpose#"), std::string::npos) << after;
     for (const ir::Function* f : m->functions())
         EXPECT_EQ(f->isLibraryHelper(), f->name().rfind("cg_", 0) == 0) << f->name();
+}
+
+TEST(BuiltinPolyfill, FormulasUseTheOtherPolyfills) {
+    // Before GLSL 1.30 fmod's trunc and modf's trunc are cg_trunc too: one helper, no GLSL
+    // trunc() a target without one would need.
+    auto m = lowerFragment("float i;\nreturn fmod(a, b) + trunc(b) + modf(a.x, i) + i;");
+    BuiltinPolyfillConfig c;
+    c.fmod = c.trunc = c.modf = true;
+    EXPECT_TRUE(BuiltinPolyfill(*m, c));
+    EXPECT_EQ(verifierErrors(*m), "");
+    std::string after = ir::printModule(*m);
+    EXPECT_EQ(after.find("builtin trunc#"), std::string::npos) << after;
+    EXPECT_EQ(count(after, "func cg_trunc(%"), 2u) << after; // float4 and float
+    EXPECT_EQ(count(after, "= call cg_trunc(%"), 3u) << after;
 }
 
 TEST(BuiltinPolyfill, FloatModuloIsFmod) {
@@ -318,6 +347,12 @@ TEST(BuiltinPolyfill, MathHelpersCompileOnEveryTarget) {
                     "    return sign(x) * (1.0 - e) / (1.0 + e);\n}\n",
                     "vec4 cg_sinh(vec4 x) {\n    return (exp(x) - exp(-x)) * 0.5;\n}\n",
                     "bool cg_isnan(float x) {\n    return x != x;\n}\n"});
+    expectCompiles("float i;\nhalf2 h;\nfloat4 r = trunc(a) + fmod(a, b) + modf(b.x, i);\n"
+                   "half2 hx = a.zw;\nr.xy += modf(hx, h);\nreturn r + i + h.y;",
+                   {{"glslf", "110"}, {"glslf", "100"}},
+                   {"vec4 cg_fmod(vec4 x, vec4 y) {\n    return x - y * cg_trunc(x / y);\n}\n",
+                    "float cg_modf(float x, out float i) {\n    i = cg_trunc(x);\n"
+                    "    return x - i;\n}\n"});
 }
 
 TEST(BuiltinPolyfill, BitAndPackHelpersCompileWhereTheyArePolyfilled) {

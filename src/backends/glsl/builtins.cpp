@@ -17,8 +17,8 @@
 //                    native round), floor(x + 0.5) before (Cg: "round-to-nearest up" on
 //                    profiles without one)
 //   trunc, isnan, isinf, sinh, cosh, tanh, modf: GLSL's at 1.30+ / ES 3.00, else helpers
-//                    (cg_trunc = sign(x) * floor(abs(x)); cg_isnan, cg_sinh/cosh/tanh:
-//                    BuiltinPolyfill; isinf = abs(x) > FLT_MAX)
+//                    (cg_trunc, cg_modf, cg_isnan, cg_sinh/cosh/tanh: BuiltinPolyfill;
+//                    isinf = abs(x) > FLT_MAX)
 //   isfinite, log10, ldexp -> BuiltinPolyfill: abs(x) <= FLT_MAX, log2(x) * 0.30103,
 //                    x * exp2(n) (Cg's n is a float; GLSL's ldexp wants an int)
 //   frexp(x, e)   -> cg_frexp (exponent as float): frexp + conversion at 4.00+, else
@@ -496,14 +496,9 @@ constexpr Lowering kLowerings[] = {
     {BuiltinFn::Min, [](Call& c) -> R { return intAware(c, "min"); }},
     {BuiltinFn::Modf,
      [](Call& c) -> R {
-         std::string name = "modf";
-         if (!c.t.truncRoundFns())
-             name = simpleHelper(c.ctx, "cg_modf", c.type(0), "@ x, out @ i",
-                                 "    i = " + requireTrunc(c.ctx, c.type(0)) +
-                                     "(x);\n    return x - i;\n");
          Expr x = c.arg(0);
          Expr i = c.out(1);
-         return c.withWrites(c.fn(name, {x, i}));
+         return c.withWrites(c.fn("modf", {x, i}));
      }},
     {BuiltinFn::GlslMod, [](Call& c) -> R { return direct(c, "mod"); }},
     {BuiltinFn::Mul,
@@ -534,7 +529,7 @@ constexpr Lowering kLowerings[] = {
     {BuiltinFn::Tan, [](Call& c) -> R { return direct(c, "tan"); }},
     {BuiltinFn::Tanh, [](Call& c) -> R { return direct(c, "tanh"); }},
     {BuiltinFn::Transpose, [](Call& c) -> R { return direct(c, "transpose"); }},
-    {BuiltinFn::Trunc, [](Call& c) -> R { return c.all(requireTrunc(c.ctx, c.type(0))); }},
+    {BuiltinFn::Trunc, [](Call& c) -> R { return direct(c, "trunc"); }},
     {BuiltinFn::Cross, [](Call& c) -> R { return direct(c, "cross"); }},
     {BuiltinFn::Distance, [](Call& c) -> R { return direct(c, "distance"); }},
     {BuiltinFn::Dot,
@@ -789,6 +784,7 @@ passes::BuiltinPolyfillConfig polyfillsFor(const Target& t) {
     passes::BuiltinPolyfillConfig c;
     c.lit = c.smoothstep = c.log10 = c.ldexp = c.isfinite = c.sincos = true;
     c.floatToIntBits = c.inverse = c.fmod = true;
+    c.trunc = c.modf = !t.truncRoundFns();
     c.hyperbolic = !t.hyperbolicFns();
     c.isnan = !t.nanInfFns();
     c.determinant = !t.determinantFn();

@@ -59,7 +59,10 @@ int overloadFor(BuiltinFn fn, const std::vector<Value*>& args) {
 // from their operands, library calls with their overload.
 class Code {
 public:
-    explicit Code(Builder& b) : b(b), T(b.types()) {}
+    // A library call the config polyfills too (fmod's trunc before GLSL 1.30): its
+    // replacement, or null to emit the call.
+    using Nested = std::function<Value*(BuiltinFn, const Type*, std::vector<Value*>&, Builder&)>;
+    Code(Builder& b, Nested nested) : b(b), T(b.types()), nested_(std::move(nested)) {}
     Builder& b;
     TypeTable& T;
 
@@ -83,6 +86,8 @@ public:
     Value* shr(Value* x, Value* y) { return op(BinaryOp::Shr, x, y); }
 
     Value* call(BuiltinFn fn, const Type* result, std::vector<Value*> args) {
+        if (nested_)
+            if (Value* v = nested_(fn, result, args, b)) return v;
         int overload = overloadFor(fn, args);
         return b.builtin(fn, overload, result, std::move(args));
     }
@@ -105,6 +110,9 @@ public:
     Value* element(Value* m, int row, int col) {
         return b.access(m, {b.constInt(row), b.constInt(col)}, T.scalar(m->type()->scalarKind()));
     }
+
+private:
+    Nested nested_;
 };
 
 // The formulas below name each instruction before the next uses it: C++ leaves the order of
@@ -233,7 +241,18 @@ Value* inverseBody(Code& c, const std::vector<Param*>& p) {
     return c.b.construct(m->type(), rows);
 }
 
-// ---- GLSL before 1.30 / ES 3.00: no hyperbolic functions, no isnan.
+// ---- GLSL before 1.30 / ES 3.00: no trunc, modf, hyperbolic functions, isnan.
+Value* truncBody(Code& c, const std::vector<Param*>& p) {
+    Value* whole = c.same(BuiltinFn::Floor, {c.same(BuiltinFn::Abs, {p[0]})});
+    return c.mul(c.same(BuiltinFn::Sign, {p[0]}), whole);
+}
+
+// modf(x, out i): i = trunc(x); x - i.
+Value* modfBody(Code& c, const std::vector<Param*>& p) {
+    c.b.store(p[1], c.same(BuiltinFn::Trunc, {p[0]}));
+    return c.sub(p[0], c.b.load(p[1]));
+}
+
 Value* sinhBody(Code& c, const std::vector<Param*>& p) {
     Value* up = c.same(BuiltinFn::Exp, {p[0]});
     Value* down = c.same(BuiltinFn::Exp, {c.b.unary(UnaryOp::Negate, p[0])});
@@ -475,6 +494,8 @@ const std::vector<Polyfill>& polyfills() {
         helperRow(BuiltinFn::Fmod, &C::fmod, Shape::Float, fmodBody),
         helperRow(BuiltinFn::Determinant, &C::determinant, Shape::Float, determinantBody),
         helperRow(BuiltinFn::Transpose, &C::transpose, Shape::Float, transposeBody),
+        helperRow(BuiltinFn::Trunc, &C::trunc, Shape::Float, truncBody),
+        helperRow(BuiltinFn::Modf, &C::modf, Shape::Float, modfBody),
         helperRow(BuiltinFn::Sinh, &C::hyperbolic, Shape::Float, sinhBody),
         helperRow(BuiltinFn::Cosh, &C::hyperbolic, Shape::Float, coshBody),
         helperRow(BuiltinFn::Tanh, &C::hyperbolic, Shape::Float, tanhBody),
@@ -501,23 +522,27 @@ const std::vector<Polyfill>& polyfills() {
     return table;
 }
 
+// The row for a call of fn whose first argument has type a, if the config switches it on.
+const Polyfill* polyfillFor(BuiltinFn fn, const Type* a, const BuiltinPolyfillConfig& config) {
+    for (const Polyfill& p : polyfills()) {
+        if (p.fn != fn) continue;
+        if (!(config.*p.enabled)) return nullptr;
+        // 1x1 matrices are a backend's direct case (a float); transpose helpers are square.
+        if ((p.fn == BuiltinFn::Determinant || p.fn == BuiltinFn::Transpose) &&
+            (!a || !a->isMatrix() || a->rows() != a->cols() || a->rows() == 1))
+            return nullptr;
+        return &p;
+    }
+    return nullptr;
+}
+
 const Polyfill* polyfillOf(const Instruction& inst, const BuiltinPolyfillConfig& config) {
     // Cg's `%` on floats is fmod (the sign of x).
     bool floatModulo = inst.op() == Op::Binary && inst.binaryOp() == BinaryOp::Mod &&
                        isFloatKind(inst.type()->scalarKind()) && !inst.type()->isMatrix();
     if (inst.op() != Op::Builtin && !floatModulo) return nullptr;
     BuiltinFn fn = floatModulo ? BuiltinFn::Fmod : inst.builtin();
-    for (const Polyfill& p : polyfills()) {
-        if (p.fn != fn) continue;
-        if (!(config.*p.enabled)) return nullptr;
-        // 1x1 matrices are a backend's direct case (a float); transpose helpers are square.
-        const Type* a = inst.operands().empty() ? nullptr : inst.operand(0)->type();
-        if ((p.fn == BuiltinFn::Determinant || p.fn == BuiltinFn::Transpose) &&
-            (!a->isMatrix() || a->rows() != a->cols() || a->rows() == 1))
-            return nullptr;
-        return &p;
-    }
-    return nullptr;
+    return polyfillFor(fn, inst.operands().empty() ? nullptr : inst.operand(0)->type(), config);
 }
 
 bool anyPolyfill(const Block* b, const BuiltinPolyfillConfig& config) {
@@ -531,18 +556,28 @@ bool anyPolyfill(const Block* b, const BuiltinPolyfillConfig& config) {
 
 class Polyfiller {
 public:
-    explicit Polyfiller(Module& m) : m_(m) {}
+    Polyfiller(Module& m, const BuiltinPolyfillConfig& config) : m_(m), config_(config) {}
 
-    // The replacement of `call` (arguments already mapped), emitted through b; null for a
-    // call without a result.
-    Value* expand(const Polyfill& p, Instruction* call, std::vector<Value*> args, Builder& b) {
-        Code c(b);
-        const Type* result = call->type();
+    // The replacement of a call of p's function with result type `result` (arguments already
+    // mapped), emitted through b; null for a call without a result.
+    Value* expand(const Polyfill& p, const Type* result, std::vector<Value*> args, Builder& b) {
+        Code c(b, nested());
         if (p.inPlace) return p.inPlace(c, args, result);
         std::vector<const Type*> params;
+        // An out argument of another float kind (a half): through a float local, stored back
+        // after the call.
+        std::vector<std::pair<Value*, Value*>> copyBack;
         for (Value*& a : args) {
-            if (p.shape == Shape::Float && isFloatKind(a->type()->scalarKind()))
+            const Type* t = a->type()->isPointer() ? a->type()->element() : a->type();
+            bool toFloat = p.shape == Shape::Float && isFloatKind(t->scalarKind()) &&
+                           t->scalarKind() != ScalarKind::Float;
+            if (toFloat && a->type()->isPointer()) {
+                Value* local = b.var("outCopy", m_.types().withScalarKind(t, ScalarKind::Float));
+                copyBack.emplace_back(a, local);
+                a = local;
+            } else if (toFloat) {
                 a = c.as(ScalarKind::Float, a);
+            }
             params.push_back(a->type());
         }
         const Type* ret = p.shape == Shape::Float && isFloatKind(result->scalarKind())
@@ -550,6 +585,8 @@ public:
                               : result;
         Function* f = helper(p, ret, params);
         Value* r = b.call(f, args);
+        for (auto [out, local] : copyBack)
+            b.store(out, b.convert(out->type()->element(), b.load(local)));
         return r->type() == result ? r : b.convert(result, r);
     }
 
@@ -562,13 +599,14 @@ private:
         if (it != helpers_.end()) return it->second;
         std::vector<std::string> names = paramNames(p.fn, params.size());
         std::vector<std::pair<const Type*, ParamDirection>> sig;
-        for (const Type* t : params) sig.emplace_back(t, ParamDirection::In);
+        for (const Type* t : params)
+            sig.emplace_back(t, t->isPointer() ? ParamDirection::Out : ParamDirection::In);
         Function* f = m_.createFunction(name, ret, sig, names);
         m_.markLibraryHelper(f);
         helpers_[key] = f;
         Builder hb(m_);
         hb.setInsertBlock(f->body());
-        Code c(hb);
+        Code c(hb, nested());
         hb.ret(p.body(c, f->params()));
         return f;
     }
@@ -581,6 +619,8 @@ private:
             return {"a", "b", "x"};
         case BuiltinFn::Fmod:
             return {"x", "y"};
+        case BuiltinFn::Modf:
+            return {"x", "i"};
         case BuiltinFn::Inverse:
         case BuiltinFn::Determinant:
         case BuiltinFn::Transpose:
@@ -598,7 +638,17 @@ private:
         return names;
     }
 
+    // Library calls inside a formula that the config polyfills as well.
+    Code::Nested nested() {
+        return [this](BuiltinFn fn, const Type* result, std::vector<Value*>& args,
+                      Builder& b) -> Value* {
+            const Polyfill* p = polyfillFor(fn, args.empty() ? nullptr : args[0]->type(), config_);
+            return p ? expand(*p, result, args, b) : nullptr;
+        };
+    }
+
     Module& m_;
+    const BuiltinPolyfillConfig& config_;
     std::map<std::string, Function*> helpers_;
 };
 
@@ -613,14 +663,15 @@ bool BuiltinPolyfill(Module& m, const BuiltinPolyfillConfig& config) {
     bool any = false;
     for (const Function* f : m.functions()) any = any || anyPolyfill(f->body(), config);
     if (!any) return false;
-    Polyfiller polyfiller(m);
+    Polyfiller polyfiller(m, config);
     ModuleRebuilder r(m);
     r.instruction = [&](Instruction* old, ModuleRebuilder& rb) {
         const Polyfill* p = polyfillOf(*old, config);
         if (!p) return false;
         std::vector<Value*> args;
         for (Value* v : old->operands()) args.push_back(rb.lookup(v));
-        if (Value* v = polyfiller.expand(*p, old, std::move(args), rb.builder())) rb.map(old, v);
+        if (Value* v = polyfiller.expand(*p, old->type(), std::move(args), rb.builder()))
+            rb.map(old, v);
         return true;
     };
     r.run();

@@ -36,6 +36,8 @@ struct BuiltinPolyfillConfig {
     bool fmod = false;           // cg_fmod: x - y * trunc(x / y) (the sign of x)
     bool determinant = false;    // cg_determinant (2x2..4x4)
     bool transpose = false;      // cg_transpose (square matrices)
+    bool trunc = false;          // cg_trunc: sign(x) * floor(abs(x))
+    bool modf = false;           // cg_modf(x, out i): i = trunc(x); x - i
     bool hyperbolic = false;     // cg_sinh, cg_cosh, cg_tanh from exp
     bool isnan = false;          // cg_isnan: x != x
     // cg_bitCount, cg_bitfieldExtract/Insert/Reverse, cg_findLSB, cg_findMSB from integer

@@ -27,13 +27,13 @@ uniform float GAMMA_OUTPUT;
 uniform sampler2D decal;
 uniform input_ IN;
 
-float cg_trunc(float x) {
-    return sign(x) * floor(abs(x));
-}
-
 vec3 cg_smoothstep(vec3 a, vec3 b, vec3 x) {
     vec3 t = clamp((x - a) / (b - a), 0.0, 1.0);
     return t * t * (3.0 - 2.0 * t);
+}
+
+float cg_trunc(float x) {
+    return sign(x) * floor(abs(x));
 }
 
 float cg_fmod(float x, float y) {

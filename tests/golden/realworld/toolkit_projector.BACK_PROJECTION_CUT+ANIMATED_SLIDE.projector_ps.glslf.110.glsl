@@ -20,13 +20,13 @@ uniform vec3 Kd;
 uniform float slideCount;
 uniform float time;
 
-float cg_trunc(float x) {
-    return sign(x) * floor(abs(x));
-}
-
 float cg_smoothstep(float a, float b, float x) {
     float t = clamp((x - a) / (b - a), 0.0, 1.0);
     return t * t * (3.0 - 2.0 * t);
+}
+
+float cg_trunc(float x) {
+    return sign(x) * floor(abs(x));
 }
 
 float cg_fmod(float x, float y) {
