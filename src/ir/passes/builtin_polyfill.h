@@ -13,8 +13,9 @@
 // reads as before. Helpers work on float (a half or fixed call converts its arguments and
 // result, which both backends print as nothing), so one GLSL signature is one helper. The
 // one-expression formulas (log10, ldexp, isfinite) and sincos's two stores are expanded in
-// place, as the backends printed them. Each helper is created on first use; a module without
-// such calls is left alone.
+// place, as the backends printed them. A library call inside a formula (fmod's trunc) is
+// polyfilled too when the config says so. Each helper is created on first use; a module
+// without such calls is left alone.
 //
 // Adding a polyfill: a row in the table in builtin_polyfill.cpp (the function, its config
 // switch, its expansion) and the switch below.
