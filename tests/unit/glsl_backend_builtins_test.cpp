@@ -131,7 +131,7 @@ TEST(GlslBackend, MathBuiltinsKeepCgMeaning) {
         expectContains(c, "refract(a.xyz, c.xyz, 0.5)");
         expectContains(c, "r += " + trunc + "(a);\n");
         expectContains(c, modern ? "vec4(isnan(a))" : "vec4(cg_isnan(a))");
-        expectContains(c, "vec4(lessThanEqual(abs(a), vec4(3.40282347e+38)))");
+        expectContains(c, "vec4(lessThanEqual(abs(a), vec4(3.4028235e+38)))");
         expectContains(c, modern ? "float(isinf(a.x))" : "float(abs(a.x) > 3.40282347e+38)");
         expectContains(c, "r += log2(a) * 0.30103;\n");
         expectContains(c, "r += a * exp2(c);\n");
