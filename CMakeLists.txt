@@ -87,7 +87,8 @@ target_link_libraries(cgc_spirv PUBLIC cgc_ir cgc_ir_passes cgc_profiles PRIVATE
 cgc_library(cgc src/api)
 target_link_libraries(cgc PUBLIC cgc_sema cgc_glsl cgc_spirv)
 
-add_executable(cgc_cli tools/cgc/main.cpp)
+file(GLOB cgc_cli_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tools/cgc/*.cpp)
+add_executable(cgc_cli ${cgc_cli_srcs})
 set_target_properties(cgc_cli PROPERTIES OUTPUT_NAME cgc)
 target_link_libraries(cgc_cli PRIVATE cgc)
 

@@ -32,6 +32,12 @@ struct CompileOptions {
     bool noEntry = false;        // -noentry: check every function, emit none
     bool dumpIr = false;         // put the IR text in CompileResult::ir
     bool noWarnings = false;     // -nowarn
+    // -nowarn=N,N...: warnings of these codes ("7011" or "C7011") are not reported.
+    std::vector<std::string> suppressedWarnings;
+    // How CompileResult::diagnosticText is written (-fdiagnostics-format=cgc|gcc|json).
+    DiagnosticFormat diagnosticFormat = DiagnosticFormat::Cgc;
+    // -E: `#line` markers where the file or line jumps; -P turns them off.
+    bool lineMarkers = true;
     // -strict: NVIDIA's meaning, "questionable constructs flagged as warnings": the extra
     // warnings listed in docs/compatibility.md (C7530-). It does not make warnings errors.
     bool strict = false;
@@ -174,7 +180,10 @@ struct CompileResult {
     std::string ir;              // IR text when CompileOptions::dumpIr
     Reflection reflection;
     std::vector<Diagnostic> diagnostics;
-    std::string diagnosticText; // diagnostics formatted as cgc prints them
+    std::string diagnosticText; // diagnostics formatted as CompileOptions::diagnosticFormat says
+    // Every file an #include read, in the order first read (the main file not included), as
+    // the include search found it: a make depfile's dependencies (cgc -MD).
+    std::vector<std::string> includedFiles;
 };
 
 CompileResult compileSource(std::string_view source, std::string fileName,

@@ -96,6 +96,10 @@ public:
 
     // Warnings are dropped (and not counted) when suppressed (-nowarn).
     void setWarningsSuppressed(bool s) { warningsSuppressed_ = s; }
+    // -nowarn=N,N...: only the warnings of these codes are dropped ("C7011"; a bare number
+    // such as "7011" means the same code). A note that follows a dropped diagnostic is
+    // dropped with it.
+    void setSuppressedWarningCodes(const std::vector<std::string>& codes);
     // -Werror / -glslWerror: warnings count as errors.
     void setWarningsAsErrors(bool s) { warningsAsErrors_ = s; }
     // Stops collecting after this many errors (one more, fatal, says so).
@@ -108,12 +112,27 @@ private:
     int errorLimit_ = 100;
     bool warningsSuppressed_ = false;
     bool warningsAsErrors_ = false;
+    std::vector<std::string> suppressedCodes_;
+    bool lastDropped_ = false; // the notes of a dropped diagnostic are dropped too
 };
 
+// "7011", "c7011" and "C7011" all name warning C7011; nullopt for anything else.
+std::optional<std::string> normalizeDiagnosticCode(std::string_view text);
+
 // cgc's format: `file(line) : error C1008: message`, then the source line and a caret
-// under the column. Macro-expanded locations add a note naming the expansion site.
+// under the column. Macro-expanded locations add a note naming the expansion site. A note at
+// the location of the diagnostic before it (a "did you mean" hint) does not repeat the line.
 std::string formatDiagnostic(const Diagnostic& d, const SourceManager& sm, bool withSourceLine);
 std::string formatDiagnostics(const std::vector<Diagnostic>& ds, const SourceManager& sm,
                               bool withSourceLine);
+
+// -fdiagnostics-format= (src/base/diagnostic_format.cpp): cgc's own (above), gcc's one line
+// per diagnostic for editors (`file:line:col: error: C1008: message`, notes as
+// `file:line:col: note: message`), or one JSON array of {file, line, column, severity, code,
+// message, notes: [{file, line, column, message}]}, the notes being those that follow it.
+enum class DiagnosticFormat { Cgc, Gcc, Json };
+std::optional<DiagnosticFormat> parseDiagnosticFormat(std::string_view name);
+std::string formatDiagnostics(const std::vector<Diagnostic>& ds, const SourceManager& sm,
+                              DiagnosticFormat format);
 
 } // namespace cgc

@@ -126,10 +126,11 @@ CompileResult compileImpl(SourceManager& sm, uint32_t file, const CompileOptions
     CompileResult result;
     DiagnosticEngine diags;
     diags.setWarningsSuppressed(options.noWarnings);
+    diags.setSuppressedWarningCodes(options.suppressedWarnings);
     diags.setWarningsAsErrors(options.warningsAsErrors);
     auto finish = [&]() -> CompileResult& {
         result.diagnostics = diags.all();
-        result.diagnosticText = formatDiagnostics(result.diagnostics, sm, true);
+        result.diagnosticText = formatDiagnostics(result.diagnostics, sm, options.diagnosticFormat);
         result.success = !diags.hasErrors();
         if (!result.success) {
             result.output.clear();
@@ -145,11 +146,12 @@ CompileResult compileImpl(SourceManager& sm, uint32_t file, const CompileOptions
     for (const MacroDefinition& d : options.macros)
         ppOptions.macros.push_back({d.name, d.value, d.undefine});
     PreprocessResult pp = preprocess(sm, file, ppOptions, diags);
+    result.includedFiles = pp.includedFiles;
     for (const Pragma& p : pp.pragmas)
         if (auto param = parseParameterPragma(p.text))
             result.reflection.parameters.push_back(std::move(*param));
     if (options.preprocessOnly) {
-        result.output = printPreprocessed(pp.tokens, sm);
+        result.output = printPreprocessed(pp.tokens, sm, options.lineMarkers);
         return finish();
     }
     if (!profile || diags.hasErrors()) return finish();
@@ -239,7 +241,7 @@ CompileResult compileFile(const std::string& path, const CompileOptions& options
         if (why.kind == K::NotRegular) message += ", not a regular file";
         CompileResult r;
         r.diagnostics.push_back({Severity::Fatal, code, {}, message, {}});
-        r.diagnosticText = formatDiagnostics(r.diagnostics, sm, true);
+        r.diagnosticText = formatDiagnostics(r.diagnostics, sm, options.diagnosticFormat);
         return r;
     }
     return compileImpl(sm, *file, options);

@@ -3,6 +3,8 @@
 
 #include "base/source_file.h"
 
+#include <algorithm>
+
 namespace cgc {
 
 SourceManager::SourceManager() : readsFromDisk_(true) {}
@@ -52,16 +54,39 @@ std::string_view SourceManager::lineText(uint32_t file, uint32_t line) const {
     return sv;
 }
 
+std::optional<std::string> normalizeDiagnosticCode(std::string_view text) {
+    if (!text.empty() && (text[0] == 'C' || text[0] == 'c')) text.remove_prefix(1);
+    if (text.empty() || text.size() > 4) return std::nullopt;
+    for (char c : text)
+        if (c < '0' || c > '9') return std::nullopt;
+    return "C" + std::string(4 - text.size(), '0') + std::string(text);
+}
+
+void DiagnosticEngine::setSuppressedWarningCodes(const std::vector<std::string>& codes) {
+    suppressedCodes_.clear();
+    for (const std::string& c : codes)
+        if (auto code = normalizeDiagnosticCode(c)) suppressedCodes_.push_back(*code);
+}
+
 void DiagnosticEngine::report(Severity severity, std::string code, SourceLoc loc,
                               std::string message, SourceLoc expansionLoc) {
+    if (severity == Severity::Note) {
+        if (lastDropped_) return;
+    } else {
+        lastDropped_ = true; // until it is kept below
+    }
     if (severity == Severity::Warning) {
         if (warningsSuppressed_) return;
+        if (std::find(suppressedCodes_.begin(), suppressedCodes_.end(), code) !=
+            suppressedCodes_.end())
+            return;
         if (warningsAsErrors_) severity = Severity::Error;
     }
     if (severity >= Severity::Error) {
         if (errorCount_ >= errorLimit_) return;
         ++errorCount_;
     }
+    if (severity != Severity::Note) lastDropped_ = false;
     diags_.push_back({severity, std::move(code), loc, std::move(message), expansionLoc});
     if (severity >= Severity::Error && errorCount_ == errorLimit_)
         diags_.push_back(
@@ -124,7 +149,15 @@ std::string formatDiagnostic(const Diagnostic& d, const SourceManager& sm, bool 
 std::string formatDiagnostics(const std::vector<Diagnostic>& ds, const SourceManager& sm,
                               bool withSourceLine) {
     std::string out;
-    for (const auto& d : ds) out += formatDiagnostic(d, sm, withSourceLine);
+    SourceLoc previous;
+    for (const auto& d : ds) {
+        bool sameLine = d.severity == Severity::Note && !d.expansionLoc.valid() && d.loc.valid() &&
+                        d.loc.file == previous.file && d.loc.line == previous.line &&
+                        d.loc.column == previous.column;
+        out += formatDiagnostic(d, sm, withSourceLine && !sameLine);
+        if (d.severity != Severity::Note)
+            previous = d.expansionLoc.valid() ? d.expansionLoc : d.loc;
+    }
     return out;
 }
 

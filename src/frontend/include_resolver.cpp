@@ -166,6 +166,7 @@ bool IncludeResolver::load(const std::string& path, IncludeSearch& out) {
     std::optional<uint32_t> id = sm_.loadFile(path, &why);
     if (id) {
         loaded_.emplace(path, *id);
+        loadedOrder_.push_back(path);
         out.outcome = IncludeSearch::Outcome::Found;
         out.file = *id;
         return true;

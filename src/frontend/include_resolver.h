@@ -40,6 +40,9 @@ public:
     // `includer`: path of the file holding the #include (its folder is searched first for
     // a quoted name).
     IncludeSearch find(const std::string& name, bool angled, const std::string& includer);
+    // Every file an #include read, once each, in the order first read (a make depfile's
+    // dependencies, -MD).
+    const std::vector<std::string>& loadedFiles() const { return loadedOrder_; }
 
 private:
     // Loads `path` (cached); false with `out` set to the failure otherwise.
@@ -48,6 +51,7 @@ private:
     SourceManager& sm_;
     const std::vector<std::string>& includeDirs_;
     std::unordered_map<std::string, uint32_t> loaded_;
+    std::vector<std::string> loadedOrder_;
 };
 
 // The diagnostic for a search that failed, or that found a file only by ignoring case

@@ -98,8 +98,33 @@ private:
         return true;
     }
     const Token& expect(TokenKind k) {
-        if (!at(k)) unexpected(peek());
+        if (!at(k)) {
+            if (k == TokenKind::Semicolon) missingSemicolonAtLineEnd();
+            unexpected(peek());
+        }
         return next();
+    }
+    // A `;` missing at the end of a line is reported there, after the line's last token,
+    // not at the first token of the next line (which is where the parser notices it).
+    void missingSemicolonAtLineEnd() {
+        if (pos_ == 0 || pos_ > toks_.size()) return;
+        const Token& prev = toks_[pos_ - 1];
+        const Token& cur = peek();
+        if (prev.expansion.valid() || !prev.loc.valid() || cur.is(TokenKind::Unknown)) return;
+        bool laterLine = cur.is(TokenKind::EndOfFile) || cur.expansion.valid() ||
+                         cur.loc.file != prev.loc.file || cur.loc.line > prev.loc.line;
+        if (!laterLine) return;
+        size_t i = indexOf(cur);
+        if (i == lastErrorAt_) return;
+        lastErrorAt_ = i;
+        SourceLoc end = prev.loc;
+        end.column += static_cast<uint32_t>(prev.text.size());
+        diags_.report(Severity::Error, "C0000", end,
+                      "syntax error, expected ';' at the end of the line (before " +
+                          (cur.is(TokenKind::EndOfFile) ? std::string("the end of the file")
+                                                        : "\"" + cur.text + "\"") +
+                          ")");
+        throw ParseError{};
     }
     bool stopped() const { return diags_.reachedErrorLimit(); }
 

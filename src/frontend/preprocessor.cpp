@@ -227,6 +227,7 @@ PreprocessResult Preprocessor::run(uint32_t mainFile) {
     eof.atLineStart = true;
     r.tokens.push_back(std::move(eof));
     r.pragmas = std::move(pragmas_);
+    r.includedFiles = includes_.loadedFiles();
     return r;
 }
 
@@ -269,7 +270,8 @@ bool wouldMerge(const Token& a, const Token& b) {
 
 } // namespace
 
-std::string printPreprocessed(const std::vector<Token>& tokens, const SourceManager& sm) {
+std::string printPreprocessed(const std::vector<Token>& tokens, const SourceManager& sm,
+                              bool lineMarkers) {
     constexpr uint32_t kMaxBlankLines = 8; // larger jumps get a #line marker
     std::string out;
     uint32_t curFile = 0, curLine = 0;
@@ -281,8 +283,9 @@ std::string printPreprocessed(const std::vector<Token>& tokens, const SourceMana
         if (at.valid() && at.file <= sm.fileCount()) {
             if (at.file != curFile || at.line < curLine || at.line > curLine + kMaxBlankLines) {
                 if (!lineEmpty) out += '\n';
-                out +=
-                    "#line " + std::to_string(at.line) + " " + quoteString(sm.name(at.file)) + "\n";
+                if (lineMarkers)
+                    out += "#line " + std::to_string(at.line) + " " +
+                           quoteString(sm.name(at.file)) + "\n";
                 curFile = at.file;
                 curLine = at.line;
                 lineEmpty = true;

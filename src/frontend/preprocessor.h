@@ -35,6 +35,7 @@ struct Pragma {
 struct PreprocessResult {
     std::vector<Token> tokens; // ends with EndOfFile; no Hash/HashHash tokens remain
     std::vector<Pragma> pragmas;
+    std::vector<std::string> includedFiles; // paths read by #include, in order, once each
 };
 
 PreprocessResult preprocess(SourceManager& sm, uint32_t mainFile, const PreprocessorOptions& opts,
@@ -42,6 +43,8 @@ PreprocessResult preprocess(SourceManager& sm, uint32_t mainFile, const Preproce
 
 // Text for -E: tokens separated as in the source, with `#line` markers where the
 // file or line jumps so the output can be compiled again with the same locations.
-std::string printPreprocessed(const std::vector<Token>& tokens, const SourceManager& sm);
+// Without lineMarkers (-P) a jump is only a line break.
+std::string printPreprocessed(const std::vector<Token>& tokens, const SourceManager& sm,
+                              bool lineMarkers = true);
 
 } // namespace cgc

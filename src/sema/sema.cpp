@@ -392,8 +392,10 @@ SemaResult Checker::run() {
     if (candidates.empty()) {
         if (otherProfileFunctions_.count(options_.entry))
             reportEntryNotAvailable();
-        else
+        else {
             diags_.error("C1041", {}, "entry function \"" + options_.entry + "\" not found");
+            noteDefinedFunctions();
+        }
         return out;
     }
     if (candidates.size() > 1) {

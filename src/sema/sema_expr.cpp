@@ -133,8 +133,10 @@ const ir::Type* Checker::checkName(NameExpr* e) {
     if (!s || !s->var) {
         if (s && !s->functions.empty())
             diags_.error("C1008", e->loc, "function \"" + e->name + "\" used as a variable");
-        else
+        else {
             diags_.error("C1008", e->loc, "undefined variable \"" + e->name + "\"");
+            noteSimilarVariable(e->name, e->loc);
+        }
         return nullptr;
     }
     e->decl = s->var;
@@ -157,9 +159,11 @@ const ir::Type* Checker::checkMember(MemberExpr* e) {
     if (bt->isStruct()) {
         int idx = bt->memberIndex(e->member);
         if (idx < 0) {
-            diags_.error("C1018", e->memberLoc.valid() ? e->memberLoc : e->loc,
+            SourceLoc at = e->memberLoc.valid() ? e->memberLoc : e->loc;
+            diags_.error("C1018", at,
                          "\"" + e->member + "\" is not a member of struct \"" + bt->structName() +
                              "\"");
+            noteSimilarMember(bt, e->member, at);
             return nullptr;
         }
         e->memberKind = MemberKind::StructField;

@@ -122,6 +122,16 @@ public:
     void declareFunctionSignature(ast::FunctionDecl* f);
     const ir::Type* checkCallOrAlias(ast::Expr*& e);
     const ir::Type* checkBuiltinCall(ast::CallExpr* e, const ir::BuiltinInfo& info);
+    // ---- diagnostic_notes.cpp: notes after an error, "did you mean" and the candidates
+    void noteSimilarVariable(const std::string& name, SourceLoc loc);
+    void noteSimilarFunction(const std::string& name, SourceLoc loc);
+    void noteSimilarType(const std::string& name, SourceLoc loc);
+    void noteSimilarMember(const ir::Type* structType, const std::string& name, SourceLoc loc);
+    void noteUserCandidates(const std::vector<ast::FunctionDecl*>& candidates);
+    void noteLibraryCandidates(const ir::BuiltinInfo& info, SourceLoc loc);
+    std::string functionSignature(const ast::FunctionDecl* f) const;
+    // C1041: the entry is not there; what the file does define.
+    void noteDefinedFunctions();
     // ---- compat_checks.cpp (docs/compatibility.md)
     // A call of `fract`, `mix` or `mod` the program does not declare: the library function
     // the GLSL name means (warning C7501-C7503); null for any other call.

@@ -209,6 +209,7 @@ const ir::Type* Checker::checkCall(CallExpr* e) {
         }
         diags_.error("C1012", e->calleeLoc.valid() ? e->calleeLoc : e->loc,
                      "undefined function \"" + e->callee + "\"");
+        noteSimilarFunction(e->callee, e->calleeLoc.valid() ? e->calleeLoc : e->loc);
         return nullptr;
     }
     if (!argsOk) return nullptr;
@@ -277,6 +278,7 @@ const ir::Type* Checker::resolveUserCall(CallExpr* e, std::vector<FunctionDecl*>
         diags_.error("C1016", e->loc,
                      "no overload of \"" + e->callee + "\" takes " +
                          std::to_string(e->args.size()) + " arguments");
+        noteUserCandidates(candidates);
         return nullptr;
     }
     auto rankOf = [&](FunctionDecl* f, size_t i) {
@@ -298,9 +300,11 @@ const ir::Type* Checker::resolveUserCall(CallExpr* e, std::vector<FunctionDecl*>
                              "incompatible type for parameter " + std::to_string(i + 1) + " of \"" +
                                  e->callee + "\": cannot convert \"" + typeName(argTypes[i]) +
                                  "\" to \"" + typeName(set[0]->params[i]->type) + "\"");
-            else
+            else {
                 diags_.error("C1013", e->loc,
                              "no overload of \"" + e->callee + "\" matches the arguments");
+                noteUserCandidates(candidates);
+            }
             return nullptr;
         }
         set.erase(std::remove_if(set.begin(), set.end(),
@@ -310,6 +314,7 @@ const ir::Type* Checker::resolveUserCall(CallExpr* e, std::vector<FunctionDecl*>
     if (set.size() != 1) {
         diags_.error("C1013", e->loc,
                      "call to overloaded function \"" + e->callee + "\" is ambiguous");
+        noteUserCandidates(set);
         return nullptr;
     }
     FunctionDecl* f = set[0];
@@ -491,6 +496,7 @@ const ir::Type* Checker::checkBuiltinCall(CallExpr* e, const ir::BuiltinInfo& in
             "C1013", e->calleeLoc.valid() ? e->calleeLoc : e->loc,
             "no overload of library function \"" + e->callee + "\" matches (" + args + ")" +
                 (integerSampler ? "; an integer sampler has no depth-compare lookups" : ""));
+        noteLibraryCandidates(info, e->calleeLoc.valid() ? e->calleeLoc : e->loc);
         return nullptr;
     }
     const Instance& inst = viable.front();

@@ -76,6 +76,7 @@ const ir::Type* Checker::resolveType(TypeSpec& spec) {
     if (auto t = samplerType(types_, spec.name)) return spec.resolved = t;
     if (Symbol* s = lookup(spec.name); s && s->type) return spec.resolved = s->type;
     diags_.error("C0501", spec.loc, "type name expected at token \"" + spec.name + "\"");
+    noteSimilarType(spec.name, spec.loc);
     return nullptr;
 }
 

@@ -11,7 +11,8 @@
 //     commas. Every other documented cgc option is accepted with a "not implemented"
 //     warning (its argument, if any, is consumed) so existing build scripts keep
 //     working; anything else is an error.
-//   * run() reads the one input file (or stdin for "-") itself and calls
+//   * run() compiles each input file in turn (tools/cgc/input_files.h says which -entry,
+//     -profile and -o each gets); compileOne() reads the file (or stdin for "-") itself and calls
 //     compileSource() with the file's name, so that a missing file is reported the
 //     way cgc did ("fatal error C9999: Can't open file:NAME"). Includes still resolve
 //     relative to that name inside the library. Only regular files of at most 64 MiB
@@ -19,8 +20,8 @@
 //   * Every error has a code: C0004 for the command line, C0001 for the profile, C0005
 //     for output and listing files, C9999/C0116/C0117 for the input.
 //   * Messages (option warnings and the library's diagnosticText) go to the listing
-//     file given by -l, else stderr. stdout carries only the program text (or help /
-//     version text), so `cgc ... > out.vert` is clean.
+//     file given by -l, else stderr, in -fdiagnostics-format's format (diagnostic_output.h). stdout
+//     carries only the program text (or help / version text), so `cgc ... > out.vert` is clean.
 //   * -o follows base/output_file.h: a device, FIFO or /dev/stdout is written through, a
 //     symbolic link's target is written, and a regular file gets a temporary beside it
 //     renamed over it (mode kept), so a failed compile or write leaves an existing output
@@ -32,6 +33,9 @@
 #include "base/source_file.h"
 #include "cgc/compiler.h"
 #include "cgc/reflection_output.h"
+#include "depfile.h"
+#include "diagnostic_output.h"
+#include "input_files.h"
 
 #include <algorithm>
 #include <array>
@@ -65,6 +69,17 @@ struct Options {
     bool quiet = false;              // -quiet: we print no banner anyway
     Action action = Action::Compile;
     std::vector<std::string> warnings; // driver warnings, reported on the listing
+    bool versionFirst = false;         // -v with input files: the version, then compile
+    bool depfile = false;              // -MD (or -MF): write a make depfile
+    std::string depfilePath;           // -MF; empty: the -o file's name with .d
+    std::string depTarget;             // -MT; empty: the -o file
+    // Several input files: the values of the per-file options (tools/cgc/input_files.h).
+    cgc_cli::PerFileOption entries{"-entry", true, {}};
+    cgc_cli::PerFileOption profiles{"-profile", true, {}};
+    cgc_cli::PerFileOption outputs{"-o", false, {}};
+    cgc_cli::PerFileOption reflects{"-reflect", false, {}};
+    cgc_cli::PerFileOption depfiles{"-MF", false, {}};
+    cgc_cli::PerFileOption depTargets{"-MT", false, {}};
 };
 
 // Documented cgc options we accept but do not implement.
@@ -73,11 +88,11 @@ constexpr std::array kIgnoredFlags = {
     "-fastmath", "-nofastmath", "-fastprecision", "-nofastprecision", "-bestprecision",
     "-d3d", "-oglsl", "-ogles", "-glslWarning", "-nostdlib",
     "-no_uniform_blocks", "-longprogs", "-debug", "-debuglast", "-deprecated", "-posinv",
-    "-bindless", "-P", "-C", "-MG", "-M", "-MM", "-MD", "-MMD", "-MP",
+    "-bindless", "-C", "-MG", "-M", "-MM", "-MMD", "-MP",
 };
 constexpr std::array kIgnoredWithArgument = {
     "-unroll", "-inline", "-ifcvt", "-looplimit", "-MaxInstInBasicBlock", "-maxunrollcount",
-    "-type", "-typefile", "-dumpinputbind", "-MF", "-MT", "-MQ",
+    "-type", "-typefile", "-dumpinputbind", "-MQ",
 };
 // clang-format on
 // Joined forms: -debugdefault=VALUE.
@@ -145,16 +160,37 @@ std::optional<UsageError> parseArgs(int argc, char** argv, Options& o) {
         };
         std::optional<std::string> err;
         std::string value;
+        // Per-file options also keep every value given (several input files).
+        auto perFile = [&](cgc_cli::PerFileOption& list, std::string& out) {
+            auto e = next(out);
+            if (!e) list.values.push_back(out);
+            return e;
+        };
         if (arg == "-profile") {
-            err = next(o.compile.profile);
+            err = perFile(o.profiles, o.compile.profile);
         } else if (arg == "-entry") {
-            err = next(o.compile.entry);
+            err = perFile(o.entries, o.compile.entry);
         } else if (arg == "-o") {
-            err = next(o.outputFile);
+            err = perFile(o.outputs, o.outputFile);
         } else if (arg == "-l") {
             err = next(o.listingFile);
         } else if (arg == "-reflect") {
-            err = next(o.reflectFile);
+            err = perFile(o.reflects, o.reflectFile);
+        } else if (arg == "-P") {
+            o.compile.lineMarkers = false; // with -E: no #line markers
+        } else if (arg == "-MD") {
+            o.depfile = true;
+        } else if (arg == "-MF") {
+            o.depfile = true;
+            err = perFile(o.depfiles, o.depfilePath);
+        } else if (arg == "-MT") {
+            err = perFile(o.depTargets, o.depTarget);
+        } else if (arg.starts_with("-fdiagnostics-format=")) {
+            auto f = cgc::parseDiagnosticFormat(arg.substr(arg.find('=') + 1));
+            if (f)
+                o.compile.diagnosticFormat = *f;
+            else
+                err = "option \"" + std::string(arg) + "\": the format is cgc, gcc or json";
         } else if (arg == "-nocomments") {
             o.comments = false;
         } else if (arg == "-profileopts" || arg == "-po") {
@@ -188,10 +224,16 @@ std::optional<UsageError> parseArgs(int argc, char** argv, Options& o) {
         } else if (arg == "-nowarn") {
             o.compile.noWarnings = true;
         } else if (arg.starts_with("-nowarn=")) {
-            o.compile.noWarnings = true;
-            o.warnings.push_back("option \"" + std::string(arg) +
-                                 "\": filtering by warning number is not implemented; all "
-                                 "warnings are suppressed");
+            for (const std::string& n : splitCommas(arg.substr(8))) {
+                if (!cgc::normalizeDiagnosticCode(n)) {
+                    err = "option \"" + std::string(arg) + "\": \"" + n +
+                          "\" is not a warning number (write -nowarn=7011 or -nowarn=C7011)";
+                    break;
+                }
+                o.compile.suppressedWarnings.push_back(n);
+            }
+            if (!err && o.compile.suppressedWarnings.empty())
+                err = "option \"" + std::string(arg) + "\" names no warning number";
         } else if (arg == "-strict") {
             o.compile.strict = true; // extra warnings, not errors (docs/compatibility.md)
         } else if (arg == "-nostrict") {
@@ -208,7 +250,9 @@ std::optional<UsageError> parseArgs(int argc, char** argv, Options& o) {
             o.compile.effects = cgc::CompileOptions::EffectSyntax::Off;
         } else if (arg == "-ir") {
             o.emitIr = true;
-        } else if (arg == "-v" || arg == "--version" || arg == "-version") {
+        } else if (arg == "-v") {
+            o.versionFirst = true; // cgc.txt: "print version information to listing"; goes on
+        } else if (arg == "--version" || arg == "-version") {
             o.action = Action::Version;
         } else if (arg == "-h" || arg == "--help") {
             o.action = Action::ShortHelp;
@@ -234,24 +278,36 @@ std::optional<UsageError> parseArgs(int argc, char** argv, Options& o) {
         if (std::find(o.inputs.begin(), o.inputs.end(), arg) != o.inputs.end()) continue;
         o.commandLine += (o.commandLine.empty() ? "" : " ") + std::string(arg);
     }
-    if (o.inputs.empty()) return UsageError{"C0004", "no input file"};
-    if (o.inputs.size() > 1)
-        return UsageError{"C0004", "more than one input file (\"" + o.inputs[0] + "\", \"" +
-                                       o.inputs[1] + "\")"};
-    auto profiles = cgc::supportedProfiles();
-    if (!contains(profiles, o.compile.profile)) {
-        std::string list;
-        for (auto& p : profiles) list += (list.empty() ? "" : ", ") + p;
-        return UsageError{"C0001", "unsupported profile \"" + o.compile.profile +
-                                       "\" (supported: " + list + ")"};
+    if (o.inputs.empty()) {
+        if (o.versionFirst) o.action = Action::Version; // `cgc -v` alone: just the version
+        if (o.versionFirst) return std::nullopt;
+        return UsageError{"C0004", "no input file"};
     }
+    if (auto e = cgc_cli::checkPerFileCounts(
+            {o.entries, o.profiles, o.outputs, o.reflects, o.depfiles, o.depTargets},
+            o.inputs.size()))
+        return UsageError{"C0004", *e};
+    if (o.depfile && o.outputs.values.empty() && o.depTargets.values.empty())
+        return UsageError{"C0004", "option \"-MD\" / \"-MF\" needs -o FILE (the make target) "
+                                   "or -MT TARGET"};
+    auto profiles = cgc::supportedProfiles();
+    std::vector<std::string> wanted = o.profiles.values;
+    if (wanted.empty()) wanted.push_back(o.compile.profile);
+    for (const std::string& profile : wanted)
+        if (!contains(profiles, profile)) {
+            std::string list;
+            for (auto& p : profiles) list += (list.empty() ? "" : ", ") + p;
+            return UsageError{"C0001",
+                              "unsupported profile \"" + profile + "\" (supported: " + list + ")"};
+        }
     return std::nullopt;
 }
 
 void printUsage(std::ostream& os, bool longForm) {
-    os << "Usage: cgc [options] file\n"
+    os << "Usage: cgc [options] file ...\n"
           "\n"
-          "Compiles a Cg program (file, or - for stdin) to GLSL.\n"
+          "Compiles a Cg program (file, or - for stdin) to GLSL. Several files are compiled\n"
+          "in turn; -entry/-profile once or once per file, -o/-reflect once per file.\n"
           "\n"
           "----- Basic Command Line Options -----\n"
           "    -profile id          target profile (default glslv)\n"
@@ -269,13 +325,21 @@ void printUsage(std::ostream& os, bool longForm) {
           "----- Language Options -----\n"
           "    -strict | -nostrict  flag questionable constructs as warnings (or not)\n"
           "    -Werror | -glslWerror  treat warnings as errors\n"
-          "    -nowarn[=N[,N...]]   suppress warnings (numbered filtering not implemented)\n"
+          "    -nowarn              suppress all warnings\n"
+          "    -nowarn=N[,N...]     suppress the warnings of these numbers (7011 or C7011)\n"
+          "    -fdiagnostics-format=cgc|gcc|json  messages as cgc prints them (default), as\n"
+          "                         gcc does (file:line:col: error: CNNNN: text), or one\n"
+          "                         JSON array (docs/cli.md)\n"
           "\n"
           "----- Preprocessor Options -----\n"
           "    -Dmacro[=value]      define a macro (also -D macro)\n"
           "    -Umacro              undefine a macro\n"
           "    -Iinclude_dir        add an include directory (also -I dir)\n"
           "    -E                   preprocess only\n"
+          "    -P                   with -E, no #line markers\n"
+          "    -MD | -MF file       write a make depfile (default: the -o file with .d):\n"
+          "                         the -o file depends on the input and its #includes\n"
+          "    -MT target           the depfile's target (default: the -o file)\n"
           "\n"
           "----- Miscellaneous Options -----\n"
           "    -quiet | -q          no noise output\n"
@@ -283,7 +347,8 @@ void printUsage(std::ostream& os, bool longForm) {
           "    -fx | -nofx          CgFX effect syntax on / off (default: on, as NVIDIA's cgc)\n"
           "    -ir                  print the intermediate representation instead of GLSL\n"
           "    -profiles            list supported profiles\n"
-          "    -v | --version       print version and exit\n"
+          "    -v                   print the version to the listing, then compile\n"
+          "    --version            print version and exit\n"
           "    -h | -help           print this help and exit\n";
     if (!longForm) return;
     os << "\nSupported profiles:";
@@ -348,6 +413,85 @@ bool writeStdout(std::string_view data) {
     return static_cast<bool>(std::cout);
 }
 
+// Compiles input `index` with its own per-file options; messages go to `sink`.
+int compileOne(const Options& all, size_t index, cgc_cli::DiagnosticSink& sink) {
+    Options o = all;
+    size_t n = all.inputs.size();
+    o.compile.entry = cgc_cli::valueForFile(all.entries, index, n, all.compile.entry);
+    o.compile.profile = cgc_cli::valueForFile(all.profiles, index, n, all.compile.profile);
+    o.outputFile = cgc_cli::valueForFile(all.outputs, index, n, all.outputFile);
+    o.reflectFile = cgc_cli::valueForFile(all.reflects, index, n, all.reflectFile);
+    o.depfilePath = cgc_cli::valueForFile(all.depfiles, index, n, all.depfilePath);
+    o.depTarget = cgc_cli::valueForFile(all.depTargets, index, n, all.depTarget);
+    auto driverError = [&](const std::string& code, const std::string& message) {
+        sink.driverMessage("error", code, message, "cgc: error " + code + ": " + message);
+        return 1;
+    };
+
+    const std::string& input = o.inputs[index];
+    std::string inputError;
+    std::optional<std::string> source = readInput(input, inputError);
+    if (!source) {
+        // "fatal error C9999: Can't open file:NAME": the code is the third word.
+        std::string code = inputError.substr(12, 5);
+        sink.driverMessage("fatal error", code, inputError.substr(19), inputError);
+        return 1;
+    }
+
+    cgc::CompileOptions copts = o.compile;
+    copts.dumpIr = o.emitIr && !copts.preprocessOnly;
+    copts.reflectionHeader = o.comments && !copts.dumpIr;
+    copts.headerCommandLine = o.commandLine;
+    cgc::CompileResult result;
+    try {
+        result = cgc::compileSource(*source, input == "-" ? "<stdin>" : input, copts);
+    } catch (const std::exception& e) {
+        sink.driverMessage("fatal error", "", std::string("internal error: ") + e.what(),
+                           std::string("cgc: internal error: ") + e.what());
+        return 1;
+    } catch (...) {
+        sink.driverMessage("fatal error", "", "internal error: unknown exception",
+                           "cgc: internal error: unknown exception");
+        return 1;
+    }
+    sink.compilerDiagnostics(result.diagnosticText);
+    if (!result.success) {
+        if (result.diagnosticText.empty())
+            sink.driverMessage("error", "", "compilation failed", "cgc: error: compilation failed");
+        return 1;
+    }
+    // The reflection first: like -o, a failed compile above left an existing file as it was.
+    if (!o.reflectFile.empty()) {
+        cgc::ReflectionContext context{copts.profile, copts.entry, input, o.commandLine};
+        std::string json = cgc::formatReflectionJson(result.reflection, context);
+        if (auto err = cgc::writeOutputFile(o.reflectFile, json)) return driverError("C0005", *err);
+    }
+    if (o.depfile) {
+        std::vector<std::string> deps;
+        if (input != "-") deps.push_back(input);
+        deps.insert(deps.end(), result.includedFiles.begin(), result.includedFiles.end());
+        std::string target = o.depTarget.empty() ? o.outputFile : o.depTarget;
+        std::string path =
+            o.depfilePath.empty() ? cgc_cli::defaultDepfilePath(o.outputFile) : o.depfilePath;
+        if (auto err = cgc::writeOutputFile(path, cgc_cli::formatDepfile(target, deps)))
+            return driverError("C0005", *err);
+    }
+    if (copts.noCode || copts.noEntry) return 0;
+
+    // SPIR-V profiles write the binary unless `-po text` asked for the disassembly.
+    std::string binary;
+    if (!copts.dumpIr && result.output.empty() && !result.spirv.empty())
+        binary.assign(reinterpret_cast<const char*>(result.spirv.data()),
+                      result.spirv.size() * sizeof(uint32_t));
+    const std::string& text = copts.dumpIr ? result.ir : binary.empty() ? result.output : binary;
+    if (o.outputFile.empty() || o.outputFile == "-") {
+        if (!writeStdout(text)) return driverError("C0005", "cannot write to standard output");
+    } else if (auto err = cgc::writeOutputFile(o.outputFile, text)) {
+        return driverError("C0005", *err);
+    }
+    return 0;
+}
+
 int run(const Options& o) {
     // Messages go to the listing file (created even when empty) or stderr.
     std::ofstream listing;
@@ -360,72 +504,21 @@ int run(const Options& o) {
         }
     }
     std::ostream& msgs = o.listingFile.empty() ? std::cerr : listing;
-    auto finish = [&](int status) {
-        msgs.flush();
-        if (!msgs) {
-            std::cerr << "cgc: error C0005: cannot write listing file \"" << o.listingFile
-                      << "\"\n";
-            return 1;
-        }
-        return status;
-    };
-    for (auto& w : o.warnings) msgs << "cgc: warning: " << w << '\n';
-
-    const std::string& input = o.inputs.front();
-    std::string inputError;
-    std::optional<std::string> source = readInput(input, inputError);
-    if (!source) {
-        msgs << inputError << '\n';
-        return finish(1);
+    if (o.versionFirst) printVersion(msgs);
+    int status = 0;
+    {
+        cgc_cli::DiagnosticSink sink(msgs, o.compile.diagnosticFormat);
+        for (auto& w : o.warnings) sink.driverMessage("warning", "", w, "cgc: warning: " + w);
+        // Each file in turn; one that fails does not stop the others (input_files.h).
+        for (size_t i = 0; i < o.inputs.size(); ++i) status |= compileOne(o, i, sink);
+        sink.finish();
     }
-
-    cgc::CompileOptions copts = o.compile;
-    copts.dumpIr = o.emitIr && !copts.preprocessOnly;
-    copts.reflectionHeader = o.comments && !copts.dumpIr;
-    copts.headerCommandLine = o.commandLine;
-    cgc::CompileResult result;
-    try {
-        result = cgc::compileSource(*source, input == "-" ? "<stdin>" : input, copts);
-    } catch (const std::exception& e) {
-        msgs << "cgc: internal error: " << e.what() << '\n';
-        return finish(1);
-    } catch (...) {
-        msgs << "cgc: internal error: unknown exception\n";
-        return finish(1);
+    msgs.flush();
+    if (!msgs) {
+        std::cerr << "cgc: error C0005: cannot write listing file \"" << o.listingFile << "\"\n";
+        return 1;
     }
-    msgs << result.diagnosticText;
-    if (!result.diagnosticText.empty() && result.diagnosticText.back() != '\n') msgs << '\n';
-    if (!result.success) {
-        if (result.diagnosticText.empty()) msgs << "cgc: error: compilation failed\n";
-        return finish(1);
-    }
-    // The reflection first: like -o, a failed compile above left an existing file as it was.
-    if (!o.reflectFile.empty()) {
-        cgc::ReflectionContext context{copts.profile, copts.entry, input, o.commandLine};
-        std::string json = cgc::formatReflectionJson(result.reflection, context);
-        if (auto err = cgc::writeOutputFile(o.reflectFile, json)) {
-            msgs << "cgc: error C0005: " << *err << '\n';
-            return finish(1);
-        }
-    }
-    if (copts.noCode || copts.noEntry) return finish(0);
-
-    // SPIR-V profiles write the binary unless `-po text` asked for the disassembly.
-    std::string binary;
-    if (!copts.dumpIr && result.output.empty() && !result.spirv.empty())
-        binary.assign(reinterpret_cast<const char*>(result.spirv.data()),
-                      result.spirv.size() * sizeof(uint32_t));
-    const std::string& text = copts.dumpIr ? result.ir : binary.empty() ? result.output : binary;
-    if (o.outputFile.empty() || o.outputFile == "-") {
-        if (!writeStdout(text)) {
-            msgs << "cgc: error C0005: cannot write to standard output\n";
-            return finish(1);
-        }
-    } else if (auto err = cgc::writeOutputFile(o.outputFile, text)) {
-        msgs << "cgc: error C0005: " << *err << '\n';
-        return finish(1);
-    }
-    return finish(0);
+    return status;
 }
 
 } // namespace
