@@ -21,6 +21,9 @@ gtest_discover_tests(cgc_unit_tests DISCOVERY_TIMEOUT 60
 # Command-line behaviour: exit codes, -o left untouched on failure, option handling.
 add_test(NAME cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_cli_tests.sh
          $<TARGET_FILE:cgc_cli> ${CMAKE_CURRENT_BINARY_DIR}/cli_scratch)
+# The options of issue 15: diagnostic formats, -nowarn=N, -P, depfiles, several inputs.
+add_test(NAME cli_options COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_cli_options_tests.sh
+         $<TARGET_FILE:cgc_cli> ${CMAKE_CURRENT_BINARY_DIR}/cli_options_scratch)
 
 # Renders through lavapipe and probes pixels. Mesa's driver keeps allocations alive
 # until exit, which LeakSanitizer would report; everything else stays checked.

@@ -136,7 +136,8 @@ case_missing_file() {
 case_two_inputs() {
     write_vp a.cg
     write_vp b.cg
-    cgc -profile glslv a.cg b.cg
+    # Several inputs compile in turn (run_cli_options_tests.sh); one -o cannot take both.
+    cgc -profile glslv a.cg b.cg -o out.vert
     expect_rc 1 && err_has 'cgc: error C0004: .*input' && out_empty
 }
 case_no_input() {
@@ -372,7 +373,7 @@ case_reflect_json_unwritable() {
 case_nowarn_numbers() {
     write_vp a.cg
     cgc -profile glslv -nowarn=3,7 a.cg
-    expect_rc 0 && out_has '#version' && err_has 'not implemented'
+    expect_rc 0 && out_has '#version' && err_empty
 }
 case_nowarn() {
     write_vp a.cg

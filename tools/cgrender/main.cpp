@@ -1,7 +1,12 @@
 // cgrender: renders Cg programs offscreen on Vulkan (lavapipe by default), compiling them
 // in-process through the cgc library. One pass from the command line, or a multi-pass scene
 // file (docs/scenes.md). Conventions (orientation, bindings, attributes): renderer.h.
+// A usage error prints that one error and a hint (`try 'cgrender --help'`), never the whole
+// usage; everything that can be checked before rendering (the -o file) is, so a typo costs
+// no render.
 #include "base/output_file.h"
+#include "cgc/compiler.h"
+#include "core/image_output_check.h"
 #include "renderer.h"
 #include "vulkan_context.h"
 
@@ -28,6 +33,8 @@ const char* kUsage =
     "  --world TRANSFORM     object transform, e.g. \"rotate=30,0,1,0 translate=0,0.5,0\"\n"
     "  --view eye|light      render from the eye camera (default) or the light\n"
     "  --set NAME=v,...      uniform value (Cg order; struct paths and array elements allowed)\n"
+    "  --strict              a --set NAME the programs do not have is an error (default:\n"
+    "                        a warning)\n"
     "  --texture NAME=SPEC   checker[:N] gradient image:PATH data:PATH envcube[:N]\n"
     "                        phantom[:N] solid:r,g,b,a 1d-gradient pass:NAME (scene files)\n"
     "  --size WxH            target size (default 256x256)\n"
@@ -41,11 +48,16 @@ const char* kUsage =
     "  --list-devices        print the Vulkan devices and exit\n"
     "  --frames N            render N more times and report the median frame time\n"
     "  -O                    optimize the SPIR-V (SPIRV-Tools performance passes)\n"
-    "  -v, --verbose\n";
+    "  -v, --verbose         print the device, layouts, compile and render times\n"
+    "  --version             print the version and exit\n";
+
+// A mistake on the command line: main() prints it with a hint, not the whole usage.
+struct UsageError : std::runtime_error {
+    using std::runtime_error::runtime_error;
+};
 
 [[noreturn]] void usageError(const std::string& msg) {
-    std::fprintf(stderr, "%s", kUsage);
-    throw std::runtime_error(msg);
+    throw UsageError(msg);
 }
 
 struct CommandLine {
@@ -175,6 +187,11 @@ CommandLine parseArgs(int argc, char** argv) {
             c.render.optimize = true;
         } else if (a == "-v" || a == "--verbose") {
             c.render.verbose = true;
+        } else if (a == "--strict") {
+            c.render.strictSettings = true;
+        } else if (a == "--version") {
+            std::printf("cgrender (cgc %s)\n", cgc::versionString());
+            std::exit(0);
         } else if (a == "-h" || a == "--help") {
             std::fputs(kUsage, stdout);
             std::exit(0);
@@ -218,6 +235,8 @@ int run(int argc, char** argv) {
         return 0;
     }
     Scene scene = buildScene(c);
+    if (!c.out.empty())
+        if (auto problem = imageOutputProblem(c.out)) throw std::runtime_error(*problem);
     RenderResult r = renderScene(scene, c.render);
     if (scene.opaqueOutput || c.opaque)
         for (size_t i = 3; i < r.image.pixels.size(); i += 4) r.image.pixels[i] = 1.0f;
@@ -258,6 +277,9 @@ int run(int argc, char** argv) {
 int main(int argc, char** argv) {
     try {
         return run(argc, argv);
+    } catch (const UsageError& e) {
+        std::fprintf(stderr, "cgrender: %s\ncgrender: try 'cgrender --help'\n", e.what());
+        return 1;
     } catch (const std::exception& e) {
         std::fprintf(stderr, "cgrender: %s\n", e.what());
     }

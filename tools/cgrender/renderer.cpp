@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <array>
+#include <chrono>
 #include <cstddef>
 #include <cstdio>
 #include <cstring>
@@ -145,10 +146,14 @@ public:
         CGR_VK(vkEndCommandBuffer(cmd));
 
         for (const std::string& s : givenSettings)
-            if (!usedSettings.count(s))
-                warn("--set " + s + ": the programs have no uniform of that name");
+            if (!usedSettings.count(s)) {
+                std::string problem = "--set " + s + ": the programs have no uniform of that name";
+                if (options_.strictSettings) throw std::runtime_error(problem + " (--strict)");
+                warn(problem);
+            }
 
-        vk_.submitAndWait(cmd, 120);
+        double renderMs = vk_.submitAndWait(cmd, 120);
+        if (options_.verbose) std::fprintf(stderr, "cgrender: rendered in %.3f ms\n", renderMs);
         for (int i = 0; i < options_.frames; ++i)
             result.frameTimesMs.push_back(vk_.submitAndWait(cmd, 120));
 
@@ -176,12 +181,16 @@ private:
         std::string key = (vertex ? "v:" : "f:") + ref.file + ":" + ref.entry;
         auto it = programs_.find(key);
         if (it != programs_.end()) return it->second;
+        auto start = std::chrono::steady_clock::now();
         it = programs_
                  .emplace(key,
                           compileStage(ref.file, ref.file.empty() ? "main_v" : ref.entry, vertex,
                                        options_.path, options_.optimize, options_.glslVersion))
                  .first;
         if (options_.verbose) {
+            std::chrono::duration<double, std::milli> took =
+                std::chrono::steady_clock::now() - start;
+            std::fprintf(stderr, "cgrender: %s: compiled in %.3f ms\n", key.c_str(), took.count());
             const ModuleLayout& l = it->second.layout;
             for (const UniformBlock& b : l.blocks)
                 for (const UniformLeaf& leaf : b.leaves)

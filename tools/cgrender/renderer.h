@@ -31,7 +31,9 @@ struct RenderOptions {
     bool optimize = false; // cgc -O (SPIR-V path)
     std::string device;    // substring of the device name; empty: lavapipe if present
     int frames = 0;        // > 0: render the scene this many more times, timing each
-    bool verbose = false;
+    bool verbose = false;  // also: each program's compile time and the render time
+    // A --set NAME no program has: an error (--strict) instead of a warning.
+    bool strictSettings = false;
 };
 
 struct RenderResult {
