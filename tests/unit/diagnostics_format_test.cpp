@@ -63,11 +63,19 @@ TEST(DiagnosticFormat, GccWithoutALocation) {
 }
 
 TEST(DiagnosticFormat, GccMacroExpansionIsANote) {
-    auto r = compileWith(DiagnosticFormat::Gcc, "#define BAD nothing_here\n"
+    auto r = compileWith(DiagnosticFormat::Gcc, "#define BAD 1 )\n"
                                                 "float4 main() : COLOR { return BAD; }\n");
-    EXPECT_EQ(r.diagnosticText, "dir/t.cg:2:32: error: C1008: undefined variable "
-                                "\"nothing_here\"\n"
-                                "dir/t.cg:1:13: note: in expansion of a macro defined here\n");
+    EXPECT_EQ(r.diagnosticText, "dir/t.cg:2:32: error: C0000: syntax error, unexpected ')' at "
+                                "token \")\"\n"
+                                "dir/t.cg:1:15: note: in expansion of a macro defined here\n");
+    auto j = nlohmann::json::parse(compileWith(DiagnosticFormat::Json,
+                                               "#define BAD 1 )\n"
+                                               "float4 main() : COLOR { return BAD; }\n")
+                                       .diagnosticText);
+    EXPECT_EQ(j[0]["line"], 2);
+    EXPECT_EQ(j[0]["notes"][0]["line"], 1);
+    EXPECT_EQ(j[0]["notes"][0]["column"], 15);
+    EXPECT_EQ(j[0]["notes"][0]["message"], "in expansion of a macro defined here");
 }
 
 TEST(DiagnosticFormat, JsonGroupsNotesUnderTheirDiagnostic) {
@@ -96,7 +104,9 @@ TEST(DiagnosticFormat, JsonWithoutDiagnosticsIsAnEmptyArray) {
     auto r = compileWith(DiagnosticFormat::Json, "float4 main() : COLOR { return 1; }\n");
     ASSERT_TRUE(r.success);
     // The library writes nothing for nothing; the CLI prints "[]" (run_cli_options_tests.sh).
-    if (!r.diagnosticText.empty()) EXPECT_TRUE(nlohmann::json::parse(r.diagnosticText).empty());
+    if (!r.diagnosticText.empty()) {
+        EXPECT_TRUE(nlohmann::json::parse(r.diagnosticText).empty());
+    }
 }
 
 TEST(DiagnosticFormat, JsonLocationlessDiagnosticHasNulls) {

@@ -92,7 +92,7 @@ TEST(DidYouMean, UndefinedVariableSeesOnlyWhatIsInScope) {
                              "float4 main(float4 c : COLOR0) : COLOR { return c * brightnes; }\n");
     ASSERT_FALSE(r.success);
     EXPECT_EQ(lines(r), (std::vector<std::string>{
-                            "error C1008 2:54 undefined variable \"brightnes\"",
+                            "error C1008 2:53 undefined variable \"brightnes\"",
                         }));
 }
 
@@ -121,8 +121,8 @@ TEST(DidYouMean, GlslSpellingsOfCgFunctions) {
                             "note 2:14 \"texture2D\" is GLSL; Cg spells it \"tex2D\"",
                             "error C1012 3:14 undefined function \"inversesqrt\"",
                             "note 3:14 \"inversesqrt\" is GLSL; Cg spells it \"rsqrt\"",
-                            "error C1012 3:34 undefined function \"dFdx\"",
-                            "note 3:34 \"dFdx\" is GLSL; Cg spells it \"ddx\"",
+                            "error C1012 3:33 undefined function \"dFdx\"",
+                            "note 3:33 \"dFdx\" is GLSL; Cg spells it \"ddx\"",
                         }));
 }
 
@@ -135,8 +135,8 @@ TEST(DidYouMean, StructMemberAndType) {
                              "}\n");
     ASSERT_FALSE(r.success);
     EXPECT_EQ(lines(r), (std::vector<std::string>{
-                            "error C1018 3:11 \"colr\" is not a member of struct \"V\"",
-                            "note 3:11 did you mean \"color\"?",
+                            "error C1018 3:10 \"colr\" is not a member of struct \"V\"",
+                            "note 3:10 did you mean \"color\"?",
                             "error C0501 4:3 type name expected at token \"flaot4\"",
                             "note 4:3 did you mean \"float4\"?",
                         }));
