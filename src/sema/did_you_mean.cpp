@@ -35,17 +35,21 @@ std::string closestName(std::string_view name, const std::vector<std::string>& c
     size_t limit = std::max<size_t>(1, name.size() / 3);
     size_t bestDistance = limit + 1;
     const std::string* best = nullptr;
+    bool tied = false;
     for (const std::string& c : candidates) {
         if (c == name || c.empty()) continue;
         size_t d = editDistance(name, c, limit);
         // A one-letter name is one edit from every other one-letter name: not a hint.
-        if (d >= c.size() || d >= name.size()) continue;
+        if (d > limit || d >= c.size() || d >= name.size() || d > bestDistance) continue;
         if (d < bestDistance) {
             bestDistance = d;
             best = &c;
+            tied = false;
+        } else if (c != *best) {
+            tied = true; // `float5`: float, float1 ... float4 are all one edit away
         }
     }
-    return best ? *best : std::string();
+    return best && !tied ? *best : std::string();
 }
 
 namespace {

@@ -4,9 +4,10 @@
 // strict: the closest candidate by edit distance (insertions, deletions, substitutions and
 // swaps of neighbours each cost 1; a change of case alone costs 1 too, `tex2d` → `tex2D`),
 // within a third of the name's length (at least 1), and never a candidate as far from the
-// name as the name is long. GLSL spellings of library functions come first: `texture2D` is
-// one edit from nothing, but everyone porting a shader writes it, so it gets its own table
-// (only the names cgc does not already accept with a warning, frontend/glsl_spellings.h).
+// name as the name is long, and only when one candidate is closer than all others. GLSL spellings
+// of library functions come first: `texture2D` is one edit from nothing, but everyone porting a
+// shader writes it, so it gets its own table (only the names cgc does not already accept with a
+// warning, frontend/glsl_spellings.h).
 #pragma once
 
 #include <cstddef>
@@ -19,8 +20,9 @@ namespace cgc {
 // Optimal string alignment distance between a and b, or limit + 1 once it exceeds limit.
 size_t editDistance(std::string_view a, std::string_view b, size_t limit);
 
-// The candidate closest to `name` under the rule above; candidates earlier in the list win
-// ties. Empty when none is close enough (or the only close one is `name` itself).
+// The candidate closest to `name` under the rule above. Empty when none is close enough, when
+// two different candidates are equally close (no guessing between them), or when the only
+// close one is `name` itself.
 std::string closestName(std::string_view name, const std::vector<std::string>& candidates);
 
 // For a GLSL function that Cg spells differently (`texture2D`, `inversesqrt`, `dFdx`,

@@ -45,10 +45,15 @@ TEST(DidYouMean, ClosestNameIsStrict) {
     std::vector<std::string> names = {"color", "normal", "position"};
     EXPECT_EQ(closestName("colr", names), "color");
     EXPECT_EQ(closestName("nromal", names), "normal");
-    EXPECT_EQ(closestName("zzz", names), "");                 // nothing close
-    EXPECT_EQ(closestName("color", names), "");               // the name itself is no hint
-    EXPECT_EQ(closestName("x", {"y", "xy"}), "");             // one letter from anything: no hint
-    EXPECT_EQ(closestName("abcd", {"abce", "abcf"}), "abce"); // the earlier wins a tie
+    EXPECT_EQ(closestName("zzz", names), ""); // nothing close
+    // Far candidates before the close one (l12_envmap.cg, the book's own misspelling).
+    EXPECT_EQ(closestName("modelToWorld_IT", {"position", "normal", "modelToWorld"}),
+              "modelToWorld");
+    EXPECT_EQ(closestName("color", names), "");                 // the name itself is no hint
+    EXPECT_EQ(closestName("x", {"y", "xy"}), "");               // one letter from anything: no hint
+    EXPECT_EQ(closestName("abcd", {"abce", "abcf"}), "");       // a tie: no guess
+    EXPECT_EQ(closestName("abcd", {"abce", "abce"}), "abce");   // one name twice is no tie
+    EXPECT_EQ(closestName("abcd", {"abcdef", "abce"}), "abce"); // the closer wins
 }
 
 TEST(DidYouMean, GlslTableNamesOnlyRealCgFunctions) {

@@ -686,7 +686,8 @@ TEST(Parser, RecoveryReportsSeveralErrors) {
               "C0501 6:9 type name expected at token \"x\"");
     // A missing ';' before a line that starts a new declaration loses nothing after it.
     auto p = parseText("float a\nfloat b;\nstruct S { float x float y; float z; };\nfloat c;");
-    EXPECT_EQ(p->errors(), "C0000 2:1 syntax error, unexpected type name at token \"float\"\n"
+    EXPECT_EQ(p->errors(), "C0000 1:8 syntax error, expected ';' at the end of the line (before "
+                           "\"float\")\n"
                            "C0000 3:20 syntax error, unexpected type name at token \"float\"");
     // The member list keeps the declarators parsed before the error.
     EXPECT_EQ(dump(*p->tu), "(var float b)\n(struct S (var float x) (var float z))\n(var float c)");
@@ -813,7 +814,10 @@ TEST(Parser, ArbitraryTokenSequences) {
         // Cut inside the function: always an error, the last one at the end of file.
         if (n > 60 && n + 2 < all.size()) {
             ASSERT_TRUE(d2.hasErrors()) << n;
-            EXPECT_NE(d2.all().back().message.find("$end"), std::string::npos) << n;
+            const std::string& last = d2.all().back().message;
+            EXPECT_TRUE(last.find("$end") != std::string::npos ||
+                        last.find("(before the end of the file)") != std::string::npos)
+                << n << ": " << last;
         }
     }
     std::mt19937 rng(12345);
