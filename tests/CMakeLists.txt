@@ -52,6 +52,10 @@ if(TARGET cgrender)
   target_include_directories(cgrender_builtin_image_library_test PRIVATE ${cgrender_dir})
   target_link_libraries(cgrender_builtin_image_library_test PRIVATE GTest::gtest_main)
   gtest_discover_tests(cgrender_builtin_image_library_test DISCOVERY_TIMEOUT 60 TEST_PREFIX "render.")
+  # cgrender's command line: usage errors, -o checked before rendering, --strict, -v.
+  add_test(NAME cgrender_options COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/render/cgrender_options.sh
+           $<TARGET_FILE:cgrender> ${CMAKE_CURRENT_BINARY_DIR}/cgrender_options_scratch)
+  set_tests_properties(cgrender_options PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0" TIMEOUT 300)
   if(CGC_IMAGE_IO STREQUAL "oiio") # both write and compare PNG files
     add_test(NAME render_smoke COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/render/render_smoke.sh
              $<TARGET_FILE:cgrender> ${CMAKE_CURRENT_BINARY_DIR}/render_scratch)

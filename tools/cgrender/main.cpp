@@ -190,7 +190,7 @@ CommandLine parseArgs(int argc, char** argv) {
         } else if (a == "--strict") {
             c.render.strictSettings = true;
         } else if (a == "--version") {
-            std::printf("cgrender (cgc %s)\n", cgc::versionString());
+            std::printf("cgrender: %s\n", cgc::versionString());
             std::exit(0);
         } else if (a == "-h" || a == "--help") {
             std::fputs(kUsage, stdout);
