@@ -45,6 +45,7 @@ void Parser::parseExternalDeclaration() {
     }
     TypeSpec ts = parseTypeSpecifier();
     ts.isPacked = packed;
+    if (ts.structDef && !at(TokenKind::Semicolon)) checkSemicolonAfterStruct();
     if (ts.structDef && accept(TokenKind::Semicolon)) {
         rejectDeclPrefixes(prefixes);
         TopLevel t = topLevel(TopLevel::Kind::Struct);

@@ -104,6 +104,14 @@ private:
         }
         return next();
     }
+    // `struct S { ... }` then a declaration (or the end of the file) on a later line: the `;`
+    // after the `}` is missing, not a declarator.
+    void checkSemicolonAfterStruct() {
+        const Token& t = peek();
+        if (t.is(TokenKind::EndOfFile) ||
+            (t.is(TokenKind::Identifier) && (isTypeName(t) || isKeyword(t.text))))
+            missingSemicolonAtLineEnd();
+    }
     // A `;` missing at the end of a line is reported there, after the line's last token,
     // not at the first token of the next line (which is where the parser notices it).
     void missingSemicolonAtLineEnd() {

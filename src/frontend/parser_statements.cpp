@@ -80,6 +80,7 @@ DeclStmt* Parser::parseDeclaration() {
     parseDeclSpecifiers(q, packed);
     TypeSpec ts = parseTypeSpecifier();
     ts.isPacked = packed;
+    if (ts.structDef && !at(TokenKind::Semicolon)) checkSemicolonAfterStruct();
     if (ts.structDef && accept(TokenKind::Semicolon)) {
         d->structDecl = ts.structDef;
         return d;

@@ -163,6 +163,12 @@ assert [e["severity"] for e in d] == ["warning", "fatal error"], d
 assert d[1]["code"] == "C9999" and "nosuch.cg" in d[1]["message"], d
 PY
 }
+case_format_gcc_driver_messages() {
+    write_vp a.cg
+    cgc -profile glslv -fdiagnostics-format=gcc -fastmath a.cg nosuch.cg
+    expect_rc 1 && err_has '^cgc: warning: option "-fastmath" is not implemented; ignored$' &&
+        err_has '^cgc: fatal error: C9999: Can.t open file:nosuch\.cg$'
+}
 case_format_unknown() {
     write_vp a.cg
     cgc -fdiagnostics-format=msvc a.cg
@@ -285,7 +291,7 @@ case_missing_entry_lists_functions() {
 }
 
 for c in format_default_is_cgc format_gcc format_json format_json_success_is_empty_array \
-    format_json_driver_messages format_unknown nowarn_by_number nowarn_bad_number \
+    format_json_driver_messages format_gcc_driver_messages format_unknown nowarn_by_number nowarn_bad_number \
     preprocess_no_line_markers depfile_md depfile_mf_mt depfile_needs_target \
     depfile_not_written_on_failure two_files_in_turn two_entries_of_one_file two_files_to_stdout \
     two_files_one_fails two_files_counts two_files_bad_profile version_then_compile \

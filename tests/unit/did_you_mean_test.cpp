@@ -230,6 +230,18 @@ TEST(MissingSemicolon, OnTheSameLineStaysAtTheToken) {
               "error C0000 1:54 syntax error, unexpected 'return' at token \"return\"");
 }
 
+TEST(MissingSemicolon, AfterAStructDefinition) {
+    auto r = compileFragment("struct S { float x; }\n"
+                             "float4 main(float4 c : COLOR0) : COLOR { return c; }\n");
+    ASSERT_FALSE(r.success);
+    EXPECT_EQ(lines(r).at(0), "error C0000 1:22 syntax error, expected ';' at the end of the "
+                              "line (before \"float4\")");
+    // A declarator on the next line is C: `struct S { ... }\n s;` declares s.
+    auto ok = compileFragment("struct S { float x; }\n s;\n"
+                              "float4 main(float4 c : COLOR0) : COLOR { return c * s.x; }\n");
+    EXPECT_TRUE(ok.success) << ok.diagnosticText;
+}
+
 TEST(MissingSemicolon, AtTheEndOfTheFile) {
     auto r = compileFragment("float4 main(float4 c : COLOR0) : COLOR { return c; }\n"
                              "float g = 2\n");

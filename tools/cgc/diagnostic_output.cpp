@@ -18,6 +18,10 @@ DiagnosticSink::~DiagnosticSink() = default;
 
 void DiagnosticSink::driverMessage(const std::string& severity, const std::string& code,
                                    const std::string& message, const std::string& text) {
+    if (format_ == cgc::DiagnosticFormat::Gcc) {
+        out_ << "cgc: " << severity << ": " << (code.empty() ? "" : code + ": ") << message << '\n';
+        return;
+    }
     if (!json_) {
         out_ << text << '\n';
         return;

@@ -24,7 +24,8 @@ public:
     DiagnosticSink& operator=(const DiagnosticSink&) = delete;
 
     // A message of the driver: `text` as it reads in cgc's format (one line, no newline); in
-    // JSON an entry {file: null, severity, code, message}.
+    // gcc's `cgc: severity: code: message`; in JSON an entry {file: null, severity, code,
+    // message}.
     void driverMessage(const std::string& severity, const std::string& code,
                        const std::string& message, const std::string& text);
     // One compile's CompileResult::diagnosticText.
