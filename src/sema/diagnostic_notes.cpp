@@ -50,18 +50,26 @@ std::string patternName(const ir::TypePattern& p) {
     return s;
 }
 
+// Only names whose length is within closestName's reach are gathered at all (a file may
+// declare thousands of names; copying them all for each misspelling would be the cost).
+bool mayBeClose(std::string_view name, std::string_view c) {
+    size_t limit = std::max<size_t>(1, name.size() / 3);
+    return (c.size() > name.size() ? c.size() - name.size() : name.size() - c.size()) <= limit;
+}
+
 } // namespace
 
 void Checker::noteSimilarVariable(const std::string& name, SourceLoc loc) {
+    if (hintBudget_ == 0) return;
     std::vector<std::string> names;
     for (auto it = scopes_.rbegin(); it != scopes_.rend(); ++it) {
         std::vector<std::string> scope;
         for (const auto& [n, symbol] : *it)
-            if (symbol.var) scope.push_back(n);
+            if (symbol.var && mayBeClose(name, n)) scope.push_back(n);
         std::sort(scope.begin(), scope.end()); // innermost scope first, then by name
         names.insert(names.end(), scope.begin(), scope.end());
     }
-    std::string best = closestName(name, names);
+    std::string best = closestName(name, names, &hintBudget_);
     if (!best.empty()) diags_.note(loc, didYouMeanNote(best));
 }
 
@@ -70,11 +78,12 @@ void Checker::noteSimilarFunction(const std::string& name, SourceLoc loc) {
         diags_.note(loc, glsl);
         return;
     }
+    if (hintBudget_ == 0) return;
     std::vector<std::string> names;
     for (auto it = scopes_.rbegin(); it != scopes_.rend(); ++it) {
         std::vector<std::string> scope;
         for (const auto& [n, symbol] : *it)
-            if (!symbol.functions.empty()) scope.push_back(n);
+            if (!symbol.functions.empty() && mayBeClose(name, n)) scope.push_back(n);
         std::sort(scope.begin(), scope.end());
         names.insert(names.end(), scope.begin(), scope.end());
     }
@@ -82,22 +91,23 @@ void Checker::noteSimilarFunction(const std::string& name, SourceLoc loc) {
         const ir::BuiltinInfo& info = ir::builtinInfo(static_cast<ir::BuiltinFn>(i));
         if (std::string_view(info.name) != "debug") names.emplace_back(info.name);
     }
-    std::string best = closestName(name, names);
+    std::string best = closestName(name, names, &hintBudget_);
     if (!best.empty()) diags_.note(loc, didYouMeanNote(best));
 }
 
 void Checker::noteSimilarType(const std::string& name, SourceLoc loc) {
+    if (hintBudget_ == 0) return;
     std::vector<std::string> names;
     for (auto it = scopes_.rbegin(); it != scopes_.rend(); ++it) {
         std::vector<std::string> scope;
         for (const auto& [n, symbol] : *it)
-            if (symbol.type) scope.push_back(n);
+            if (symbol.type && mayBeClose(name, n)) scope.push_back(n);
         std::sort(scope.begin(), scope.end());
         names.insert(names.end(), scope.begin(), scope.end());
     }
     const std::vector<std::string>& words = builtinTypeWords();
     names.insert(names.end(), words.begin(), words.end());
-    std::string best = closestName(name, names);
+    std::string best = closestName(name, names, &hintBudget_);
     if (!best.empty()) diags_.note(loc, didYouMeanNote(best));
 }
 
@@ -105,7 +115,7 @@ void Checker::noteSimilarMember(const ir::Type* structType, const std::string& n
                                 SourceLoc loc) {
     std::vector<std::string> names;
     for (const ir::StructMember& m : structType->members()) names.push_back(m.name);
-    std::string best = closestName(name, names);
+    std::string best = closestName(name, names, &hintBudget_);
     if (!best.empty()) diags_.note(loc, didYouMeanNote(best));
 }
 
@@ -161,15 +171,14 @@ void Checker::noteLibraryCandidates(const ir::BuiltinInfo& info, SourceLoc loc) 
 
 void Checker::noteDefinedFunctions() {
     std::vector<std::string> names;
+    std::set<std::string> seen;
     for (const FunctionDecl* f : functions_)
-        if (f->body && !f->ownerStruct &&
-            std::find(names.begin(), names.end(), f->name) == names.end())
-            names.push_back(f->name);
+        if (f->body && !f->ownerStruct && seen.insert(f->name).second) names.push_back(f->name);
     if (names.empty()) {
         diags_.note({}, "the file defines no functions");
         return;
     }
-    std::string best = closestName(options_.entry, names);
+    std::string best = closestName(options_.entry, names, &hintBudget_);
     std::string list;
     for (size_t i = 0; i < names.size() && i < kMaxCandidateNotes; ++i)
         list += (i ? ", " : "") + names[i];

@@ -30,7 +30,8 @@ size_t editDistance(std::string_view a, std::string_view b, size_t limit) {
     return std::min(prev[m], limit + 1);
 }
 
-std::string closestName(std::string_view name, const std::vector<std::string>& candidates) {
+std::string closestName(std::string_view name, const std::vector<std::string>& candidates,
+                        size_t* budget) {
     if (name.empty()) return {};
     size_t limit = std::max<size_t>(1, name.size() / 3);
     size_t bestDistance = limit + 1;
@@ -38,6 +39,14 @@ std::string closestName(std::string_view name, const std::vector<std::string>& c
     bool tied = false;
     for (const std::string& c : candidates) {
         if (c == name || c.empty()) continue;
+        if (budget) {
+            size_t cost = name.size() * c.size();
+            if (cost > *budget) {
+                *budget = 0;
+                return {};
+            }
+            *budget -= cost;
+        }
         size_t d = editDistance(name, c, limit);
         // A one-letter name is one edit from every other one-letter name: not a hint.
         if (d > limit || d >= c.size() || d >= name.size() || d > bestDistance) continue;

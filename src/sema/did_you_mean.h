@@ -23,7 +23,11 @@ size_t editDistance(std::string_view a, std::string_view b, size_t limit);
 // The candidate closest to `name` under the rule above. Empty when none is close enough, when
 // two different candidates are equally close (no guessing between them), or when the only
 // close one is `name` itself.
-std::string closestName(std::string_view name, const std::vector<std::string>& candidates);
+// `budget`, when given, bounds the work (a comparison of a and b costs |a| * |b| and is
+// subtracted); once spent, the search stops and finds nothing, so that a hostile file with
+// thousands of long names and as many misspellings cannot make hints slow.
+std::string closestName(std::string_view name, const std::vector<std::string>& candidates,
+                        size_t* budget = nullptr);
 
 // For a GLSL function that Cg spells differently (`texture2D`, `inversesqrt`, `dFdx`,
 // `lessThan`): the note's text, `"texture2D" is GLSL; Cg spells it "tex2D"`. Empty for any

@@ -132,6 +132,8 @@ public:
     std::string functionSignature(const ast::FunctionDecl* f) const;
     // C1041: the entry is not there; what the file does define.
     void noteDefinedFunctions();
+    // Edit-distance work left for hints in this compile (did_you_mean.h): about 50 ms.
+    size_t hintBudget_ = size_t{64} << 20;
     // ---- compat_checks.cpp (docs/compatibility.md)
     // A call of `fract`, `mix` or `mod` the program does not declare: the library function
     // the GLSL name means (warning C7501-C7503); null for any other call.

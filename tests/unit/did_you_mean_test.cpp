@@ -56,6 +56,17 @@ TEST(DidYouMean, ClosestNameIsStrict) {
     EXPECT_EQ(closestName("abcd", {"abcdef", "abce"}), "abce"); // the closer wins
 }
 
+TEST(DidYouMean, WorkIsBounded) {
+    std::vector<std::string> names = {"position", "color"};
+    size_t budget = 1000;
+    EXPECT_EQ(closestName("colr", names, &budget), "color");
+    EXPECT_EQ(budget, 1000u - 4 * 8 - 4 * 5);
+    budget = 40; // enough for "position" (32), not for "color" after it
+    EXPECT_EQ(closestName("colr", names, &budget), "");
+    EXPECT_EQ(budget, 0u);
+    EXPECT_EQ(closestName("colr", names, &budget), ""); // spent: no more hints
+}
+
 TEST(DidYouMean, GlslTableNamesOnlyRealCgFunctions) {
     // Every "Cg spells it X" target exists in the library table, and no GLSL name in the
     // table is itself a Cg function (then no hint would be needed).
