@@ -218,7 +218,9 @@ case_depfile_mf_mt() {
 case_depfile_needs_target() {
     write_vp a.cg
     cgc -MD a.cg
-    expect_rc 1 && err_has 'cgc: error C0004: option "-MD" / "-MF" needs -o FILE'
+    expect_rc 1 && err_has 'cgc: error C0004: option "-MD" / "-MF" needs -o FILE' &&
+        cgc -MD -MT x -o - a.cg && expect_rc 1 && err_has 'C0004: option "-MD" needs -o FILE or -MF FILE' &&
+        cgc -MF a.d -MT x -o - a.cg && expect_rc 0 && out_has '#version' && file_has a.d '^x: \\$'
 }
 case_depfile_not_written_on_failure() {
     printf 'void main(float4 p : POSITION, out float4 o : POSITION) { o = q; }\n' >a.cg

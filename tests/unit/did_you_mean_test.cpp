@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <string>
 #include <vector>
 
@@ -65,6 +66,22 @@ TEST(DidYouMean, WorkIsBounded) {
     EXPECT_EQ(closestName("colr", names, &budget), "");
     EXPECT_EQ(budget, 0u);
     EXPECT_EQ(closestName("colr", names, &budget), ""); // spent: no more hints
+}
+
+TEST(DidYouMean, ManyLongNamesAndMisspellingsStayFast) {
+    // 3000 uniforms of 900 characters and 100 uses of near misses: without the work bound,
+    // 300,000 comparisons of 810,000 cells each.
+    std::string src, body;
+    for (int i = 0; i < 3000; ++i)
+        src += "uniform float v" + std::to_string(10000 + i) + std::string(900, 'x') + ";\n";
+    for (int i = 0; i < 100; ++i)
+        body += "s += v" + std::to_string(10000 + i) + std::string(899, 'x') + "y;\n";
+    src += "float4 main() : COLOR { float s = 0;\n" + body + "return s; }\n";
+    auto start = std::chrono::steady_clock::now();
+    auto r = compileFragment(src);
+    std::chrono::duration<double> took = std::chrono::steady_clock::now() - start;
+    EXPECT_FALSE(r.success);
+    EXPECT_LT(took.count(), 10.0);
 }
 
 TEST(DidYouMean, GlslTableNamesOnlyRealCgFunctions) {

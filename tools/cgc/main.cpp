@@ -287,9 +287,16 @@ std::optional<UsageError> parseArgs(int argc, char** argv, Options& o) {
             {o.entries, o.profiles, o.outputs, o.reflects, o.depfiles, o.depTargets},
             o.inputs.size()))
         return UsageError{"C0004", *e};
-    if (o.depfile && o.outputs.values.empty() && o.depTargets.values.empty())
+    // The depfile's target is the -o file (or -MT), its name the -o file's with .d (or -MF).
+    bool outputNamed =
+        !o.outputs.values.empty() && std::none_of(o.outputs.values.begin(), o.outputs.values.end(),
+                                                  [](const std::string& f) { return f == "-"; });
+    if (o.depfile && !outputNamed && o.depTargets.values.empty())
         return UsageError{"C0004", "option \"-MD\" / \"-MF\" needs -o FILE (the make target) "
                                    "or -MT TARGET"};
+    if (o.depfile && !outputNamed && o.depfiles.values.empty())
+        return UsageError{"C0004", "option \"-MD\" needs -o FILE or -MF FILE (where to write "
+                                   "the dependencies)"};
     auto profiles = cgc::supportedProfiles();
     std::vector<std::string> wanted = o.profiles.values;
     if (wanted.empty()) wanted.push_back(o.compile.profile);
