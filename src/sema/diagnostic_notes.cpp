@@ -119,6 +119,13 @@ void Checker::noteSimilarMember(const ir::Type* structType, const std::string& n
     if (!best.empty()) diags_.note(loc, didYouMeanNote(best));
 }
 
+void Checker::noteSimilarMethod(const StructDecl* s, const std::string& name, SourceLoc loc) {
+    std::vector<std::string> names;
+    for (const FunctionDecl* m : s->methods) names.push_back(m->name);
+    std::string best = closestName(name, names, &hintBudget_);
+    if (!best.empty()) diags_.note(loc, didYouMeanNote(best));
+}
+
 std::string Checker::functionSignature(const FunctionDecl* f) const {
     std::string s = f->resolvedReturn ? typeName(f->resolvedReturn) : f->returnType.name;
     s += ' ';

@@ -127,6 +127,7 @@ public:
     void noteSimilarFunction(const std::string& name, SourceLoc loc);
     void noteSimilarType(const std::string& name, SourceLoc loc);
     void noteSimilarMember(const ir::Type* structType, const std::string& name, SourceLoc loc);
+    void noteSimilarMethod(const ast::StructDecl* s, const std::string& name, SourceLoc loc);
     void noteUserCandidates(const std::vector<ast::FunctionDecl*>& candidates);
     void noteLibraryCandidates(const ir::BuiltinInfo& info, SourceLoc loc);
     std::string functionSignature(const ast::FunctionDecl* f) const;

@@ -180,9 +180,11 @@ const ir::Type* Checker::checkCall(CallExpr* e) {
             for (FunctionDecl* m : decl->second->methods)
                 if (m->name == e->callee) candidates.push_back(m);
         if (candidates.empty()) {
-            diags_.error("C1018", e->calleeLoc.valid() ? e->calleeLoc : e->loc,
+            SourceLoc at = e->calleeLoc.valid() ? e->calleeLoc : e->loc;
+            diags_.error("C1018", at,
                          "\"" + e->callee + "\" is not a member function of \"" +
                              typeName(objectType) + "\"");
+            if (decl != structDecls_.end()) noteSimilarMethod(decl->second, e->callee, at);
             return nullptr;
         }
         if (!argsOk) return nullptr;

@@ -175,6 +175,18 @@ TEST(DidYouMean, StructMemberAndType) {
                         }));
 }
 
+TEST(DidYouMean, MemberFunction) {
+    auto r = compileFragment("struct Light { float3 dir; float3 toLight() { return -dir; } };\n"
+                             "float4 main(float4 c : COLOR0, uniform Light l) : COLOR {\n"
+                             "  return float4(l.tolight(), 1);\n"
+                             "}\n");
+    ASSERT_FALSE(r.success);
+    EXPECT_EQ(lines(r), (std::vector<std::string>{
+                            "error C1018 3:19 \"tolight\" is not a member function of \"Light\"",
+                            "note 3:19 did you mean \"toLight\"?",
+                        }));
+}
+
 TEST(CandidateNotes, AmbiguousUserCallListsTheTiedOverloads) {
     auto r = compileFragment("float pick(float3 a) { return a.x; }\n"
                              "float pick(float2 a) { return a.y; }\n"
