@@ -232,13 +232,15 @@ case_two_files_in_turn() {
     write_pair b.cg
     cgc -profile glslv -entry main -profile glslf -entry main_f a.cg b.cg -o a.vert -o b.frag
     expect_rc 0 && out_empty && file_has a.vert '^// glslv output' && file_has b.frag '^// glslf output' &&
-        file_has b.frag 'main_f'
+        file_has b.frag 'main_f' &&
+        { glslangValidator a.vert b.frag >glslang.log 2>&1 || why "glslang: $(cat glslang.log)"; }
 }
 case_two_entries_of_one_file() {
     write_pair b.cg
-    cgc -profile glslv -entry main_v -profile glslf -entry main_f b.cg b.cg -o v.glsl -o f.glsl
-    expect_rc 0 && file_has v.glsl '^// glslv output' && file_has f.glsl '^// glslf output' &&
-        file_has v.glsl 'gl_Position'
+    cgc -profile glslv -entry main_v -profile glslf -entry main_f b.cg b.cg -o b.vert -o b.frag
+    expect_rc 0 && file_has b.vert '^// glslv output' && file_has b.frag '^// glslf output' &&
+        file_has b.vert 'gl_Position' &&
+        { glslangValidator -l b.vert b.frag >glslang.log 2>&1 || why "glslang: $(cat glslang.log)"; }
 }
 case_two_files_to_stdout() {
     write_vp a.cg
