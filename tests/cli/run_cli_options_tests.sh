@@ -274,7 +274,13 @@ case_version_then_compile() {
     write_vp a.cg
     cgc -v -profile glslv a.cg
     expect_rc 0 && err_has '^version ' && out_has '#version' &&
-        cgc -v && expect_rc 0 && out_has '^version '
+        cgc -v && expect_rc 0 && out_has '^version ' &&
+        cgc -v -fdiagnostics-format=json a.cg && expect_rc 0 &&
+        python3 - "$ERR" <<'PY' || why "-v with json: stderr is not one array with the version"
+import json, sys
+d = json.load(open(sys.argv[1]))
+assert len(d) == 1 and d[0]["severity"] == "note" and d[0]["message"].startswith("version "), d
+PY
 }
 case_did_you_mean_glsl_spelling() {
     cat >a.cg <<'CG'

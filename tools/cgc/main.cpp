@@ -511,10 +511,13 @@ int run(const Options& o) {
         }
     }
     std::ostream& msgs = o.listingFile.empty() ? std::cerr : listing;
-    if (o.versionFirst) printVersion(msgs);
+    bool json = o.compile.diagnosticFormat == cgc::DiagnosticFormat::Json;
+    if (o.versionFirst && !json) printVersion(msgs);
     int status = 0;
     {
         cgc_cli::DiagnosticSink sink(msgs, o.compile.diagnosticFormat);
+        if (o.versionFirst && json) // the listing stays one JSON array
+            sink.driverMessage("note", "", std::string("version ") + cgc::versionString(), "");
         for (auto& w : o.warnings) sink.driverMessage("warning", "", w, "cgc: warning: " + w);
         // Each file in turn; one that fails does not stop the others (input_files.h).
         for (size_t i = 0; i < o.inputs.size(); ++i) status |= compileOne(o, i, sink);
