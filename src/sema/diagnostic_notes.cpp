@@ -96,6 +96,10 @@ void Checker::noteSimilarFunction(const std::string& name, SourceLoc loc) {
 }
 
 void Checker::noteSimilarType(const std::string& name, SourceLoc loc) {
+    if (std::string glsl = glslTypeNote(name); !glsl.empty()) {
+        diags_.note(loc, glsl);
+        return;
+    }
     if (hintBudget_ == 0) return;
     std::vector<std::string> names;
     for (auto it = scopes_.rbegin(); it != scopes_.rend(); ++it) {

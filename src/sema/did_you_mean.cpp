@@ -112,6 +112,23 @@ std::string glslFunctionNote(std::string_view name) {
     return {};
 }
 
+std::string glslTypeNote(std::string_view name) {
+    static constexpr std::array<std::pair<const char*, const char*>, 8> kTypes = {{
+        {"sampler1DShadow", "Cg uses \"sampler1D\" (tex1D with a float2 coordinate compares)"},
+        {"sampler2DShadow", "Cg uses \"sampler2D\" (tex2D with a float3 coordinate compares)"},
+        {"samplerCubeShadow", "Cg uses \"samplerCUBE\" (texCUBE with a float4 coordinate "
+                              "compares)"},
+        {"sampler2DRect", "Cg spells it \"samplerRECT\""},
+        {"sampler1DArray", "Cg spells it \"sampler1DARRAY\""},
+        {"sampler2DArray", "Cg spells it \"sampler2DARRAY\""},
+        {"samplerCubeArray", "Cg spells it \"samplerCUBEARRAY\""},
+        {"samplerBuffer", "Cg spells it \"samplerBUF\""},
+    }};
+    for (const auto& [glsl, note] : kTypes)
+        if (name == glsl) return "\"" + std::string(name) + "\" is GLSL; " + note;
+    return {};
+}
+
 std::string didYouMeanNote(std::string_view suggestion) {
     return "did you mean \"" + std::string(suggestion) + "\"?";
 }

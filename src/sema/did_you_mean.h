@@ -34,6 +34,11 @@ std::string closestName(std::string_view name, const std::vector<std::string>& c
 // other name.
 std::string glslFunctionNote(std::string_view name);
 
+// For a GLSL sampler type Cg spells differently (`sampler2DShadow`, `sampler2DRect`,
+// `sampler2DArray`): the note's text. Empty for any other name (`vec4` & co are accepted with
+// warning C7504; `samplerCube` is one edit of case away and found by closestName).
+std::string glslTypeNote(std::string_view name);
+
 // The note for a suggestion: `did you mean "frac"?`.
 std::string didYouMeanNote(std::string_view suggestion);
 

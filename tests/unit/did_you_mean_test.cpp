@@ -175,6 +175,24 @@ TEST(DidYouMean, StructMemberAndType) {
                         }));
 }
 
+TEST(DidYouMean, GlslSamplerTypes) {
+    auto r = compileFragment("float4 main(float3 d : TEXCOORD0, uniform samplerCube env,\n"
+                             "            uniform sampler2DShadow sh) : COLOR {\n"
+                             "  return texCUBE(env, d);\n"
+                             "}\n");
+    ASSERT_FALSE(r.success);
+    EXPECT_EQ(lines(r), (std::vector<std::string>{
+                            "error C0501 1:43 type name expected at token \"samplerCube\"",
+                            "note 1:43 did you mean \"samplerCUBE\"?",
+                            "error C0501 2:21 type name expected at token \"sampler2DShadow\"",
+                            "note 2:21 \"sampler2DShadow\" is GLSL; Cg uses \"sampler2D\" (tex2D "
+                            "with a float3 coordinate compares)",
+                        }));
+    EXPECT_EQ(glslTypeNote("sampler2DRect"), "\"sampler2DRect\" is GLSL; Cg spells it "
+                                             "\"samplerRECT\"");
+    EXPECT_EQ(glslTypeNote("vec4"), ""); // accepted with C7504
+}
+
 TEST(DidYouMean, MemberFunction) {
     auto r = compileFragment("struct Light { float3 dir; float3 toLight() { return -dir; } };\n"
                              "float4 main(float4 c : COLOR0, uniform Light l) : COLOR {\n"
