@@ -88,9 +88,11 @@ void DiagnosticEngine::report(Severity severity, std::string code, SourceLoc loc
     }
     if (severity != Severity::Note) lastDropped_ = false;
     diags_.push_back({severity, std::move(code), loc, std::move(message), expansionLoc});
-    if (severity >= Severity::Error && errorCount_ == errorLimit_)
+    if (severity >= Severity::Error && errorCount_ == errorLimit_) {
         diags_.push_back(
             {Severity::Fatal, "C9999", loc, "too many errors; compilation stopped", {}});
+        lastDropped_ = true; // the last error's notes would follow the fatal line
+    }
 }
 
 static const char* severityName(Severity s) {
