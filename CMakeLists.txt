@@ -99,7 +99,8 @@ target_include_directories(cgc PUBLIC $<BUILD_INTERFACE:${cgc_generated_include_
 target_compile_features(cgc PUBLIC cxx_std_20)
 
 find_package(Threads REQUIRED)
-add_executable(cgc_cli tools/cgc/main.cpp tools/cgc/options.cpp tools/cgc/batch.cpp)
+file(GLOB cgc_cli_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tools/cgc/*.cpp)
+add_executable(cgc_cli ${cgc_cli_srcs})
 set_target_properties(cgc_cli PROPERTIES OUTPUT_NAME cgc)
 target_link_libraries(cgc_cli PRIVATE cgc Threads::Threads)
 # cgc links statically where it can: a cold cgc process then costs about what an empty one

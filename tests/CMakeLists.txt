@@ -31,6 +31,9 @@ if(TARGET cgc_scan)
   add_test(NAME scan COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scan/run_scan_tests.sh
            $<TARGET_FILE:cgc_scan> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/scan_scratch)
 endif()
+# The options of issue 15: diagnostic formats, -nowarn=N, -P, depfiles, several inputs.
+add_test(NAME cli_options COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_cli_options_tests.sh
+         $<TARGET_FILE:cgc_cli> ${CMAKE_CURRENT_BINARY_DIR}/cli_options_scratch)
 
 # Renders through lavapipe and probes pixels. Mesa's driver keeps allocations alive
 # until exit, which LeakSanitizer would report; everything else stays checked.
@@ -59,6 +62,10 @@ if(TARGET cgrender)
   target_include_directories(cgrender_builtin_image_library_test PRIVATE ${cgrender_dir})
   target_link_libraries(cgrender_builtin_image_library_test PRIVATE GTest::gtest_main)
   gtest_discover_tests(cgrender_builtin_image_library_test DISCOVERY_TIMEOUT 60 TEST_PREFIX "render.")
+  # cgrender's command line: usage errors, -o checked before rendering, --strict, -v.
+  add_test(NAME cgrender_options COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/render/cgrender_options.sh
+           $<TARGET_FILE:cgrender> ${CMAKE_CURRENT_BINARY_DIR}/cgrender_options_scratch)
+  set_tests_properties(cgrender_options PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0" TIMEOUT 300)
   if(CGC_IMAGE_IO STREQUAL "oiio") # both write and compare PNG files
     add_test(NAME render_smoke COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/render/render_smoke.sh
              $<TARGET_FILE:cgrender> ${CMAKE_CURRENT_BINARY_DIR}/render_scratch)

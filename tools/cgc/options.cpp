@@ -58,16 +58,37 @@ std::optional<UsageError> parseArgs(int argc, char** argv, Options& o) {
         };
         std::optional<std::string> err;
         std::string value;
+        // Per-file options also keep every value given (several input files).
+        auto perFile = [&](cgc_cli::PerFileOption& list, std::string& out) {
+            auto e = next(out);
+            if (!e) list.values.push_back(out);
+            return e;
+        };
         if (arg == "-profile") {
-            err = next(o.compile.profile);
+            err = perFile(o.profiles, o.compile.profile);
         } else if (arg == "-entry") {
-            err = next(o.compile.entry);
+            err = perFile(o.entries, o.compile.entry);
         } else if (arg == "-o") {
-            err = next(o.outputFile);
+            err = perFile(o.outputs, o.outputFile);
         } else if (arg == "-l") {
             err = next(o.listingFile);
         } else if (arg == "-reflect") {
-            err = next(o.reflectFile);
+            err = perFile(o.reflects, o.reflectFile);
+        } else if (arg == "-P") {
+            o.compile.lineMarkers = false; // with -E: no #line markers
+        } else if (arg == "-MD") {
+            o.depfile = true;
+        } else if (arg == "-MF") {
+            o.depfile = true;
+            err = perFile(o.depfiles, o.depfilePath);
+        } else if (arg == "-MT") {
+            err = perFile(o.depTargets, o.depTarget);
+        } else if (arg.starts_with("-fdiagnostics-format=")) {
+            auto f = cgc::parseDiagnosticFormat(arg.substr(arg.find('=') + 1));
+            if (f)
+                o.compile.diagnosticFormat = *f;
+            else
+                err = "option \"" + std::string(arg) + "\": the format is cgc, gcc or json";
         } else if (arg == "-nocomments") {
             o.comments = false;
         } else if (arg == "-profileopts" || arg == "-po") {
@@ -101,10 +122,16 @@ std::optional<UsageError> parseArgs(int argc, char** argv, Options& o) {
         } else if (arg == "-nowarn") {
             o.compile.noWarnings = true;
         } else if (arg.starts_with("-nowarn=")) {
-            o.compile.noWarnings = true;
-            o.warnings.push_back("option \"" + std::string(arg) +
-                                 "\": filtering by warning number is not implemented; all "
-                                 "warnings are suppressed");
+            for (const std::string& n : splitCommas(arg.substr(8))) {
+                if (!cgc::normalizeDiagnosticCode(n)) {
+                    err = "option \"" + std::string(arg) + "\": \"" + n +
+                          "\" is not a warning number (write -nowarn=7011 or -nowarn=C7011)";
+                    break;
+                }
+                o.compile.suppressedWarnings.push_back(n);
+            }
+            if (!err && o.compile.suppressedWarnings.empty())
+                err = "option \"" + std::string(arg) + "\" names no warning number";
         } else if (arg == "-strict") {
             o.compile.strict = true; // extra warnings, not errors (docs/compatibility.md)
         } else if (arg == "-nostrict") {
@@ -121,7 +148,9 @@ std::optional<UsageError> parseArgs(int argc, char** argv, Options& o) {
             o.compile.effects = cgc::CompileOptions::EffectSyntax::Off;
         } else if (arg == "-ir") {
             o.emitIr = true;
-        } else if (arg == "-v" || arg == "--version" || arg == "-version") {
+        } else if (arg == "-v") {
+            o.versionFirst = true; // cgc.txt: "print version information to listing"; goes on
+        } else if (arg == "--version" || arg == "-version") {
             o.action = Action::Version;
         } else if (arg == "-h" || arg == "--help") {
             o.action = Action::ShortHelp;
@@ -147,17 +176,35 @@ std::optional<UsageError> parseArgs(int argc, char** argv, Options& o) {
         if (std::find(o.inputs.begin(), o.inputs.end(), arg) != o.inputs.end()) continue;
         o.commandLine += (o.commandLine.empty() ? "" : " ") + std::string(arg);
     }
-    if (o.inputs.empty()) return UsageError{"C0004", "no input file"};
-    if (o.inputs.size() > 1)
-        return UsageError{"C0004", "more than one input file (\"" + o.inputs[0] + "\", \"" +
-                                       o.inputs[1] + "\")"};
-    auto profiles = cgc::supportedProfiles();
-    if (!contains(profiles, o.compile.profile)) {
-        std::string list;
-        for (auto& p : profiles) list += (list.empty() ? "" : ", ") + p;
-        return UsageError{"C0001", "unsupported profile \"" + o.compile.profile +
-                                       "\" (supported: " + list + ")"};
+    if (o.inputs.empty()) {
+        if (o.versionFirst) o.action = Action::Version; // `cgc -v` alone: just the version
+        if (o.versionFirst) return std::nullopt;
+        return UsageError{"C0004", "no input file"};
     }
+    if (auto e = cgc_cli::checkPerFileCounts(
+            {o.entries, o.profiles, o.outputs, o.reflects, o.depfiles, o.depTargets},
+            o.inputs.size()))
+        return UsageError{"C0004", *e};
+    // The depfile's target is the -o file (or -MT), its name the -o file's with .d (or -MF).
+    bool outputNamed =
+        !o.outputs.values.empty() && std::none_of(o.outputs.values.begin(), o.outputs.values.end(),
+                                                  [](const std::string& f) { return f == "-"; });
+    if (o.depfile && !outputNamed && o.depTargets.values.empty())
+        return UsageError{"C0004", "option \"-MD\" / \"-MF\" needs -o FILE (the make target) "
+                                   "or -MT TARGET"};
+    if (o.depfile && !outputNamed && o.depfiles.values.empty())
+        return UsageError{"C0004", "option \"-MD\" needs -o FILE or -MF FILE (where to write "
+                                   "the dependencies)"};
+    auto profiles = cgc::supportedProfiles();
+    std::vector<std::string> wanted = o.profiles.values;
+    if (wanted.empty()) wanted.push_back(o.compile.profile);
+    for (const std::string& profile : wanted)
+        if (!contains(profiles, profile)) {
+            std::string list;
+            for (auto& p : profiles) list += (list.empty() ? "" : ", ") + p;
+            return UsageError{"C0001",
+                              "unsupported profile \"" + profile + "\" (supported: " + list + ")"};
+        }
     return std::nullopt;
 }
 

@@ -5,6 +5,7 @@
 #pragma once
 
 #include "cgc/compiler.h"
+#include "input_files.h"
 
 #include <algorithm>
 #include <array>
@@ -29,6 +30,17 @@ struct Options {
     bool quiet = false;              // -quiet: we print no banner anyway
     Action action = Action::Compile;
     std::vector<std::string> warnings; // driver warnings, reported on the listing
+    bool versionFirst = false;         // -v with input files: the version, then compile
+    bool depfile = false;              // -MD (or -MF): write a make depfile
+    std::string depfilePath;           // -MF; empty: the -o file's name with .d
+    std::string depTarget;             // -MT; empty: the -o file
+    // Several input files: the values of the per-file options (tools/cgc/input_files.h).
+    cgc_cli::PerFileOption entries{"-entry", true, {}};
+    cgc_cli::PerFileOption profiles{"-profile", true, {}};
+    cgc_cli::PerFileOption outputs{"-o", false, {}};
+    cgc_cli::PerFileOption reflects{"-reflect", false, {}};
+    cgc_cli::PerFileOption depfiles{"-MF", false, {}};
+    cgc_cli::PerFileOption depTargets{"-MT", false, {}};
 };
 
 // Documented cgc options we accept but do not implement.
@@ -37,11 +49,11 @@ inline constexpr std::array kIgnoredFlags = {
     "-fastmath", "-nofastmath", "-fastprecision", "-nofastprecision", "-bestprecision",
     "-d3d", "-oglsl", "-ogles", "-glslWarning", "-nostdlib",
     "-no_uniform_blocks", "-longprogs", "-debug", "-debuglast", "-deprecated", "-posinv",
-    "-bindless", "-P", "-C", "-MG", "-M", "-MM", "-MD", "-MMD", "-MP",
+    "-bindless", "-C", "-MG", "-M", "-MM", "-MMD", "-MP",
 };
 inline constexpr std::array kIgnoredWithArgument = {
     "-unroll", "-inline", "-ifcvt", "-looplimit", "-MaxInstInBasicBlock", "-maxunrollcount",
-    "-type", "-typefile", "-dumpinputbind", "-MF", "-MT", "-MQ",
+    "-type", "-typefile", "-dumpinputbind", "-MQ",
 };
 // clang-format on
 // Joined forms: -debugdefault=VALUE.
