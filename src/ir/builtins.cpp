@@ -28,16 +28,80 @@ const RawBuiltin kRaw[] = {
 #undef CG_BUILTIN
 };
 
-// One pattern like `f`, `fN`, `ofN`, `f3`, `fRxC`, `s2D`, `v`.
+// A table bug (builtins.def), caught at first use.
+[[noreturn]] void badTable() {
+    std::abort();
+}
+
+// The `:role` of a texture parameter: a word, or one lane letter per lane of a Coords one.
+void parseRole(std::string_view role, TypePattern& p) {
+    static const std::pair<std::string_view, TextureRole> kWords[] = {
+        {"depth_ref", TextureRole::DepthRef},
+        {"ddx", TextureRole::Ddx},
+        {"ddy", TextureRole::Ddy},
+        {"level", TextureRole::Level},
+        {"bias", TextureRole::Bias},
+        {"offset", TextureRole::Offset},
+        {"sample", TextureRole::Sample},
+    };
+    for (const auto& [word, r] : kWords)
+        if (role == word) {
+            p.role = r;
+            p.texelOffset = r == TextureRole::Offset;
+            return;
+        }
+    p.role = TextureRole::Coords;
+    for (char c : role) {
+        switch (c) {
+        case '_':
+            p.lanes.push_back(LaneRole::Unused);
+            break;
+        case 's':
+            p.lanes.push_back(LaneRole::Coord);
+            break;
+        case 'a':
+            p.lanes.push_back(LaneRole::ArrayIndex);
+            break;
+        case 'z':
+            p.lanes.push_back(LaneRole::DepthRef);
+            break;
+        case 'Z':
+            p.lanes.push_back(LaneRole::DepthRefIfShadow);
+            break;
+        case 'q':
+            p.lanes.push_back(LaneRole::Divisor);
+            break;
+        case 'l':
+            p.lanes.push_back(LaneRole::Level);
+            break;
+        case 'b':
+            p.lanes.push_back(LaneRole::Bias);
+            break;
+        default:
+            badTable();
+        }
+    }
+    int size = p.dims == 0                                         ? 1
+               : p.dims == 1 && p.dim[0] >= '1' && p.dim[0] <= '4' ? p.dim[0] - '0'
+                                                                   : 0;
+    if (size != static_cast<int>(p.lanes.size())) badTable();
+}
+
+TypePattern parseTypeOnly(std::string_view s);
+
+// One pattern like `f`, `fN`, `ofN`, `f3`, `fRxC`, `s2D`, `v`, with an optional `:role`.
 TypePattern parsePattern(std::string_view s) {
+    size_t colon = s.find(':');
+    TypePattern p = parseTypeOnly(s.substr(0, colon));
+    if (colon != std::string_view::npos) parseRole(s.substr(colon + 1), p);
+    return p;
+}
+
+TypePattern parseTypeOnly(std::string_view s) {
     TypePattern p;
     size_t i = 0;
     if (i < s.size() && s[i] == 'o') {
         p.isOut = true;
-        ++i;
-    }
-    if (i < s.size() && s[i] == 'k') {
-        p.texelOffset = true;
         ++i;
     }
     char base = i < s.size() ? s[i++] : 'v';
@@ -101,7 +165,84 @@ BuiltinSignature parseSignature(std::string_view s) {
 bool samePattern(const TypePattern& a, const TypePattern& b) {
     return a.base == b.base && a.dims == b.dims && a.dim[0] == b.dim[0] && a.dim[1] == b.dim[1] &&
            a.sampler == b.sampler && a.isOut == b.isOut && a.texelOffset == b.texelOffset &&
-           a.floatKind == b.floatKind && a.texel == b.texel;
+           a.floatKind == b.floatKind && a.texel == b.texel && a.role == b.role &&
+           a.lanes == b.lanes;
+}
+
+// The TextureForm of an overload whose first parameter is a sampler: every other parameter
+// must have a role (a table bug otherwise).
+TextureForm deriveTextureForm(const BuiltinSignature& sig) {
+    TextureForm f;
+    f.dim = samplerDimFromName(sig.params[0].sampler);
+    for (size_t i = 1; i < sig.params.size(); ++i) {
+        const TypePattern& p = sig.params[i];
+        int at = static_cast<int>(i);
+        switch (p.role) {
+        case TextureRole::None:
+            badTable();
+        case TextureRole::Coords: {
+            if (f.coords >= 0) badTable();
+            f.coords = at;
+            f.fetch = p.base == TypePattern::Base::Int;
+            std::vector<int> layer;
+            for (size_t l = 0; l < p.lanes.size(); ++l) {
+                int lane = static_cast<int>(l);
+                switch (p.lanes[l]) {
+                case LaneRole::Unused:
+                    break;
+                case LaneRole::Coord:
+                    f.position.push_back(lane);
+                    ++f.coordCount;
+                    break;
+                case LaneRole::ArrayIndex:
+                    f.layerLane = lane;
+                    break;
+                case LaneRole::DepthRefIfShadow:
+                    f.depthRefIfShadow = true;
+                    [[fallthrough]];
+                case LaneRole::DepthRef:
+                    f.depthRefLane = lane;
+                    break;
+                case LaneRole::Divisor:
+                    f.divisorLane = lane;
+                    break;
+                case LaneRole::Level:
+                    f.levelLane = lane;
+                    break;
+                case LaneRole::Bias:
+                    f.biasLane = lane;
+                    break;
+                }
+            }
+            if (f.layerLane >= 0) f.position.push_back(f.layerLane);
+            break;
+        }
+        case TextureRole::DepthRef:
+            f.depthRef = at;
+            break;
+        case TextureRole::Ddx:
+            f.ddx = at;
+            break;
+        case TextureRole::Ddy:
+            f.ddy = at;
+            break;
+        case TextureRole::Level:
+            f.level = at;
+            break;
+        case TextureRole::Bias:
+            f.bias = at;
+            break;
+        case TextureRole::Offset:
+            f.offset = at;
+            break;
+        case TextureRole::Sample:
+            f.sample = at;
+            break;
+        }
+    }
+    f.sizeQuery = f.coords < 0;
+    if ((f.ddx < 0) != (f.ddy < 0)) badTable();
+    return f;
 }
 
 // Links each overload ending in a texel offset to its twin without one (builtins.def lists
@@ -119,7 +260,7 @@ void linkTexelOffsets(BuiltinInfo& info) {
                 same = samePattern(base.params[k], sig.params[k]);
             if (same) sig.texelOffsetBase = static_cast<int>(j);
         }
-        if (sig.texelOffsetBase < 0) std::abort();
+        if (sig.texelOffsetBase < 0) badTable();
     }
 }
 
@@ -138,6 +279,9 @@ const Tables& tables() {
                 size_t sp = sigs.find(' ');
                 std::string_view one = sigs.substr(0, sp);
                 if (!one.empty()) info.overloads.push_back(parseSignature(one));
+                BuiltinSignature& sig = info.overloads.back();
+                if (!sig.params.empty() && sig.params[0].base == TypePattern::Base::Sampler)
+                    sig.texture = deriveTextureForm(sig);
                 if (sp == std::string_view::npos) break;
                 sigs.remove_prefix(sp + 1);
             }
@@ -185,13 +329,6 @@ const char* builtinName(BuiltinFn fn) {
     return builtinInfo(fn).name;
 }
 
-int withoutTexelOffset(BuiltinFn fn, int overload) {
-    const BuiltinInfo& info = builtinInfo(fn);
-    if (overload < 0 || size_t(overload) >= info.overloads.size()) return overload;
-    int base = info.overloads[size_t(overload)].texelOffsetBase;
-    return base < 0 ? overload : base;
-}
-
 std::string texelOffsetProblem(const Instruction& inst) {
     int i = texelOffsetOperand(inst.builtin(), inst.overload());
     if (i < 0 || size_t(i) >= inst.operands().size()) return {};
@@ -206,10 +343,26 @@ std::string texelOffsetProblem(const Instruction& inst) {
 }
 
 int texelOffsetOperand(BuiltinFn fn, int overload) {
+    const TextureForm* f = textureForm(fn, overload);
+    return f ? f->offset : -1;
+}
+
+const TextureForm* textureForm(BuiltinFn fn, int overload) {
     const BuiltinInfo& info = builtinInfo(fn);
-    if (overload < 0 || size_t(overload) >= info.overloads.size()) return -1;
-    const BuiltinSignature& sig = info.overloads[size_t(overload)];
-    return sig.texelOffsetBase < 0 ? -1 : static_cast<int>(sig.params.size()) - 1;
+    if (overload < 0 || size_t(overload) >= info.overloads.size()) return nullptr;
+    const std::optional<TextureForm>& f = info.overloads[size_t(overload)].texture;
+    return f ? &*f : nullptr;
+}
+
+int findTextureOverload(BuiltinFn fn, bool compares, bool gradient, bool offset) {
+    const BuiltinInfo& info = builtinInfo(fn);
+    for (size_t i = 0; i < info.overloads.size(); ++i) {
+        const std::optional<TextureForm>& f = info.overloads[i].texture;
+        if (f && f->compares() == compares && f->gradient() == gradient &&
+            (f->offset >= 0) == offset)
+            return static_cast<int>(i);
+    }
+    return -1;
 }
 
 } // namespace cgc::ir

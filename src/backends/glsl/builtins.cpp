@@ -47,7 +47,8 @@
 //                round = roundEven): 3.30 / ES 3.00; float arithmetic before (C7208)
 //   inverse   -> cg_inverse: adjugate / determinant (every version; GLSL's inverse is
 //                undefined for a singular matrix, Cg's gives inf/NaN)
-// Textures (1.30+ / ES 3.00: the overloaded texture*() family; before: texture2D & co):
+// Textures (1.30+ / ES 3.00: the overloaded texture*() family; before: texture2D & co); which
+// lanes and arguments mean what comes from the call's ir::TextureForm (builtins.def roles):
 //   tex1D/2D/3D/CUBE/RECT(s, t)  -> texture(s, t) / texture1D, texture2D, texture3D,
 //                                   textureCube, texture2DRect
 //   tex*proj(s, t)               -> textureProj(s, t) / texture*Proj(s, t)
@@ -74,7 +75,7 @@
 //     (+Proj, Lod, GradARB) before, shadow2DEXT / shadow2DProjEXT on ES 1.00
 //     (GL_EXT_shadow_samplers); 1D coordinates become vec3(x, 0, compare); the result is
 //     smeared to vec4 (legacy: .r of the vec4 result). Cube shadows need 1.30 / ES 3.00.
-//   texel-offset overloads (a trailing int / int2 / int3, builtins.def `k`): lowered as the
+//   texel-offset overloads (a trailing int / int2 / int3, builtins.def `:offset`): lowered as the
 //   form without the offset, whose lookup becomes textureOffset / textureProjOffset /
 //   textureLodOffset / textureGradOffset / texelFetchOffset with the constant offset (after
 //   the coordinate, before a bias, for textureOffset / textureProjOffset; last otherwise);
@@ -106,8 +107,8 @@ public:
     EmitContext& ctx;
     const Target& t;
 
-    // A texel-offset overload is lowered as its offset-less twin (see fn()).
-    int overload() const { return withoutTexelOffset(inst.builtin(), inst.overload()); }
+    // A texture call's roles (builtins.def); its texel offset is added by fn().
+    const TextureForm& form() const { return *textureForm(inst.builtin(), inst.overload()); }
     size_t size() const { return inst.operands().size(); }
     const Type* type(size_t i) const { return inst.operand(i)->type(); }
     const Type* result() const { return inst.type(); }
@@ -131,6 +132,7 @@ public:
         return a;
     }
     // t.xy-style access of a cheap argument.
+    Expr lanes(size_t i, const std::string& sw) { return lanes(i, sw.c_str()); }
     Expr lanes(size_t i, const char* sw) {
         Expr a = cheap(i);
         std::vector<int> l;
@@ -267,13 +269,29 @@ R textureLookup(Call& c, const char* legacy, const char* modern = "texture") {
     return c.fn(textureName(c, legacy, modern), {c.arg(0), c.arg(1)});
 }
 
-// Texture dimensions as the legacy function names spell them, and the coordinate lanes.
+// Texture dimensions as the legacy function names spell them (the coordinate lanes are the
+// call's TextureForm's).
 struct TexDim {
     const char* legacy; // "1D", "2D", "3D", "Cube", "2DRect"
-    const char* coord;  // lanes of the coordinate a plain lookup uses
 };
-constexpr TexDim k1D{"1D", "x"}, k2D{"2D", "xy"}, k3D{"3D", "xyz"}, kCube{"Cube", "xyz"},
-    kRect{"2DRect", "xy"};
+constexpr TexDim k1D{"1D"}, k2D{"2D"}, k3D{"3D"}, kCube{"Cube"}, kRect{"2DRect"};
+
+// Lanes of the coordinate argument as a swizzle ("x", "xy", ...).
+std::string swizzleOf(const std::vector<int>& lanes) {
+    std::string s;
+    for (int l : lanes) s += "xyzw"[l];
+    return s;
+}
+std::string swizzleOf(int lane) {
+    return swizzleOf(std::vector<int>{lane});
+}
+// The coordinates (then the layer) of the call, and with the projective divisor appended.
+std::string positionLanes(Call& c) {
+    return swizzleOf(c.form().position);
+}
+std::string projLanes(Call& c) {
+    return positionLanes(c) + swizzleOf(c.form().divisorLane);
+}
 
 std::string legacyTexture(const TexDim& d, const char* suffix = "") {
     return std::string("texture") + d.legacy + suffix;
@@ -282,7 +300,8 @@ std::string legacyTexture(const TexDim& d, const char* suffix = "") {
 // tex*lod(s, t): level of detail in t.w.
 R lodLookup(Call& c, const TexDim& d) {
     if (std::string(d.legacy) == "2DRect") // rectangle textures have one level
-        return c.fn(textureName(c, legacyTexture(d).c_str()), {c.arg(0), c.lanes(1, d.coord)});
+        return c.fn(textureName(c, legacyTexture(d).c_str()),
+                    {c.arg(0), c.lanes(1, positionLanes(c))});
     std::string n = "textureLod";
     if (c.t.legacy()) {
         n = legacyTexture(d, "Lod");
@@ -296,19 +315,21 @@ R lodLookup(Call& c, const TexDim& d) {
             c.ctx.enableExtension("GL_ARB_shader_texture_lod");
         }
     }
-    return c.fn(n, {c.arg(0), c.lanes(1, d.coord), c.lanes(1, "w")});
+    return c.fn(
+        n, {c.arg(0), c.lanes(1, positionLanes(c)), c.lanes(1, swizzleOf(c.form().levelLane))});
 }
 
 // tex*bias(s, t): bias in t.w (fragment programs only).
 R biasLookup(Call& c, const TexDim& d) {
     if (std::string(d.legacy) == "2DRect") // no levels, so no bias
-        return c.fn(textureName(c, legacyTexture(d).c_str()), {c.arg(0), c.lanes(1, d.coord)});
+        return c.fn(textureName(c, legacyTexture(d).c_str()),
+                    {c.arg(0), c.lanes(1, positionLanes(c))});
     return c.fn(textureName(c, legacyTexture(d).c_str()),
-                {c.arg(0), c.lanes(1, d.coord), c.lanes(1, "w")});
+                {c.arg(0), c.lanes(1, positionLanes(c)), c.lanes(1, swizzleOf(c.form().biasLane))});
 }
 
-// tex*(s, t, dx, dy): explicit derivatives; `lanes` drops a shadow-compare component.
-R gradLookup(Call& c, const TexDim& d, const char* lanes) {
+// tex*(s, t, dx, dy): explicit derivatives; a compare value (non-shadow sampler) is dropped.
+R gradLookup(Call& c, const TexDim& d) {
     std::string n = "textureGrad";
     if (!c.t.gradFns()) {
         if (c.t.es) {
@@ -319,18 +340,17 @@ R gradLookup(Call& c, const TexDim& d, const char* lanes) {
             n = legacyTexture(d, "GradARB");
         }
     }
-    Expr coord = lanes ? c.lanes(1, lanes) : c.arg(1);
-    return c.fn(n, {c.arg(0), coord, c.arg(2), c.arg(3)});
+    const TextureForm& f = c.form();
+    Expr coord = f.compares() ? c.lanes(1, positionLanes(c)) : c.arg(1);
+    return c.fn(n, {c.arg(0), coord, c.arg(size_t(f.ddx)), c.arg(size_t(f.ddy))});
 }
 
 // tex*fetch(s, int4 t): texel t.xyz (as many lanes as the texture has dimensions) of level t.w.
 R fetchLookup(Call& c, const TexDim& d) {
     Expr t = c.cheap(1);
-    std::vector<int> l;
-    for (const char* p = d.coord; *p; ++p) l.push_back(*p - 'x');
-    Expr coord = swizzled(t, l, 4);
+    Expr coord = swizzled(t, c.form().position, 4);
     if (std::string(d.legacy) == "2DRect") return c.fn("texelFetch", {c.arg(0), coord});
-    return c.fn("texelFetch", {c.arg(0), coord, swizzled(t, {3}, 4)});
+    return c.fn("texelFetch", {c.arg(0), coord, swizzled(t, {c.form().levelLane}, 4)});
 }
 
 // tex*size(s, lod): int3 (width, height, depth), unused dimensions 0.
@@ -365,11 +385,14 @@ Expr smearShadow(Call& c, Expr r) {
     return c.fn("vec4", {r});
 }
 
-// (x, compare) of a 1D lookup as GLSL's vec3(x, 0, compare); `x`, `cmp`: lanes of arg 1.
-Expr shadow1DCoord(Call& c, const char* x, const char* cmp, const char* q = nullptr) {
-    std::vector<Expr> parts{c.lanes(1, x), c.lit(0.0), c.lanes(1, cmp)};
-    if (q) parts.push_back(c.lanes(1, q));
-    return c.fn(q ? "vec4" : "vec3", parts);
+// (x, compare) of a 1D lookup as GLSL's vec3(x, 0, compare) (projective: vec4(x, 0,
+// compare, q)).
+Expr shadow1DCoord(Call& c) {
+    const TextureForm& f = c.form();
+    std::vector<Expr> parts{c.lanes(1, positionLanes(c)), c.lit(0.0),
+                            c.lanes(1, swizzleOf(f.depthRefLane))};
+    if (f.projective()) parts.push_back(c.lanes(1, swizzleOf(f.divisorLane)));
+    return c.fn(f.projective() ? "vec4" : "vec3", parts);
 }
 
 // texture(s, coord) / shadow*(s, coord) / shadow2DEXT(s, coord), projective or not.
@@ -391,7 +414,8 @@ R shadowGrad(Call& c, const TexDim& d, Expr coord) {
         c.ctx.requireExtension("GL_ARB_shader_texture_lod");
         n = legacyShadow(d, "GradARB");
     }
-    return smearShadow(c, c.fn(n, {c.arg(0), coord, c.arg(2), c.arg(3)}));
+    const TextureForm& f = c.form();
+    return smearShadow(c, c.fn(n, {c.arg(0), coord, c.arg(size_t(f.ddx)), c.arg(size_t(f.ddy))}));
 }
 
 // tex*cmplod: textureLod / shadow*Lod (fragment programs: GL_ARB_shader_texture_lod).
@@ -404,13 +428,35 @@ R shadowLod(Call& c, const TexDim& d, Expr coord) {
         else
             c.ctx.enableExtension("GL_ARB_shader_texture_lod");
     }
-    return smearShadow(c, c.fn(n, {c.arg(0), coord, c.lanes(1, "w")}));
+    return smearShadow(c, c.fn(n, {c.arg(0), coord, c.lanes(1, swizzleOf(c.form().levelLane))}));
 }
 
 // tex*cmpbias: texture(s, coord, bias) / shadow*(s, coord, bias).
 R shadowBias(Call& c, const TexDim& d, Expr coord) {
     std::string n = c.t.modern() ? "texture" : legacyShadow(d);
-    return smearShadow(c, c.fn(n, {c.arg(0), coord, c.lanes(1, "w")}));
+    return smearShadow(c, c.fn(n, {c.arg(0), coord, c.lanes(1, swizzleOf(c.form().biasLane))}));
+}
+
+// The coordinate and compare value of a non-projective 2D / cube / RECT shadow lookup as
+// GLSL takes them (one vector, compare last): the argument itself, or its position and
+// compare lanes.
+Expr shadowCoord(Call& c) {
+    const TextureForm& f = c.form();
+    if (size_t(f.depthRefLane) + 1 == size_t(laneCount(c.type(1)))) return c.arg(1);
+    return c.lanes(1, positionLanes(c) + swizzleOf(f.depthRefLane));
+}
+
+// tex1D/2D/3D/CUBE/RECT(s, t[, dx, dy]): a plain or explicit-derivative lookup, a compare
+// one on a shadow sampler (a compare value on another one is dropped).
+R sampledLookup(Call& c, const TexDim& d, const char* legacy) {
+    const TextureForm& f = c.form();
+    if (isShadow(c) && f.compares()) {
+        Expr coord = f.dim == SamplerDim::Dim1D ? shadow1DCoord(c) : shadowCoord(c);
+        return f.gradient() ? shadowGrad(c, d, coord) : shadowLookup(c, d, coord, false);
+    }
+    if (f.gradient()) return gradLookup(c, d);
+    if (f.compares()) return c.fn(textureName(c, legacy), {c.arg(0), c.lanes(1, positionLanes(c))});
+    return textureLookup(c, legacy);
 }
 
 // ---------------------------------------------------------------- arrays, buffers, MS
@@ -428,12 +474,46 @@ R maybeShadow(Call& c, const std::string& fn, const std::vector<Expr>& args) {
     return isShadow(c) ? c.fn("vec4", {r}) : r;
 }
 
-// texelFetch(s, t.<lanes>, t.w) for arrays; size queries padded to ivec3.
-R arrayFetch(Call& c, const char* lanes) {
+// tex1DARRAY / tex2DARRAY(s, t[, dx, dy]): the coordinate (layer, compare value) as it is.
+R arrayLookup(Call& c) {
+    const TextureForm& f = c.form();
+    if (f.gradient())
+        return maybeShadow(c, "textureGrad",
+                           {c.arg(0), c.arg(1), c.arg(size_t(f.ddx)), c.arg(size_t(f.ddy))});
+    return maybeShadow(c, "texture", {c.arg(0), c.arg(1)});
+}
+
+// tex*ARRAYproj: the coordinates (and compare value) divided by q, the layer as it is.
+R arrayProjLookup(Call& c) {
+    const TextureForm& f = c.form();
+    Expr sampler = c.arg(0);
+    std::vector<int> coords(f.position.begin(), f.position.begin() + f.coordCount);
+    const std::string q = swizzleOf(f.divisorLane);
+    std::vector<Expr> parts{div(c, swizzleOf(coords).c_str(), q.c_str()),
+                            c.lanes(1, swizzleOf(f.layerLane))};
+    if (f.compares()) parts.push_back(div(c, swizzleOf(f.depthRefLane).c_str(), q.c_str()));
+    Expr coord = c.fn("vec" + std::to_string(f.coordCount + int(parts.size()) - 1), parts);
+    if (f.compares()) return maybeShadow(c, "texture", {sampler, coord});
+    return c.fn("texture", {sampler, coord});
+}
+
+// tex*ARRAYlod / bias / cmplod / cmpbias: the position (and compare value) lanes, then the
+// level or bias lane as textureLod's level or texture's bias.
+R arrayLevelLookup(Call& c, const char* fn) {
+    const TextureForm& f = c.form();
+    std::string coord = positionLanes(c);
+    if (f.compares()) coord += swizzleOf(f.depthRefLane);
+    int extra = f.explicitLevel() ? f.levelLane : f.biasLane;
+    std::vector<Expr> args{c.arg(0), c.lanes(1, coord), c.lanes(1, swizzleOf(extra))};
+    if (f.compares()) return maybeShadow(c, fn, args);
+    return c.fn(fn, args);
+}
+
+// texelFetch(s, t.<position>, t.<level>) for arrays; size queries padded to ivec3.
+R arrayFetch(Call& c) {
     Expr t = c.cheap(1);
-    std::vector<int> l;
-    for (const char* p = lanes; *p; ++p) l.push_back(*p - 'x');
-    return c.fn("texelFetch", {c.arg(0), swizzled(t, l, 4), swizzled(t, {3}, 4)});
+    return c.fn("texelFetch", {c.arg(0), swizzled(t, c.form().position, 4),
+                               swizzled(t, {c.form().levelLane}, 4)});
 }
 
 R paddedSize(Call& c, Expr size, int dims) {
@@ -666,36 +746,16 @@ constexpr Lowering kLowerings[] = {
          return c.all(requireUnpack(c.ctx, "cg_unpack_4ubyte", 4,
                                     "vec4((uvec4(v) >> uvec4(0u, 8u, 16u, 24u)) & 0xFFu) / 255.0"));
      }},
-    {BuiltinFn::Tex1D,
-     [](Call& c) -> R {
-         if (isShadow(c) && c.overload() == 1)
-             return shadowLookup(c, k1D, shadow1DCoord(c, "x", "y"), false);
-         if (isShadow(c) && c.overload() == 3)
-             return shadowGrad(c, k1D, shadow1DCoord(c, "x", "y"));
-         if (c.overload() == 1)
-             return c.fn(textureName(c, "texture1D"), {c.arg(0), c.lanes(1, "x")});
-         if (c.overload() == 2) return gradLookup(c, k1D, nullptr);
-         if (c.overload() == 3) return gradLookup(c, k1D, "x");
-         return textureLookup(c, "texture1D");
-     }},
+    {BuiltinFn::Tex1D, [](Call& c) -> R { return sampledLookup(c, k1D, "texture1D"); }},
     {BuiltinFn::Tex1DProj,
      [](Call& c) -> R {
-         if (isShadow(c) && c.overload() == 1)
-             return shadowLookup(c, k1D, shadow1DCoord(c, "x", "y", "z"), true);
+         if (isShadow(c) && c.form().compares())
+             return shadowLookup(c, k1D, shadow1DCoord(c), true);
          std::string n = textureName(c, "texture1DProj", "textureProj");
-         if (c.overload() == 1) return c.fn(n, {c.arg(0), c.lanes(1, "xz")});
+         if (c.form().compares()) return c.fn(n, {c.arg(0), c.lanes(1, projLanes(c))});
          return c.fn(n, {c.arg(0), c.arg(1)});
      }},
-    {BuiltinFn::Tex2D,
-     [](Call& c) -> R {
-         if (isShadow(c) && c.overload() == 1) return shadowLookup(c, k2D, c.arg(1), false);
-         if (isShadow(c) && c.overload() == 3) return shadowGrad(c, k2D, c.arg(1));
-         if (c.overload() == 1)
-             return c.fn(textureName(c, "texture2D"), {c.arg(0), c.lanes(1, "xy")});
-         if (c.overload() == 2) return gradLookup(c, k2D, nullptr);
-         if (c.overload() == 3) return gradLookup(c, k2D, "xy");
-         return textureLookup(c, "texture2D");
-     }},
+    {BuiltinFn::Tex2D, [](Call& c) -> R { return sampledLookup(c, k2D, "texture2D"); }},
     {BuiltinFn::Tex2DProj,
      [](Call& c) -> R {
          if (isShadow(c)) return shadowLookup(c, k2D, c.arg(1), true);
@@ -703,38 +763,16 @@ constexpr Lowering kLowerings[] = {
      }},
     {BuiltinFn::Tex2DLod, [](Call& c) -> R { return lodLookup(c, k2D); }},
     {BuiltinFn::Tex2DBias, [](Call& c) -> R { return biasLookup(c, k2D); }},
-    {BuiltinFn::Tex3D,
-     [](Call& c) -> R {
-         if (c.overload() == 1) return gradLookup(c, k3D, nullptr);
-         return textureLookup(c, "texture3D");
-     }},
+    {BuiltinFn::Tex3D, [](Call& c) -> R { return sampledLookup(c, k3D, "texture3D"); }},
     {BuiltinFn::Tex3DProj,
      [](Call& c) -> R { return textureLookup(c, "texture3DProj", "textureProj"); }},
-    {BuiltinFn::TexCUBE,
-     [](Call& c) -> R {
-         if (isShadow(c) && c.overload() == 1) return shadowLookup(c, kCube, c.arg(1), false);
-         if (isShadow(c) && c.overload() == 3) return shadowGrad(c, kCube, c.arg(1));
-         if (c.overload() == 1)
-             return c.fn(textureName(c, "textureCube"), {c.arg(0), c.lanes(1, "xyz")});
-         if (c.overload() == 2) return gradLookup(c, kCube, nullptr);
-         if (c.overload() == 3) return gradLookup(c, kCube, "xyz");
-         return textureLookup(c, "textureCube");
-     }},
+    {BuiltinFn::TexCUBE, [](Call& c) -> R { return sampledLookup(c, kCube, "textureCube"); }},
     {BuiltinFn::TexCUBEProj,
      [](Call& c) -> R {
          Expr dir = binaryExpr(c.lanes(1, "xyz"), "/", c.lanes(1, "w"), kMultiplicative);
          return c.fn(textureName(c, "textureCube"), {c.arg(0), dir});
      }},
-    {BuiltinFn::TexRECT,
-     [](Call& c) -> R {
-         if (isShadow(c) && c.overload() == 1) return shadowLookup(c, kRect, c.arg(1), false);
-         if (isShadow(c) && c.overload() == 3) return shadowGrad(c, kRect, c.arg(1));
-         if (c.overload() == 1)
-             return c.fn(textureName(c, "texture2DRect"), {c.arg(0), c.lanes(1, "xy")});
-         if (c.overload() == 2) return gradLookup(c, kRect, nullptr);
-         if (c.overload() == 3) return gradLookup(c, kRect, "xy");
-         return textureLookup(c, "texture2DRect");
-     }},
+    {BuiltinFn::TexRECT, [](Call& c) -> R { return sampledLookup(c, kRect, "texture2DRect"); }},
     {BuiltinFn::TexRECTProj,
      [](Call& c) -> R {
          if (isShadow(c)) return shadowLookup(c, kRect, c.arg(1), true);
@@ -748,12 +786,10 @@ constexpr Lowering kLowerings[] = {
     {BuiltinFn::TexCUBEBias, [](Call& c) -> R { return biasLookup(c, kCube); }},
     {BuiltinFn::TexRECTLod, [](Call& c) -> R { return lodLookup(c, kRect); }},
     {BuiltinFn::TexRECTBias, [](Call& c) -> R { return biasLookup(c, kRect); }},
-    {BuiltinFn::Tex1DCmpBias,
-     [](Call& c) -> R { return shadowBias(c, k1D, shadow1DCoord(c, "x", "y")); }},
-    {BuiltinFn::Tex1DCmpLod,
-     [](Call& c) -> R { return shadowLod(c, k1D, shadow1DCoord(c, "x", "y")); }},
-    {BuiltinFn::Tex2DCmpBias, [](Call& c) -> R { return shadowBias(c, k2D, c.lanes(1, "xyz")); }},
-    {BuiltinFn::Tex2DCmpLod, [](Call& c) -> R { return shadowLod(c, k2D, c.lanes(1, "xyz")); }},
+    {BuiltinFn::Tex1DCmpBias, [](Call& c) -> R { return shadowBias(c, k1D, shadow1DCoord(c)); }},
+    {BuiltinFn::Tex1DCmpLod, [](Call& c) -> R { return shadowLod(c, k1D, shadow1DCoord(c)); }},
+    {BuiltinFn::Tex2DCmpBias, [](Call& c) -> R { return shadowBias(c, k2D, shadowCoord(c)); }},
+    {BuiltinFn::Tex2DCmpLod, [](Call& c) -> R { return shadowLod(c, k2D, shadowCoord(c)); }},
     {BuiltinFn::Tex1DFetch, [](Call& c) -> R { return fetchLookup(c, k1D); }},
     {BuiltinFn::Tex2DFetch, [](Call& c) -> R { return fetchLookup(c, k2D); }},
     {BuiltinFn::Tex3DFetch, [](Call& c) -> R { return fetchLookup(c, k3D); }},
@@ -763,59 +799,24 @@ constexpr Lowering kLowerings[] = {
     {BuiltinFn::Tex3DSize, [](Call& c) -> R { return sizeQuery(c, k3D); }},
     {BuiltinFn::TexCUBESize, [](Call& c) -> R { return sizeQuery(c, kCube); }},
     {BuiltinFn::TexRECTSize, [](Call& c) -> R { return sizeQuery(c, kRect); }},
-    {BuiltinFn::Tex1DArray,
-     [](Call& c) -> R {
-         if (c.overload() >= 2)
-             return maybeShadow(c, "textureGrad", {c.arg(0), c.arg(1), c.arg(2), c.arg(3)});
-         return maybeShadow(c, "texture", {c.arg(0), c.arg(1)});
-     }},
-    {BuiltinFn::Tex1DArrayProj,
-     [](Call& c) -> R {
-         if (c.overload() == 0)
-             return c.fn("texture", {c.arg(0), c.fn("vec2", {div(c, "x", "z"), c.lanes(1, "y")})});
-         return maybeShadow(
-             c, "texture",
-             {c.arg(0), c.fn("vec3", {div(c, "x", "w"), c.lanes(1, "y"), div(c, "z", "w")})});
-     }},
-    {BuiltinFn::Tex1DArrayLod,
-     [](Call& c) -> R { return c.fn("textureLod", {c.arg(0), c.lanes(1, "xy"), c.lanes(1, "w")}); }},
-    {BuiltinFn::Tex1DArrayBias,
-     [](Call& c) -> R { return c.fn("texture", {c.arg(0), c.lanes(1, "xy"), c.lanes(1, "w")}); }},
-    {BuiltinFn::Tex1DArrayCmpBias,
-     [](Call& c) -> R {
-         return maybeShadow(c, "texture", {c.arg(0), c.lanes(1, "xyz"), c.lanes(1, "w")});
-     }},
-    {BuiltinFn::Tex1DArrayCmpLod,
-     [](Call& c) -> R {
-         return maybeShadow(c, "textureLod", {c.arg(0), c.lanes(1, "xyz"), c.lanes(1, "w")});
-     }},
-    {BuiltinFn::Tex1DArrayFetch, [](Call& c) -> R { return arrayFetch(c, "xy"); }},
+    {BuiltinFn::Tex1DArray, [](Call& c) -> R { return arrayLookup(c); }},
+    {BuiltinFn::Tex1DArrayProj, [](Call& c) -> R { return arrayProjLookup(c); }},
+    {BuiltinFn::Tex1DArrayLod, [](Call& c) -> R { return arrayLevelLookup(c, "textureLod"); }},
+    {BuiltinFn::Tex1DArrayBias, [](Call& c) -> R { return arrayLevelLookup(c, "texture"); }},
+    {BuiltinFn::Tex1DArrayCmpBias, [](Call& c) -> R { return arrayLevelLookup(c, "texture"); }},
+    {BuiltinFn::Tex1DArrayCmpLod, [](Call& c) -> R { return arrayLevelLookup(c, "textureLod"); }},
+    {BuiltinFn::Tex1DArrayFetch, [](Call& c) -> R { return arrayFetch(c); }},
     {BuiltinFn::Tex1DArraySize,
      [](Call& c) -> R { return paddedSize(c, c.fn("textureSize", {c.arg(0), c.arg(1)}), 2); }},
-    {BuiltinFn::Tex2DArray,
-     [](Call& c) -> R {
-         if (c.overload() >= 2)
-             return maybeShadow(c, "textureGrad", {c.arg(0), c.arg(1), c.arg(2), c.arg(3)});
-         return maybeShadow(c, "texture", {c.arg(0), c.arg(1)});
-     }},
-    {BuiltinFn::Tex2DArrayProj,
-     [](Call& c) -> R {
-         return c.fn("texture", {c.arg(0), c.fn("vec3", {div(c, "xy", "w"), c.lanes(1, "z")})});
-     }},
-    {BuiltinFn::Tex2DArrayLod,
-     [](Call& c) -> R {
-         return c.fn("textureLod", {c.arg(0), c.lanes(1, "xyz"), c.lanes(1, "w")});
-     }},
-    {BuiltinFn::Tex2DArrayBias,
-     [](Call& c) -> R { return c.fn("texture", {c.arg(0), c.lanes(1, "xyz"), c.lanes(1, "w")}); }},
-    {BuiltinFn::Tex2DArrayFetch, [](Call& c) -> R { return arrayFetch(c, "xyz"); }},
+    {BuiltinFn::Tex2DArray, [](Call& c) -> R { return arrayLookup(c); }},
+    {BuiltinFn::Tex2DArrayProj, [](Call& c) -> R { return arrayProjLookup(c); }},
+    {BuiltinFn::Tex2DArrayLod, [](Call& c) -> R { return arrayLevelLookup(c, "textureLod"); }},
+    {BuiltinFn::Tex2DArrayBias, [](Call& c) -> R { return arrayLevelLookup(c, "texture"); }},
+    {BuiltinFn::Tex2DArrayFetch, [](Call& c) -> R { return arrayFetch(c); }},
     {BuiltinFn::Tex2DArraySize,
      [](Call& c) -> R { return paddedSize(c, c.fn("textureSize", {c.arg(0), c.arg(1)}), 3); }},
     {BuiltinFn::TexCUBEArray,
-     [](Call& c) -> R {
-         if (c.overload() == 1) return c.all("textureGrad");
-         return c.all("texture");
-     }},
+     [](Call& c) -> R { return c.all(c.form().gradient() ? "textureGrad" : "texture"); }},
     {BuiltinFn::TexCUBEArrayLod, [](Call& c) -> R { return c.all("textureLod"); }},
     {BuiltinFn::TexCUBEArrayBias, [](Call& c) -> R { return c.all("texture"); }},
     {BuiltinFn::TexCUBEArraySize,

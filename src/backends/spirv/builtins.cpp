@@ -35,6 +35,7 @@
 //   coordinates (and explicit derivatives) divided by OpImageQuerySizeLod(image, 0);
 //   texRECTproj: Proj lookups of (xy / size, q); texRECTlod/bias: plain lookups (one level);
 //   texRECTfetch: OpImageFetch of the texel, Lod 0; texRECTsize: the level-0 size (docs/spirv.md).
+//   Lanes and arguments are read from the call's ir::TextureForm (builtins.def roles).
 //   Texel-offset overloads: the form without the offset, its lookup with the ConstOffset image
 //   operand (last, after Bias / Lod / Grad); RECT offsets unchanged (ConstOffset counts texels).
 #include "spirv_internal.h"
@@ -55,8 +56,19 @@ struct BuiltinCallEmitter {
     BuiltinCallEmitter(FunctionEmitter& fe, const Instruction& inst)
         : fe(fe), inst(inst), w(fe.w), offset(texelOffsetOperand(inst.builtin(), inst.overload())) {
     }
-    // A texel-offset overload is emitted as its offset-less twin plus ConstOffset (see op()).
-    int overload() const { return withoutTexelOffset(inst.builtin(), inst.overload()); }
+    // A texture call's roles (builtins.def); a texel offset becomes ConstOffset (see op()).
+    const TextureForm& form() const { return *textureForm(inst.builtin(), inst.overload()); }
+    // Lane indices of the coordinate argument as SPIR-V literals.
+    static std::vector<uint32_t> laneList(const std::vector<int>& l) {
+        return std::vector<uint32_t>(l.begin(), l.end());
+    }
+    std::vector<uint32_t> position() const { return laneList(form().position); }
+    // The position, then the projective divisor.
+    std::vector<uint32_t> projPosition() const {
+        std::vector<uint32_t> l = position();
+        l.push_back(uint32_t(form().divisorLane));
+        return l;
+    }
     int offset; // operand index of a texel offset, or -1
     const Type* argType(size_t i) const { return inst.operand(i)->type(); }
     uint32_t arg(size_t i) { return fe.value(inst.operand(i)); }
@@ -164,14 +176,14 @@ struct BuiltinCallEmitter {
         if (dims == 1) return op(spv::OpCompositeConstruct, resultType(), {q, zero, zero});
         return op(spv::OpCompositeConstruct, resultType(), {q, zero});
     }
-    // tex*fetch(s, int4 t): texel t (dims lanes), level t.w.
-    uint32_t fetch(std::vector<uint32_t> l) {
+    // tex*fetch(s, int4 t): texel t (its position lanes), level in its lane (t.w).
+    uint32_t fetch() {
         uint32_t img = image();
         uint32_t t = arg(1);
         // Sequenced (lanes, then the result type): one module whatever the compiler's
         // argument evaluation order.
-        uint32_t coord = intLanes(t, std::move(l));
-        uint32_t level = intLanes(t, {3});
+        uint32_t coord = intLanes(t, position());
+        uint32_t level = intLanes(t, {uint32_t(form().levelLane)});
         uint32_t type = resultType();
         return op(spv::OpImageFetch, type, {img, coord, spv::ImageOperandsLodMask, level});
     }
@@ -191,18 +203,32 @@ struct BuiltinCallEmitter {
     // tex*(s, t, dx, dy): explicit derivatives.
     uint32_t grad(std::vector<uint32_t> l) {
         return op(spv::OpImageSampleExplicitLod, resultType(),
-                  {arg(0), coord(std::move(l)), spv::ImageOperandsGradMask, arg(2), arg(3)});
+                  {arg(0), coord(std::move(l)), spv::ImageOperandsGradMask, arg(size_t(form().ddx)),
+                   arg(size_t(form().ddy))});
     }
-    // tex*lod(s, t) / tex*bias(s, t): level or bias in t.w.
-    uint32_t lod(std::vector<uint32_t> l) {
+    // tex*lod(s, t) / tex*bias(s, t): the position lanes, level or bias in its lane.
+    uint32_t lod() {
         uint32_t t = arg(1);
         return op(spv::OpImageSampleExplicitLod, resultType(),
-                  {arg(0), lanes(t, std::move(l)), spv::ImageOperandsLodMask, lanes(t, {3})});
+                  {arg(0), lanes(t, position()), spv::ImageOperandsLodMask,
+                   lanes(t, {uint32_t(form().levelLane)})});
     }
-    uint32_t bias(std::vector<uint32_t> l) {
+    uint32_t bias() {
         uint32_t t = arg(1);
         return op(spv::OpImageSampleImplicitLod, resultType(),
-                  {arg(0), lanes(t, std::move(l)), spv::ImageOperandsBiasMask, lanes(t, {3})});
+                  {arg(0), lanes(t, position()), spv::ImageOperandsBiasMask,
+                   lanes(t, {uint32_t(form().biasLane)})});
+    }
+    // tex1D/2D/3D/CUBE(s, t[, dx, dy]) and the array forms: a plain or explicit-derivative
+    // lookup; a Dref one where it compares (`onShadowOnly`: only on a shadow sampler, the
+    // compare value dropped on another).
+    uint32_t sampled(bool onShadowOnly) {
+        const TextureForm& f = form();
+        if (f.compares() && (!onShadowOnly || shadow()))
+            return dref(position(), uint32_t(f.depthRefLane), false,
+                        f.gradient() ? Extra::Grad : Extra::None);
+        if (f.gradient()) return grad(f.compares() ? position() : std::vector<uint32_t>{});
+        return sample(f.compares() ? lanes(arg(1), position()) : arg(1), false);
     }
     // The determinant of a minor of the square matrix argument 0 (element (r, c) = component c
     // of column r), by Laplace expansion along its first row: the GLSL backend's cg_inverse.
@@ -298,15 +324,19 @@ struct BuiltinCallEmitter {
     }
     // Shadow-compare lookups (the sampler's image has Depth = 1): coordinate lanes `l` of
     // argument 1 (one lane: a scalar), the compare value in lane `ref`; the float result is
-    // smeared to float4. `extra`: Grad (dx, dy = arguments 2, 3), Lod or Bias (lane 3).
+    // smeared to float4. `extra`: Grad (the ddx, ddy arguments), Lod or Bias (their lanes).
     enum class Extra { None, Grad, Lod, Bias };
     uint32_t dref(std::vector<uint32_t> l, uint32_t ref, bool proj, Extra extra = Extra::None) {
         uint32_t t = arg(1);
         uint32_t coord = lanes(t, std::move(l));
         std::vector<uint32_t> more;
-        if (extra == Extra::Grad) more = {spv::ImageOperandsGradMask, arg(2), arg(3)};
-        if (extra == Extra::Lod) more = {spv::ImageOperandsLodMask, lanes(t, {3})};
-        if (extra == Extra::Bias) more = {spv::ImageOperandsBiasMask, lanes(t, {3})};
+        const TextureForm& f = form();
+        if (extra == Extra::Grad)
+            more = {spv::ImageOperandsGradMask, arg(size_t(f.ddx)), arg(size_t(f.ddy))};
+        if (extra == Extra::Lod)
+            more = {spv::ImageOperandsLodMask, lanes(t, {uint32_t(f.levelLane)})};
+        if (extra == Extra::Bias)
+            more = {spv::ImageOperandsBiasMask, lanes(t, {uint32_t(f.biasLane)})};
         return drefOp(coord, lanes(t, {ref}), proj, more);
     }
     // The Dref lookup itself: image operands `more` (none: implicit level, Lod 0 in vertex
@@ -590,61 +620,53 @@ uint32_t lower(BuiltinCallEmitter& call) {
     case BuiltinFn::Unpack4Ubyte:
         return call.unpack(4, 0, 255);
     case BuiltinFn::Tex1D:
-        if (call.shadow() && call.overload() == 1) return call.dref({0}, 1, false);
-        if (call.shadow() && call.overload() == 3)
-            return call.dref({0}, 1, false, BuiltinCallEmitter::Extra::Grad);
-        if (call.overload() == 2) return call.grad({});
-        if (call.overload() == 3) return call.grad({0});
-        return call.sample(call.overload() == 1 ? call.lanes(call.arg(1), {0}) : call.arg(1),
-                           false);
-    case BuiltinFn::Tex1DProj:
-        if (call.shadow() && call.overload() == 1) return call.dref({0, 2}, 1, true);
-        return call.sample(call.overload() == 1 ? call.lanes(call.arg(1), {0, 2}) : call.arg(1),
-                           true);
     case BuiltinFn::Tex2D:
-        if (call.shadow() && call.overload() == 1) return call.dref({0, 1}, 2, false);
-        if (call.shadow() && call.overload() == 3)
-            return call.dref({0, 1}, 2, false, BuiltinCallEmitter::Extra::Grad);
-        if (call.overload() == 2) return call.grad({});
-        if (call.overload() == 3) return call.grad({0, 1});
-        return call.sample(call.overload() == 1 ? call.lanes(call.arg(1), {0, 1}) : call.arg(1),
-                           false);
+        return call.sampled(true);
+    case BuiltinFn::Tex1DProj:
+        if (call.shadow() && call.form().compares())
+            return call.dref(call.projPosition(), uint32_t(call.form().depthRefLane), true);
+        return call.sample(call.form().compares() ? call.lanes(call.arg(1), call.projPosition())
+                                                  : call.arg(1),
+                           true);
     case BuiltinFn::Tex2DProj:
-        if (call.shadow()) return call.dref({0, 1, 3}, 2, true);
-        return call.sample(call.overload() == 1 ? call.lanes(call.arg(1), {0, 1, 3}) : call.arg(1),
+        if (call.shadow() && call.form().compares())
+            return call.dref(call.projPosition(), uint32_t(call.form().depthRefLane), true);
+        return call.sample(call.form().compares() ? call.lanes(call.arg(1), call.projPosition())
+                                                  : call.arg(1),
                            true);
     case BuiltinFn::Tex2DLod:
-        return call.lod({0, 1});
-    case BuiltinFn::Tex2DBias:
-        return call.bias({0, 1});
     case BuiltinFn::Tex1DLod:
-        return call.lod({0});
+        return call.lod();
+    case BuiltinFn::Tex2DBias:
     case BuiltinFn::Tex1DBias:
-        return call.bias({0});
+        return call.bias();
     case BuiltinFn::Tex1DCmpBias:
-        return call.dref({0}, 1, false, BuiltinCallEmitter::Extra::Bias);
-    case BuiltinFn::Tex1DCmpLod:
-        return call.dref({0}, 1, false, BuiltinCallEmitter::Extra::Lod);
     case BuiltinFn::Tex2DCmpBias:
-        return call.dref({0, 1}, 2, false, BuiltinCallEmitter::Extra::Bias);
+    case BuiltinFn::Tex1DArrayCmpBias:
+        return call.dref(call.position(), uint32_t(call.form().depthRefLane), false,
+                         BuiltinCallEmitter::Extra::Bias);
+    case BuiltinFn::Tex1DCmpLod:
     case BuiltinFn::Tex2DCmpLod:
-        return call.dref({0, 1}, 2, false, BuiltinCallEmitter::Extra::Lod);
+    case BuiltinFn::Tex1DArrayCmpLod:
+        return call.dref(call.position(), uint32_t(call.form().depthRefLane), false,
+                         BuiltinCallEmitter::Extra::Lod);
     case BuiltinFn::Tex1DArray:
-        if (call.overload() == 1) return call.dref({0, 1}, 2, false);
-        if (call.overload() == 2) return call.grad({});
-        if (call.overload() == 3)
-            return call.dref({0, 1}, 2, false, BuiltinCallEmitter::Extra::Grad);
-        return call.sample(call.arg(1), false);
-    case BuiltinFn::Tex1DArrayProj: {
+    case BuiltinFn::Tex2DArray:
+        return call.sampled(false);
+    case BuiltinFn::Tex1DArrayProj:
+    case BuiltinFn::Tex2DArrayProj: {
+        // The coordinates (and the compare value) divided by q, the layer as it is.
+        const TextureForm& f = call.form();
         uint32_t t = call.arg(1);
-        uint32_t f2 = w.vectorType(w.floatType(), 2);
-        if (call.overload() == 0)
-            return call.sample(
-                call.op(spv::OpCompositeConstruct, f2, {call.divLane(t, 0, 2), call.lanes(t, {1})}),
-                false);
-        uint32_t coord =
-            call.op(spv::OpCompositeConstruct, f2, {call.divLane(t, 0, 3), call.lanes(t, {1})});
-        uint32_t d = call.divLane(t, 2, 3);
+        uint32_t coordType = w.vectorType(w.floatType(), f.coordCount + 1);
+        uint32_t q = uint32_t(f.divisorLane);
+        std::vector<uint32_t> parts;
+        for (int i = 0; i < f.coordCount; ++i)
+            parts.push_back(call.divLane(t, uint32_t(f.position[size_t(i)]), q));
+        parts.push_back(call.lanes(t, {uint32_t(f.layerLane)}));
+        uint32_t coord = call.op(spv::OpCompositeConstruct, coordType, parts);
+        if (!f.compares()) return call.sample(coord, false);
+        uint32_t d = call.divLane(t, uint32_t(f.depthRefLane), q);
         bool explicitLod = call.vertex();
         std::vector<uint32_t> ops{call.arg(0), coord, d};
         if (explicitLod) ops.insert(ops.end(), {spv::ImageOperandsLodMask, w.constFloat(0)});
@@ -654,49 +676,30 @@ uint32_t lower(BuiltinCallEmitter& call) {
         return call.op(spv::OpCompositeConstruct, call.resultType(), {r, r, r, r});
     }
     case BuiltinFn::Tex1DArrayLod:
-        return call.lod({0, 1});
+    case BuiltinFn::Tex2DArrayLod:
+        return call.lod();
     case BuiltinFn::Tex1DArrayBias:
-        return call.bias({0, 1});
-    case BuiltinFn::Tex1DArrayCmpBias:
-        return call.dref({0, 1}, 2, false, BuiltinCallEmitter::Extra::Bias);
-    case BuiltinFn::Tex1DArrayCmpLod:
-        return call.dref({0, 1}, 2, false, BuiltinCallEmitter::Extra::Lod);
+    case BuiltinFn::Tex2DArrayBias:
+        return call.bias();
     case BuiltinFn::Tex1DArrayFetch:
-        return call.fetch({0, 1});
+    case BuiltinFn::Tex2DArrayFetch:
+        return call.fetch();
     case BuiltinFn::Tex1DArraySize:
         return call.size(2);
-    case BuiltinFn::Tex2DArray:
-        if (call.overload() == 1) return call.dref({0, 1, 2}, 3, false);
-        if (call.overload() == 2) return call.grad({});
-        if (call.overload() == 3)
-            return call.dref({0, 1, 2}, 3, false, BuiltinCallEmitter::Extra::Grad);
-        return call.sample(call.arg(1), false);
-    case BuiltinFn::Tex2DArrayProj: {
-        uint32_t t = call.arg(1);
-        uint32_t f3 = w.vectorType(w.floatType(), 3);
-        return call.sample(
-            call.op(spv::OpCompositeConstruct, f3,
-                    {call.divLane(t, 0, 3), call.divLane(t, 1, 3), call.lanes(t, {2})}),
-            false);
-    }
-    case BuiltinFn::Tex2DArrayLod:
-        return call.lod({0, 1, 2});
-    case BuiltinFn::Tex2DArrayBias:
-        return call.bias({0, 1, 2});
-    case BuiltinFn::Tex2DArrayFetch:
-        return call.fetch({0, 1, 2});
     case BuiltinFn::Tex2DArraySize:
     case BuiltinFn::TexCUBEArraySize:
         return call.size(3);
     case BuiltinFn::TexCUBEArray:
-        if (call.overload() == 1) return call.grad({});
+        if (call.form().gradient()) return call.grad({});
         return call.sample(call.arg(1), false);
     case BuiltinFn::TexCUBEArrayLod:
         return call.op(spv::OpImageSampleExplicitLod, call.resultType(),
-                       {call.arg(0), call.arg(1), spv::ImageOperandsLodMask, call.arg(2)});
+                       {call.arg(0), call.arg(1), spv::ImageOperandsLodMask,
+                        call.arg(size_t(call.form().level))});
     case BuiltinFn::TexCUBEArrayBias:
         return call.op(spv::OpImageSampleImplicitLod, call.resultType(),
-                       {call.arg(0), call.arg(1), spv::ImageOperandsBiasMask, call.arg(2)});
+                       {call.arg(0), call.arg(1), spv::ImageOperandsBiasMask,
+                        call.arg(size_t(call.form().bias))});
     case BuiltinFn::TexBUF:
         return call.op(spv::OpImageFetch, call.resultType(), {call.image(), call.arg(1)});
     case BuiltinFn::TexBUFSize:
@@ -713,16 +716,14 @@ uint32_t lower(BuiltinCallEmitter& call) {
         return call.sizeNoLod(3);
     case BuiltinFn::Tex3DLod:
     case BuiltinFn::TexCUBELod:
-        return call.lod({0, 1, 2});
+        return call.lod();
     case BuiltinFn::Tex3DBias:
     case BuiltinFn::TexCUBEBias:
-        return call.bias({0, 1, 2});
+        return call.bias();
     case BuiltinFn::Tex1DFetch:
-        return call.fetch({0});
     case BuiltinFn::Tex2DFetch:
-        return call.fetch({0, 1});
     case BuiltinFn::Tex3DFetch:
-        return call.fetch({0, 1, 2});
+        return call.fetch();
     case BuiltinFn::Tex1DSize:
         return call.size(1);
     case BuiltinFn::Tex2DSize:
@@ -731,16 +732,8 @@ uint32_t lower(BuiltinCallEmitter& call) {
     case BuiltinFn::Tex3DSize:
         return call.size(3);
     case BuiltinFn::Tex3D:
-        if (call.overload() == 1) return call.grad({});
-        return call.sample(call.arg(1), false);
     case BuiltinFn::TexCUBE:
-        if (call.shadow() && call.overload() == 1) return call.dref({0, 1, 2}, 3, false);
-        if (call.shadow() && call.overload() == 3)
-            return call.dref({0, 1, 2}, 3, false, BuiltinCallEmitter::Extra::Grad);
-        if (call.overload() == 1) return call.sample(call.lanes(call.arg(1), {0, 1, 2}), false);
-        if (call.overload() == 2) return call.grad({});
-        if (call.overload() == 3) return call.grad({0, 1, 2});
-        return call.sample(call.arg(1), false);
+        return call.sampled(true);
     case BuiltinFn::Tex3DProj:
         return call.sample(call.arg(1), true);
     case BuiltinFn::TexCUBEProj: {
@@ -753,34 +746,41 @@ uint32_t lower(BuiltinCallEmitter& call) {
             false);
     }
     case BuiltinFn::TexRECT: {
-        uint32_t xy = call.rectNorm(call.lanes(call.arg(1), {0, 1}));
-        if (call.overload() >= 2) {
+        const TextureForm& f = call.form();
+        uint32_t xy = call.rectNorm(call.lanes(call.arg(1), call.position()));
+        uint32_t ref = uint32_t(f.depthRefLane);
+        if (f.gradient()) {
             uint32_t size = call.rectSize();
-            std::vector<uint32_t> grad{spv::ImageOperandsGradMask,
-                                       call.op(spv::OpFDiv, call.f2(), {call.arg(2), size}),
-                                       call.op(spv::OpFDiv, call.f2(), {call.arg(3), size})};
-            if (call.shadow() && call.overload() == 3)
-                return call.drefOp(xy, call.lanes(call.arg(1), {2}), false, grad);
+            std::vector<uint32_t> grad{
+                spv::ImageOperandsGradMask,
+                call.op(spv::OpFDiv, call.f2(), {call.arg(size_t(f.ddx)), size}),
+                call.op(spv::OpFDiv, call.f2(), {call.arg(size_t(f.ddy)), size})};
+            if (call.shadow() && f.compares())
+                return call.drefOp(xy, call.lanes(call.arg(1), {ref}), false, grad);
             std::vector<uint32_t> ops{call.arg(0), xy};
             ops.insert(ops.end(), grad.begin(), grad.end());
             return call.op(spv::OpImageSampleExplicitLod, call.resultType(), ops);
         }
-        if (call.shadow() && call.overload() == 1)
-            return call.drefOp(xy, call.lanes(call.arg(1), {2}), false, {});
+        if (call.shadow() && f.compares())
+            return call.drefOp(xy, call.lanes(call.arg(1), {ref}), false, {});
         return call.sample(xy, false);
     }
-    case BuiltinFn::TexRECTProj:
-        if (call.overload() == 0) return call.sample(call.rectProjCoord(2), true);
+    case BuiltinFn::TexRECTProj: {
+        const TextureForm& f = call.form();
+        uint32_t q = uint32_t(f.divisorLane);
+        if (!f.compares()) return call.sample(call.rectProjCoord(q), true);
         if (call.shadow())
-            return call.drefOp(call.rectProjCoord(3), call.lanes(call.arg(1), {2}), true, {});
-        return call.sample(call.rectProjCoord(3), true);
+            return call.drefOp(call.rectProjCoord(q),
+                               call.lanes(call.arg(1), {uint32_t(f.depthRefLane)}), true, {});
+        return call.sample(call.rectProjCoord(q), true);
+    }
     case BuiltinFn::TexRECTLod: // one level: a plain lookup, as in GLSL
     case BuiltinFn::TexRECTBias:
-        return call.sample(call.rectNorm(call.lanes(call.arg(1), {0, 1})), false);
+        return call.sample(call.rectNorm(call.lanes(call.arg(1), call.position())), false);
     case BuiltinFn::TexRECTFetch: // texel coordinates as they are; no level (as GLSL)
         return call.op(spv::OpImageFetch, call.resultType(),
-                       {call.image(), call.intLanes(call.arg(1), {0, 1}), spv::ImageOperandsLodMask,
-                        w.constInt(0)});
+                       {call.image(), call.intLanes(call.arg(1), call.position()),
+                        spv::ImageOperandsLodMask, w.constInt(0)});
     case BuiltinFn::TexRECTSize:
         return call.pad(call.rectSizeInt(), 2);
     case BuiltinFn::Ddx:

@@ -57,26 +57,19 @@ private:
             return m_.constant(i2, {static_cast<Constant*>(off)->components()[0], 0});
         return b().construct(i2, {off, m_.constant(T_.scalar(ScalarKind::Int), {0})});
     }
-    // The overload of fn that is `overload` with a texel offset appended.
-    static int withTexelOffset(BuiltinFn fn, int overload) {
-        const BuiltinInfo& info = builtinInfo(fn);
-        for (size_t j = 0; j < info.overloads.size(); ++j)
-            if (info.overloads[j].texelOffsetBase == overload) return static_cast<int>(j);
-        return -1;
-    }
-    // The 2D call replacing inst: `args` after the sampler, then the offset if inst had one.
+    // The 2D call replacing inst: the overload of fn that compares (or not) and has explicit
+    // derivatives (or not), `args` after the sampler, then the offset if inst had one.
     bool emit(Instruction* inst, ModuleRebuilder& r, Value* sampler, Value* offset, BuiltinFn fn,
-              int overload, std::vector<Value*> args) {
+              bool compares, bool gradient, std::vector<Value*> args) {
         args.insert(args.begin(), sampler);
-        if (offset) {
-            int withOffset = withTexelOffset(fn, overload);
-            if (withOffset < 0) return false; // no 2D form with an offset: left as it was
-            overload = withOffset;
-            args.push_back(offset2D(offset));
-        }
+        int overload = findTextureOverload(fn, compares, gradient, offset != nullptr);
+        if (overload < 0) return false; // no such 2D form (with an offset): left as it was
+        if (offset) args.push_back(offset2D(offset));
         r.map(inst, b().builtin(fn, overload, r.newType(inst->type()), args));
         return true;
     }
+    // The one overload of a size query.
+    static int sizeOverload(BuiltinFn fn) { return findTextureOverload(fn, false, false); }
 
     bool visit(Instruction* inst, ModuleRebuilder& r) {
         if (inst->op() != Op::Builtin) return false;
@@ -95,53 +88,64 @@ private:
             offset = a[size_t(offsetAt)];
             a.erase(a.begin() + offsetAt);
         }
-        int ov = withoutTexelOffset(inst->builtin(), inst->overload());
-        if (dim == SamplerDim::Dim2DArray) return visitArray(inst, r, a, ov, offset);
+        const TextureForm* f = textureForm(inst->builtin(), inst->overload());
+        if (!f) return false;
+        if (dim == SamplerDim::Dim2DArray) return visitArray(inst, r, a, *f, offset);
         const Type* rt = r.newType(inst->type());
         Value* s = a[0];
         Value* t = a.size() > 1 ? a[1] : nullptr;
-        auto call = [&](BuiltinFn fn, int overload, std::vector<Value*> args) {
-            return emit(inst, r, s, offset, fn, overload, std::move(args));
+        // The 2D form of the same shape (compare, derivatives) as the 1D call.
+        auto call = [&](BuiltinFn fn, std::vector<Value*> args) {
+            return emit(inst, r, s, offset, fn, f->compares(), f->gradient(), std::move(args));
         };
+        auto at = [&](int lane_) { return lane(t, lane_); };
         switch (inst->builtin()) {
         case BuiltinFn::Tex1D: {
-            // (s, x) (s, (x, compare)) (s, x, dx, dy) (s, (x, compare), dx, dy)
-            bool cmp = ov == 1 || ov == 3;
-            Value* x = lane(t, 0);
-            Value* c = cmp ? vec({x, constLike(x, 0.5), lane(t, 1)}) : vec({x, constLike(x, 0.5)});
-            if (ov >= 2) return call(BuiltinFn::Tex2D, ov, {c, deriv(a[2]), deriv(a[3])});
-            return call(BuiltinFn::Tex2D, ov, {c});
+            // (s, x) (s, (x, compare)), each also with dx, dy: (x, 0.5[, compare])
+            Value* x = at(f->position[0]);
+            Value* c = f->compares() ? vec({x, constLike(x, 0.5), at(f->depthRefLane)})
+                                     : vec({x, constLike(x, 0.5)});
+            if (f->gradient())
+                return call(BuiltinFn::Tex2D,
+                            {c, deriv(a[size_t(f->ddx)]), deriv(a[size_t(f->ddy)])});
+            return call(BuiltinFn::Tex2D, {c});
         }
         case BuiltinFn::Tex1DProj: {
-            // (s, (x, q)) (s, (x, compare, q))
-            Value* x = lane(t, 0);
-            Value* q = lane(t, ov == 1 ? 2 : 1);
+            // (s, (x, q)) (s, (x, compare, q)): (x, 0.5 q[, compare], q)
+            Value* x = at(f->position[0]);
+            Value* q = at(f->divisorLane);
             Value* v = b().binary(BinaryOp::Mul, q->type(), constLike(q, 0.5), q);
-            if (ov == 1) return call(BuiltinFn::Tex2DProj, 1, {vec({x, v, lane(t, 1), q})});
-            return call(BuiltinFn::Tex2DProj, 0, {vec({x, v, q})});
+            if (f->compares())
+                return call(BuiltinFn::Tex2DProj, {vec({x, v, at(f->depthRefLane), q})});
+            return call(BuiltinFn::Tex2DProj, {vec({x, v, q})});
         }
         case BuiltinFn::Tex1DLod:
         case BuiltinFn::Tex1DBias: {
-            Value* x = lane(t, 0);
+            // (x, _, _, level or bias) -> (x, 0.5, _, level or bias)
+            Value* x = at(f->position[0]);
             BuiltinFn fn =
                 inst->builtin() == BuiltinFn::Tex1DLod ? BuiltinFn::Tex2DLod : BuiltinFn::Tex2DBias;
-            return call(fn, 0, {vec({x, constLike(x, 0.5), lane(t, 2), lane(t, 3)})});
+            int extra = f->explicitLevel() ? f->levelLane : f->biasLane;
+            return call(fn, {vec({x, constLike(x, 0.5), lane(t, 2), at(extra)})});
         }
         case BuiltinFn::Tex1DCmpLod:
         case BuiltinFn::Tex1DCmpBias: {
-            Value* x = lane(t, 0);
+            // (x, compare, _, level or bias) -> (x, 0.5, compare, level or bias)
+            Value* x = at(f->position[0]);
             BuiltinFn fn = inst->builtin() == BuiltinFn::Tex1DCmpLod ? BuiltinFn::Tex2DCmpLod
                                                                      : BuiltinFn::Tex2DCmpBias;
-            return call(fn, 0, {vec({x, constLike(x, 0.5), lane(t, 1), lane(t, 3)})});
+            int extra = f->explicitLevel() ? f->levelLane : f->biasLane;
+            return call(fn, {vec({x, constLike(x, 0.5), at(f->depthRefLane), at(extra)})});
         }
         case BuiltinFn::Tex1DFetch: {
-            Value* x = lane(t, 0);
-            return call(BuiltinFn::Tex2DFetch, 0,
-                        {vec({x, constLike(x, 0), lane(t, 2), lane(t, 3)})});
+            Value* x = at(f->position[0]);
+            return call(BuiltinFn::Tex2DFetch,
+                        {vec({x, constLike(x, 0), lane(t, 2), at(f->levelLane)})});
         }
         case BuiltinFn::Tex1DSize: {
             // The 1D form's .y and .z are 0; the 2D query's .y would be the height, 1.
-            Value* size = b().builtin(BuiltinFn::Tex2DSize, 0, rt, {s, t});
+            Value* size =
+                b().builtin(BuiltinFn::Tex2DSize, sizeOverload(BuiltinFn::Tex2DSize), rt, {s, t});
             Value* w = lane(size, 0);
             r.map(inst, vec({w, constLike(w, 0), constLike(w, 0)}));
             return true;
@@ -155,51 +159,54 @@ private:
 
     // 1D array lookups (layer after x, then the compare value) as 2D array ones at
     // (x, 0.5, layer).
-    bool visitArray(Instruction* inst, ModuleRebuilder& r, const std::vector<Value*>& a, int ov,
-                    Value* offset) {
+    bool visitArray(Instruction* inst, ModuleRebuilder& r, const std::vector<Value*>& a,
+                    const TextureForm& f, Value* offset) {
         const Type* rt = r.newType(inst->type());
         Value* t = a.size() > 1 ? a[1] : nullptr;
-        auto call = [&](BuiltinFn fn, int overload, std::vector<Value*> args) {
-            return emit(inst, r, a[0], offset, fn, overload, std::move(args));
+        auto call = [&](BuiltinFn fn, bool compares, std::vector<Value*> args) {
+            return emit(inst, r, a[0], offset, fn, compares, f.gradient(), std::move(args));
         };
+        auto at = [&](int lane_) { return lane(t, lane_); };
         switch (inst->builtin()) {
         case BuiltinFn::Tex1DArray: {
             // (s, (x, layer)) (s, (x, layer, compare)), each also with dx, dy
-            bool cmp = ov == 1 || ov == 3;
-            Value* x = lane(t, 0);
-            std::vector<Value*> c{x, constLike(x, 0.5), lane(t, 1)};
-            if (cmp) c.push_back(lane(t, 2));
-            if (ov >= 2) return call(BuiltinFn::Tex2DArray, ov, {vec(c), deriv(a[2]), deriv(a[3])});
-            return call(BuiltinFn::Tex2DArray, ov, {vec(c)});
+            Value* x = at(f.position[0]);
+            std::vector<Value*> c{x, constLike(x, 0.5), at(f.layerLane)};
+            if (f.compares()) c.push_back(at(f.depthRefLane));
+            if (f.gradient())
+                return call(BuiltinFn::Tex2DArray, f.compares(),
+                            {vec(c), deriv(a[size_t(f.ddx)]), deriv(a[size_t(f.ddy)])});
+            return call(BuiltinFn::Tex2DArray, f.compares(), {vec(c)});
         }
         case BuiltinFn::Tex1DArrayProj: {
             // (s, (x, layer, q)): the 2D array projective form; (s, (x, layer, compare, q)):
             // 2D arrays have no projective compare, so x and the compare are divided here.
-            Value* x = lane(t, 0);
-            if (ov == 1) {
-                Value* q = lane(t, 3);
-                return call(BuiltinFn::Tex2DArray, 1,
-                            {vec({div(x, q), constLike(x, 0.5), lane(t, 1), div(lane(t, 2), q)})});
-            }
-            Value* q = lane(t, 2);
+            Value* x = at(f.position[0]);
+            Value* q = at(f.divisorLane);
+            if (f.compares())
+                return call(BuiltinFn::Tex2DArray, true,
+                            {vec({div(x, q), constLike(x, 0.5), at(f.layerLane),
+                                  div(at(f.depthRefLane), q)})});
             Value* v = b().binary(BinaryOp::Mul, q->type(), constLike(q, 0.5), q);
-            return call(BuiltinFn::Tex2DArrayProj, 0, {vec({x, v, lane(t, 1), q})});
+            return call(BuiltinFn::Tex2DArrayProj, false, {vec({x, v, at(f.layerLane), q})});
         }
         case BuiltinFn::Tex1DArrayLod:
         case BuiltinFn::Tex1DArrayBias: {
-            Value* x = lane(t, 0);
+            Value* x = at(f.position[0]);
             BuiltinFn fn = inst->builtin() == BuiltinFn::Tex1DArrayLod ? BuiltinFn::Tex2DArrayLod
                                                                        : BuiltinFn::Tex2DArrayBias;
-            return call(fn, 0, {vec({x, constLike(x, 0.5), lane(t, 1), lane(t, 3)})});
+            int extra = f.explicitLevel() ? f.levelLane : f.biasLane;
+            return call(fn, false, {vec({x, constLike(x, 0.5), at(f.layerLane), at(extra)})});
         }
         case BuiltinFn::Tex1DArrayFetch: {
-            Value* x = lane(t, 0);
-            return call(BuiltinFn::Tex2DArrayFetch, 0,
-                        {vec({x, constLike(x, 0), lane(t, 1), lane(t, 3)})});
+            Value* x = at(f.position[0]);
+            return call(BuiltinFn::Tex2DArrayFetch, false,
+                        {vec({x, constLike(x, 0), at(f.layerLane), at(f.levelLane)})});
         }
         case BuiltinFn::Tex1DArraySize: {
             // (width, layers, 0) from the 2D array's (width, 1, layers).
-            Value* size = b().builtin(BuiltinFn::Tex2DArraySize, 0, rt, {a[0], t});
+            Value* size = b().builtin(BuiltinFn::Tex2DArraySize,
+                                      sizeOverload(BuiltinFn::Tex2DArraySize), rt, {a[0], t});
             Value* w = lane(size, 0);
             r.map(inst, vec({w, lane(size, 2), constLike(w, 0)}));
             return true;

@@ -8,48 +8,15 @@
 
 namespace cgc::ir::passes {
 
+// From the call's TextureForm (builtins.def roles): a compare value makes it a compare
+// lookup (one read only on a depth sampler, tex2Dproj(s, float4): Either); a texel offset
+// changes nothing.
 SamplerUse builtinSamplerUse(BuiltinFn fn, int overload) {
-    overload = withoutTexelOffset(fn, overload); // an offset changes no sampler use
-    switch (fn) {
-    case BuiltinFn::Tex1D:
-    case BuiltinFn::Tex2D:
-    case BuiltinFn::TexCUBE:
-    case BuiltinFn::TexRECT:
-        // overloads: (s, t) (s, t + compare) (s, t, dx, dy) (s, t + compare, dx, dy)
-        return overload == 1 || overload == 3 ? SamplerUse::Compare : SamplerUse::Plain;
-    case BuiltinFn::Tex1DProj:
-    case BuiltinFn::Tex1DArrayProj:
-        return overload == 1 ? SamplerUse::Compare : SamplerUse::Plain;
-    case BuiltinFn::Tex1DArray:
-    case BuiltinFn::Tex2DArray:
-        return overload == 1 || overload == 3 ? SamplerUse::Compare : SamplerUse::Plain;
-    case BuiltinFn::Tex2DProj:
-    case BuiltinFn::TexRECTProj:
-        return overload == 1 ? SamplerUse::Either : SamplerUse::Plain;
-    case BuiltinFn::Tex1DCmpBias:
-    case BuiltinFn::Tex1DCmpLod:
-    case BuiltinFn::Tex2DCmpBias:
-    case BuiltinFn::Tex2DCmpLod:
-    case BuiltinFn::Tex1DArrayCmpBias:
-    case BuiltinFn::Tex1DArrayCmpLod:
-        return SamplerUse::Compare;
-    case BuiltinFn::Tex1DSize:
-    case BuiltinFn::Tex2DSize:
-    case BuiltinFn::Tex3DSize:
-    case BuiltinFn::TexCUBESize:
-    case BuiltinFn::TexRECTSize:
-    case BuiltinFn::Tex1DArraySize:
-    case BuiltinFn::Tex2DArraySize:
-    case BuiltinFn::TexCUBEArraySize:
-        return SamplerUse::Size;
-    default:
-        break;
-    }
-    const BuiltinInfo& info = builtinInfo(fn);
-    for (const BuiltinSignature& sig : info.overloads)
-        if (!sig.params.empty() && sig.params[0].base == TypePattern::Base::Sampler)
-            return SamplerUse::Plain;
-    return SamplerUse::None;
+    const TextureForm* f = textureForm(fn, overload);
+    if (!f) return SamplerUse::None;
+    if (f->sizeQuery) return SamplerUse::Size;
+    if (f->compares()) return f->depthRefIfShadow ? SamplerUse::Either : SamplerUse::Compare;
+    return SamplerUse::Plain;
 }
 
 namespace {
