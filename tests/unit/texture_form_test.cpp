@@ -150,6 +150,29 @@ TEST(TextureForm, DepthRefIsPresentOnlyForFloatResultOverloads) {
     EXPECT_GT(compares, 30);
 }
 
+// depth_ref as its own parameter: a float scalar after the coordinates, where the coordinate
+// has no lane left for it (texCUBEARRAY(s, float4, float compare): xyz direction, w cube).
+TEST(TextureForm, SeparateDepthRefIsAFloatForFullCoordinates) {
+    int separate = 0;
+    forEachTextureOverload(
+        [&](const BuiltinInfo& info, int o, const BuiltinSignature& sig, const TextureForm& f) {
+            if (f.depthRef < 0) return;
+            ++separate;
+            std::string at = where(info, o);
+            const TypePattern& p = sig.params[size_t(f.depthRef)];
+            EXPECT_EQ(p.base, TypePattern::Base::Float) << at;
+            EXPECT_EQ(p.dims, 0) << at;
+            EXPECT_EQ(f.depthRefLane, -1) << at;
+            EXPECT_EQ(f.position.size(), sig.params[size_t(f.coords)].lanes.size()) << at;
+            EXPECT_FALSE(sig.result.texel) << at;
+        });
+    EXPECT_EQ(separate, 1); // texCUBEARRAY's compare form
+    int o = cgc::ir::findTextureOverload(BuiltinFn::TexCUBEArray, true, false);
+    ASSERT_GE(o, 0);
+    EXPECT_EQ(cgc::ir::passes::builtinSamplerUse(BuiltinFn::TexCUBEArray, o),
+              cgc::ir::passes::SamplerUse::Compare);
+}
+
 // ddx / ddy: both or neither, float vectors of the coordinates' size, never with a level or
 // bias.
 TEST(TextureForm, DdxDdyMatchTheCoordinateDimension) {

@@ -816,7 +816,12 @@ constexpr Lowering kLowerings[] = {
     {BuiltinFn::Tex2DArraySize,
      [](Call& c) -> R { return paddedSize(c, c.fn("textureSize", {c.arg(0), c.arg(1)}), 3); }},
     {BuiltinFn::TexCUBEArray,
-     [](Call& c) -> R { return c.all(c.form().gradient() ? "textureGrad" : "texture"); }},
+     [](Call& c) -> R {
+         const TextureForm& f = c.form();
+         if (f.compares())
+             return maybeShadow(c, "texture", {c.arg(0), c.arg(1), c.arg(size_t(f.depthRef))});
+         return c.all(f.gradient() ? "textureGrad" : "texture");
+     }},
     {BuiltinFn::TexCUBEArrayLod, [](Call& c) -> R { return c.all("textureLod"); }},
     {BuiltinFn::TexCUBEArrayBias, [](Call& c) -> R { return c.all("texture"); }},
     {BuiltinFn::TexCUBEArraySize,

@@ -690,6 +690,8 @@ uint32_t lower(BuiltinCallEmitter& call) {
     case BuiltinFn::TexCUBEArraySize:
         return call.size(3);
     case BuiltinFn::TexCUBEArray:
+        if (call.form().compares())
+            return call.drefOp(call.arg(1), call.arg(size_t(call.form().depthRef)), false, {});
         if (call.form().gradient()) return call.grad({});
         return call.sample(call.arg(1), false);
     case BuiltinFn::TexCUBEArrayLod:
