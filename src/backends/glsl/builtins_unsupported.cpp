@@ -19,8 +19,9 @@ std::string builtinUnsupported(const Target& t, const Instruction& inst, bool sh
         std::string bad = texelOffsetProblem(inst);
         if (!bad.empty()) return bad;
     }
-    // Arguments of the offset-less form.
-    size_t args = inst.operands().size() - (offset >= 0 ? 1 : 0);
+    // Texture calls: explicit derivatives or not (builtins.def roles).
+    const TextureForm* form = textureForm(inst.builtin(), inst.overload());
+    bool grad = form && form->gradient();
     switch (inst.builtin()) {
     case BuiltinFn::BitCount:
     case BuiltinFn::BitfieldExtract:
@@ -46,14 +47,14 @@ std::string builtinUnsupported(const Target& t, const Instruction& inst, bool sh
         if (cube && t.legacy())
             return "shadow-compare lookups of cube textures need GLSL 1.30 or GLSL ES 3.00";
         // On ES tex1D(s, float2) / tex1Dproj(s, float3) are these 2D forms (Sampler1DAs2D).
-        bool plain2D = ((fn == BuiltinFn::Tex2D || fn == BuiltinFn::Tex1D) && args == 2) ||
+        bool plain2D = ((fn == BuiltinFn::Tex2D || fn == BuiltinFn::Tex1D) && !grad) ||
                        fn == BuiltinFn::Tex2DProj || fn == BuiltinFn::Tex1DProj;
         if (t.es && t.legacy() && !plain2D)
             return "GLSL ES 1.00 (GL_EXT_shadow_samplers) has only shadow2DEXT and "
                    "shadow2DProjEXT; this shadow-compare form needs GLSL ES 3.00";
     }
     // (On ES a tex1DARRAY or tex1DARRAYproj compare is this 2D array one: Sampler1DAs2D.)
-    if (offset >= 0 && shadow && args == 2 && !t.desktopAtLeast(430) &&
+    if (offset >= 0 && shadow && !grad && !t.desktopAtLeast(430) &&
         (inst.builtin() == BuiltinFn::Tex2DArray ||
          (!t.sampler1D() && (inst.builtin() == BuiltinFn::Tex1DArray ||
                              inst.builtin() == BuiltinFn::Tex1DArrayProj))))
@@ -79,7 +80,6 @@ std::string builtinUnsupported(const Target& t, const Instruction& inst, bool sh
     if ((inst.builtin() == BuiltinFn::TexRECTFetch || inst.builtin() == BuiltinFn::TexRECTSize) &&
         !t.desktopAtLeast(140))
         return "texelFetch and textureSize on rectangle textures need GLSL 1.40";
-    bool grad = args == 4;
     switch (inst.builtin()) {
     case BuiltinFn::Tex1D:
     case BuiltinFn::Tex1DProj:
