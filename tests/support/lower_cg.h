@@ -52,8 +52,10 @@ inline std::unique_ptr<LoweredCg> lowerCg(const std::string& source, const std::
     PreprocessResult pp = preprocess(l->sources, file, {}, l->diags);
     l->tu = parse(pp.tokens, l->diags, {});
     if (l->diags.hasErrors()) return fail();
-    l->module = std::make_unique<ir::Module>(p->stage == TargetStage::Vertex ? ir::Stage::Vertex
-                                                                             : ir::Stage::Fragment);
+    l->module =
+        std::make_unique<ir::Module>(p->stage == TargetStage::Vertex     ? ir::Stage::Vertex
+                                     : p->stage == TargetStage::Geometry ? ir::Stage::Geometry
+                                                                         : ir::Stage::Fragment);
     SemaOptions so;
     so.entry = entry;
     SemaResult sema = analyze(*l->tu, *p, so, l->module->types(), l->diags);

@@ -68,6 +68,8 @@ bool hasEffect(const Instruction* i) {
     case Op::Return:
     case Op::Discard:
     case Op::Call:
+    case Op::EmitVertex: // a geometry program's output is its emitted vertices
+    case Op::EndPrimitive:
         return true;
     case Op::Builtin:
         if (!i->hasResult()) return true;

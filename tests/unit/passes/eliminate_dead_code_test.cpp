@@ -97,5 +97,24 @@ float4 main_f(float4 c : COLOR0) : COLOR
     EXPECT_EQ(l->text(), before);
 }
 
+TEST(EliminateDeadCode, EmittedVerticesAndPrimitivesStay) {
+    // A geometry program's only effect is what it emits: emitVertex and restartStrip have no
+    // result and write no variable the pass can see, yet they must stay.
+    auto l = lowerCg(R"(TRIANGLE TRIANGLE_OUT void main_g(AttribArray<float4> p : POSITION)
+{
+    for (int i = 0; i < 3; i++) emitVertex(p[i] : POSITION);
+    restartStrip();
+})",
+                     "glslg", "main_g");
+    ASSERT_TRUE(l->ok()) << l->diagnostics;
+    std::string before = l->text();
+    ASSERT_NE(before.find("emit_vertex"), std::string::npos) << before;
+    passes::EliminateDeadCode(*l->module);
+    EXPECT_EQ(l->verifierErrors(), "");
+    std::string after = l->text();
+    EXPECT_NE(after.find("emit_vertex"), std::string::npos) << after;
+    EXPECT_NE(after.find("end_primitive"), std::string::npos) << after;
+}
+
 } // namespace
 } // namespace cgc::ir
