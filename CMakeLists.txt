@@ -154,6 +154,9 @@ if(Vulkan_FOUND AND cgrender_image_library_found AND glm_FOUND AND glslang_FOUND
   endif()
   file(GLOB cgrender_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tools/cgrender/*.cpp)
   add_executable(cgrender ${cgrender_srcs})
+  # --path gl: cgc's GLSL on an OpenGL driver through EGL (Mesa's surfaceless platform).
+  find_package(OpenGL REQUIRED COMPONENTS OpenGL EGL)
+  target_link_libraries(cgrender PRIVATE OpenGL::OpenGL OpenGL::EGL)
   target_link_libraries(cgrender PRIVATE cgrender_core Vulkan::Vulkan glslang::glslang
                         glslang::glslang-default-resource-limits glslang::SPIRV SPIRV-Tools-static)
   add_executable(cgimgdiff tools/cgimgdiff/main.cpp)

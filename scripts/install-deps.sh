@@ -6,6 +6,7 @@ set -euo pipefail
 # (docs/reliability.md).
 packages=(cmake ninja-build g++ libgtest-dev nlohmann-json3-dev glslang-dev glslang-tools spirv-tools spirv-headers libglm-dev clang-format
           mesa-vulkan-drivers libvulkan-dev libopenimageio-dev clang clang-14 libclang-rt-14-dev libfuzzer-14-dev
+          libegl-dev libgl-dev libegl-mesa0 libgl1-mesa-dri # cgrender --path gl (EGL, llvmpipe)
           python3) # python3: the cli_batch and scan tests read JSON and XML with it
 missing=()
 for p in "${packages[@]}"; do

@@ -22,6 +22,26 @@
 
 namespace {
 
+// "gl", "gl:330", "gl:es300": the GL path (gl_renderer.h) at that GLSL version.
+bool parseGlPath(const std::string& v, cgrender::RenderOptions& render) {
+    if (v != "gl" && v.rfind("gl:", 0) != 0) return false;
+    static const char* desktop[] = {"110", "120", "130", "140", "150", "330", "400",
+                                    "410", "420", "430", "440", "450", "460"};
+    std::string version = v == "gl" ? "450" : v.substr(3);
+    render.path = cgrender::CompilePath::Gl;
+    render.glslEs = version == "es100" || version == "es300";
+    if (render.glslEs) {
+        render.glslVersion = std::stoi(version.substr(2));
+        return true;
+    }
+    for (const char* d : desktop)
+        if (version == d) {
+            render.glslVersion = std::stoi(version);
+            return true;
+        }
+    return false;
+}
+
 using namespace cgrender;
 
 const char* kUsage =
@@ -30,6 +50,9 @@ const char* kUsage =
     "  --path spirv|glsl     compile through cgc's SPIR-V (default) or cgc's GLSL + glslang\n"
     "                        (glsl:VERSION: that desktop GLSL version, e.g. glsl:330; default "
     "450)\n"
+    "  --path gl[:VERSION]   run cgc's GLSL on an OpenGL driver (EGL, no window): desktop\n"
+    "                        110 ... 460 on a 4.5 compatibility context (default 450),\n"
+    "                        es100 / es300 on an OpenGL ES 3.2 context\n"
     "  --mesh NAME           quad (default) plane cube sphere torus\n"
     "  --texcoords MODE      surface (default) or object (3D texcoords for volumes)\n"
     "  --world TRANSFORM     object transform, e.g. \"rotate=30,0,1,0 translate=0,0.5,0\"\n"
@@ -102,8 +125,9 @@ CommandLine parseArgs(int argc, char** argv) {
                      v == "glsl:450" || v == "glsl:460") {
                 c.render.path = CompilePath::Glsl;
                 c.render.glslVersion = std::stoi(v.substr(5));
-            } else
-                usageError("--path is spirv, glsl or glsl:VERSION (140 ... 460)");
+            } else if (!parseGlPath(v, c.render))
+                usageError("--path is spirv, glsl, glsl:VERSION (140 ... 460), gl or "
+                           "gl:VERSION (110 ... 460, es100, es300)");
         } else if (a == "--mesh") {
             c.draw.mesh = next();
             auto& names = meshNames();

@@ -31,6 +31,14 @@ void main_v(float4 position : POSITION,
 }
 )";
 
+} // namespace
+
+const char* builtinVertexProgram() {
+    return kBuiltinVertexProgram;
+}
+
+namespace {
+
 void initGlslang() {
     static const bool done = [] {
         glslang::InitializeProcess();

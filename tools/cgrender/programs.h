@@ -12,7 +12,8 @@
 
 namespace cgrender {
 
-enum class CompilePath { Spirv, Glsl };
+// Gl: cgc's GLSL run by an OpenGL driver (gl_renderer.h), not through this file.
+enum class CompilePath { Spirv, Glsl, Gl };
 
 struct CompiledStage {
     bool vertex = true;
@@ -22,6 +23,10 @@ struct CompiledStage {
     ModuleLayout layout;        // from the final SPIR-V (block offsets, sampler bindings)
     uint32_t descriptorSet = 0; // the set this stage's resources live in (0 vertex, 1 fragment)
 };
+
+// The Cg source of cgrender's built-in pass-through vertex program (entry main_v): POSITION
+// and TEXCOORD0 copied through, so a fragment program can be drawn on the clip-space quad.
+const char* builtinVertexProgram();
 
 // Compiles FILE:ENTRY (an empty file: the built-in pass-through vertex program). Prints cgc's
 // diagnostics to stderr; throws std::runtime_error when the compile fails. `glslVersion`: the

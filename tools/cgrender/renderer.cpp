@@ -2,8 +2,10 @@
 #include "renderer.h"
 
 #include "core/textures.h"
+#include "gl_renderer.h"
 #include "graphics_pipeline.h"
 #include "multisample_fill.h"
+#include "scene_bindings.h"
 #include "vulkan_context.h"
 
 #include <algorithm>
@@ -24,73 +26,9 @@ namespace {
 
 constexpr uint32_t kVertexStride = sizeof(Vertex);
 
-// Where a vertex input location reads from the mesh's Vertex.
-struct AttributeSource {
-    uint32_t offset;
-    VkFormat format;
-};
-
-bool attributeFor(int location, AttributeSource& out) {
-    switch (location) {
-    case 0:
-        out = {offsetof(Vertex, position), VK_FORMAT_R32G32B32A32_SFLOAT};
-        return true;
-    case 2:
-        out = {offsetof(Vertex, normal), VK_FORMAT_R32G32B32_SFLOAT};
-        return true;
-    case 3:
-    case 4:
-        out = {offsetof(Vertex, color), VK_FORMAT_R32G32B32A32_SFLOAT};
-        return true;
-    case 14:
-        out = {offsetof(Vertex, tangent), VK_FORMAT_R32G32B32_SFLOAT};
-        return true;
-    case 15:
-        out = {offsetof(Vertex, binormal), VK_FORMAT_R32G32B32_SFLOAT};
-        return true;
-    default:
-        if (location >= 8 && location <= 13) {
-            out = {offsetof(Vertex, texcoord), VK_FORMAT_R32G32B32A32_SFLOAT};
-            return true;
-        }
-        return false;
-    }
-}
-
-// The texture kind a sampler reads: its Dim, and for a 2D image with MS = 1 (sampler2DMS,
-// sampler2DMSARRAY, samplerRBUF) a multisample texture.
-TextureKind kindOf(const SamplerBinding& s) {
-    if (s.multisampled && s.dim == SamplerDim::Dim2D) return TextureKind::Tex2DMS;
-    switch (s.dim) {
-    case SamplerDim::Dim1D:
-        return TextureKind::Tex1D;
-    case SamplerDim::Dim3D:
-        return TextureKind::Tex3D;
-    case SamplerDim::Cube:
-        return TextureKind::Cube;
-    case SamplerDim::Buffer:
-        return TextureKind::Buffer;
-    default:
-        return TextureKind::Tex2D;
-    }
-}
-
-const char* kindName(TextureKind k) {
-    switch (k) {
-    case TextureKind::Tex1D:
-        return "1D";
-    case TextureKind::Tex2D:
-        return "2D";
-    case TextureKind::Tex3D:
-        return "3D";
-    case TextureKind::Cube:
-        return "cube";
-    case TextureKind::Buffer:
-        return "buffer";
-    case TextureKind::Tex2DMS:
-        return "2D multisample";
-    }
-    return "?";
+// The Vulkan format of a mesh attribute of `components` floats.
+VkFormat attributeFormat(int components) {
+    return components == 3 ? VK_FORMAT_R32G32B32_SFLOAT : VK_FORMAT_R32G32B32A32_SFLOAT;
 }
 
 struct BoundTexture {
@@ -426,33 +364,11 @@ private:
         return targets_.emplace(pass.name, t).first->second;
     }
 
-    // The texture spec bound to a sampler: the pass's binding, else the scene's, else the
-    // default for its type (with a warning). Element k of an array of samplers takes the
-    // texture named `NAME[k]`, else the one named `NAME` (every element the same).
     std::string textureSpecFor(const Pass& pass, const CompiledStage& stage,
                                const SamplerBinding& s, uint32_t element,
                                std::set<std::string>& matched) {
-        std::string cgName = s.name;
-        for (const auto& r : stage.reflection.samplers)
-            if (r.glslName == s.name) cgName = r.cgName;
-        std::vector<std::string> names;
-        if (s.isArray) {
-            std::string k = "[" + std::to_string(element) + "]";
-            names = {cgName + k, s.name + k};
-        }
-        names.push_back(cgName);
-        names.push_back(s.name);
-        for (const std::string& n : names)
-            for (const auto* list : {&pass.textures, &scene_.textures})
-                for (const TextureBinding& b : *list)
-                    if (b.sampler == n) {
-                        matched.insert(b.sampler);
-                        return b.spec;
-                    }
-        TextureKind k = kindOf(s);
-        std::string shown = s.isArray ? cgName + "[" + std::to_string(element) + "]" : cgName;
-        warn("sampler '" + shown + "' has no texture; using " + defaultTextureSpec(k, s.arrayed));
-        return defaultTextureSpec(k, s.arrayed);
+        return cgrender::textureSpecFor(scene_, pass, stage.reflection, s, element, matched,
+                                        [this](const std::string& w) { warn(w); });
     }
 
     static VkDescriptorType descriptorType(const SamplerBinding& s) {
@@ -485,11 +401,11 @@ private:
                 for (uint32_t e = 0; e < s.count; ++e) {
                     BoundTexture t =
                         texture(textureSpecFor(pass, *st, s, e, matched), s.depth, s.texel);
-                    if (t.kind != kindOf(s) || t.arrayed != s.arrayed)
+                    if (t.kind != textureKindOf(s) || t.arrayed != s.arrayed)
                         throw std::runtime_error("pass " + pass.name + ": sampler '" + s.name +
-                                                 "' is " + kindName(kindOf(s)) +
+                                                 "' is " + textureKindName(textureKindOf(s)) +
                                                  (s.arrayed ? " array" : "") +
-                                                 " but its texture is " + kindName(t.kind) +
+                                                 " but its texture is " + textureKindName(t.kind) +
                                                  (t.arrayed ? " array" : ""));
                     bound[{s.set, s.binding}].push_back(t);
                 }
@@ -663,11 +579,12 @@ private:
         std::vector<VkVertexInputAttributeDescription> attrs;
         for (const auto& in : vs.reflection.inputs) {
             if (in.location < 0) continue; // built-in
-            AttributeSource src;
-            if (!attributeFor(in.location, src))
+            std::optional<MeshAttribute> src = meshAttributeFor(in.location);
+            if (!src)
                 throw std::runtime_error("vertex input '" + in.cgName + "' (" + in.semantic +
                                          ") is not provided by cgrender's meshes");
-            attrs.push_back({uint32_t(in.location), 0, src.format, src.offset});
+            attrs.push_back(
+                {uint32_t(in.location), 0, attributeFormat(src->components), src->offset});
         }
         VkVertexInputBindingDescription binding{0, kVertexStride, VK_VERTEX_INPUT_RATE_VERTEX};
         VkPipelineVertexInputStateCreateInfo vi{};
@@ -751,6 +668,7 @@ private:
 } // namespace
 
 RenderResult renderScene(const Scene& scene, const RenderOptions& options) {
+    if (options.path == CompilePath::Gl) return renderSceneGl(scene, options);
     return SceneRenderer(scene, options).run();
 }
 

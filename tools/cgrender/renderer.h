@@ -27,7 +27,8 @@ namespace cgrender {
 
 struct RenderOptions {
     CompilePath path = CompilePath::Spirv;
-    int glslVersion = 450; // GLSL path: the desktop version cgc writes (--path glsl:330)
+    int glslVersion = 450; // GLSL/GL paths: the version cgc writes (--path glsl:330, gl:110)
+    bool glslEs = false;   // GL path: GLSL ES (gl:es100, gl:es300) on an OpenGL ES context
     bool optimize = false; // cgc -O (SPIR-V path)
     std::string device;    // substring of the device name; empty: lavapipe if present
     int frames = 0;        // > 0: render the scene this many more times, timing each

@@ -1,0 +1,797 @@
+// Scene rendering through OpenGL (see gl_renderer.h for the conventions).
+#include "gl_renderer.h"
+
+#include "core/mesh.h"
+#include "core/textures.h"
+#include "core/uniform_values.h"
+#include "gl_context.h"
+#include "programs.h"
+#include "scene_bindings.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <map>
+#include <memory>
+#include <optional>
+#include <set>
+#include <stdexcept>
+
+namespace cgrender {
+
+namespace {
+
+// --- programs ------------------------------------------------------------------------------
+
+struct GlslStage {
+    std::string glsl;
+    cgc::Reflection reflection;
+    std::string what;
+};
+
+GlslStage compileGlsl(const ProgramRef& ref, bool vertex, const RenderOptions& options) {
+    cgc::CompileOptions opts;
+    opts.entry = ref.file.empty() ? "main_v" : ref.entry;
+    opts.profile = vertex ? "glslv" : "glslf";
+    // 100 and 300 are GLSL ES versions to cgc; the desktop ones are the rest.
+    opts.profileOptions.push_back("version=" + std::to_string(options.glslVersion) +
+                                  (options.glslEs && options.glslVersion == 300 ? "es" : ""));
+    std::string name = ref.file.empty() ? "<builtin-vs>" : ref.file;
+    cgc::CompileResult r = ref.file.empty() ? cgc::compileSource(builtinVertexProgram(), name, opts)
+                                            : cgc::compileFile(ref.file, opts);
+    if (!r.diagnosticText.empty()) std::fputs(r.diagnosticText.c_str(), stderr);
+    GlslStage out;
+    out.what = name + " (" + opts.profile + " " + opts.profileOptions.back() + ", entry " +
+               opts.entry + ")";
+    if (!r.success) throw std::runtime_error("compiling " + out.what + " failed");
+    out.glsl = r.output;
+    out.reflection = r.reflection;
+    return out;
+}
+
+GLuint compileShader(GLenum type, const GlslStage& stage) {
+    GLuint shader = glCreateShader(type);
+    const char* src = stage.glsl.c_str();
+    glShaderSource(shader, 1, &src, nullptr);
+    glCompileShader(shader);
+    GLint ok = 0, length = 0;
+    glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
+    glGetShaderiv(shader, GL_INFO_LOG_LENGTH, &length);
+    std::string log(size_t(std::max(length, 1)), '\0');
+    glGetShaderInfoLog(shader, length, nullptr, log.data());
+    if (!ok)
+        throw std::runtime_error("the OpenGL driver rejected cgc's GLSL for " + stage.what + ":\n" +
+                                 log.c_str() + "\n" + stage.glsl);
+    return shader;
+}
+
+// Cg shape of a GL uniform type (GLSL matRxC holds a Cg floatRxC: docs/matrices.md).
+struct ValueShape {
+    ScalarKind kind;
+    int rows, columns;
+};
+
+std::optional<ValueShape> valueShape(GLenum type) {
+    switch (type) {
+    case GL_FLOAT:
+        return ValueShape{ScalarKind::Float, 1, 1};
+    case GL_FLOAT_VEC2:
+        return ValueShape{ScalarKind::Float, 1, 2};
+    case GL_FLOAT_VEC3:
+        return ValueShape{ScalarKind::Float, 1, 3};
+    case GL_FLOAT_VEC4:
+        return ValueShape{ScalarKind::Float, 1, 4};
+    case GL_INT:
+        return ValueShape{ScalarKind::Int, 1, 1};
+    case GL_INT_VEC2:
+        return ValueShape{ScalarKind::Int, 1, 2};
+    case GL_INT_VEC3:
+        return ValueShape{ScalarKind::Int, 1, 3};
+    case GL_INT_VEC4:
+        return ValueShape{ScalarKind::Int, 1, 4};
+    case GL_UNSIGNED_INT:
+        return ValueShape{ScalarKind::UInt, 1, 1};
+    case GL_UNSIGNED_INT_VEC2:
+        return ValueShape{ScalarKind::UInt, 1, 2};
+    case GL_UNSIGNED_INT_VEC3:
+        return ValueShape{ScalarKind::UInt, 1, 3};
+    case GL_UNSIGNED_INT_VEC4:
+        return ValueShape{ScalarKind::UInt, 1, 4};
+    case GL_BOOL:
+        return ValueShape{ScalarKind::Bool, 1, 1};
+    case GL_BOOL_VEC2:
+        return ValueShape{ScalarKind::Bool, 1, 2};
+    case GL_BOOL_VEC3:
+        return ValueShape{ScalarKind::Bool, 1, 3};
+    case GL_BOOL_VEC4:
+        return ValueShape{ScalarKind::Bool, 1, 4};
+    case GL_FLOAT_MAT2:
+        return ValueShape{ScalarKind::Float, 2, 2};
+    case GL_FLOAT_MAT3:
+        return ValueShape{ScalarKind::Float, 3, 3};
+    case GL_FLOAT_MAT4:
+        return ValueShape{ScalarKind::Float, 4, 4};
+    case GL_FLOAT_MAT2x3:
+        return ValueShape{ScalarKind::Float, 2, 3};
+    case GL_FLOAT_MAT2x4:
+        return ValueShape{ScalarKind::Float, 2, 4};
+    case GL_FLOAT_MAT3x2:
+        return ValueShape{ScalarKind::Float, 3, 2};
+    case GL_FLOAT_MAT3x4:
+        return ValueShape{ScalarKind::Float, 3, 4};
+    case GL_FLOAT_MAT4x2:
+        return ValueShape{ScalarKind::Float, 4, 2};
+    case GL_FLOAT_MAT4x3:
+        return ValueShape{ScalarKind::Float, 4, 3};
+    default:
+        return std::nullopt;
+    }
+}
+
+struct SamplerShape {
+    SamplerDim dim;
+    GLenum target;
+    bool depth = false, arrayed = false, multisampled = false;
+    ScalarKind texel = ScalarKind::Float;
+};
+
+std::optional<SamplerShape> samplerShape(GLenum type) {
+    using D = SamplerDim;
+    const ScalarKind F = ScalarKind::Float, I = ScalarKind::Int, U = ScalarKind::UInt;
+    struct Row {
+        GLenum type;
+        SamplerShape shape;
+    };
+    static const Row rows[] = {
+        {GL_SAMPLER_1D, {D::Dim1D, GL_TEXTURE_1D, false, false, false, F}},
+        {GL_SAMPLER_2D, {D::Dim2D, GL_TEXTURE_2D, false, false, false, F}},
+        {GL_SAMPLER_3D, {D::Dim3D, GL_TEXTURE_3D, false, false, false, F}},
+        {GL_SAMPLER_CUBE, {D::Cube, GL_TEXTURE_CUBE_MAP, false, false, false, F}},
+        {GL_SAMPLER_2D_RECT, {D::Rect, GL_TEXTURE_RECTANGLE, false, false, false, F}},
+        {GL_SAMPLER_BUFFER, {D::Buffer, GL_TEXTURE_BUFFER, false, false, false, F}},
+        {GL_SAMPLER_1D_ARRAY, {D::Dim1D, GL_TEXTURE_1D_ARRAY, false, true, false, F}},
+        {GL_SAMPLER_2D_ARRAY, {D::Dim2D, GL_TEXTURE_2D_ARRAY, false, true, false, F}},
+        {GL_SAMPLER_CUBE_MAP_ARRAY, {D::Cube, GL_TEXTURE_CUBE_MAP_ARRAY, false, true, false, F}},
+        {GL_SAMPLER_2D_MULTISAMPLE, {D::Dim2D, GL_TEXTURE_2D_MULTISAMPLE, false, false, true, F}},
+        {GL_SAMPLER_2D_MULTISAMPLE_ARRAY,
+         {D::Dim2D, GL_TEXTURE_2D_MULTISAMPLE_ARRAY, false, true, true, F}},
+        {GL_SAMPLER_1D_SHADOW, {D::Dim1D, GL_TEXTURE_1D, true, false, false, F}},
+        {GL_SAMPLER_2D_SHADOW, {D::Dim2D, GL_TEXTURE_2D, true, false, false, F}},
+        {GL_SAMPLER_CUBE_SHADOW, {D::Cube, GL_TEXTURE_CUBE_MAP, true, false, false, F}},
+        {GL_SAMPLER_2D_RECT_SHADOW, {D::Rect, GL_TEXTURE_RECTANGLE, true, false, false, F}},
+        {GL_SAMPLER_1D_ARRAY_SHADOW, {D::Dim1D, GL_TEXTURE_1D_ARRAY, true, true, false, F}},
+        {GL_SAMPLER_2D_ARRAY_SHADOW, {D::Dim2D, GL_TEXTURE_2D_ARRAY, true, true, false, F}},
+        {GL_SAMPLER_CUBE_MAP_ARRAY_SHADOW,
+         {D::Cube, GL_TEXTURE_CUBE_MAP_ARRAY, true, true, false, F}},
+        {GL_INT_SAMPLER_1D, {D::Dim1D, GL_TEXTURE_1D, false, false, false, I}},
+        {GL_INT_SAMPLER_2D, {D::Dim2D, GL_TEXTURE_2D, false, false, false, I}},
+        {GL_INT_SAMPLER_3D, {D::Dim3D, GL_TEXTURE_3D, false, false, false, I}},
+        {GL_INT_SAMPLER_CUBE, {D::Cube, GL_TEXTURE_CUBE_MAP, false, false, false, I}},
+        {GL_INT_SAMPLER_2D_RECT, {D::Rect, GL_TEXTURE_RECTANGLE, false, false, false, I}},
+        {GL_INT_SAMPLER_BUFFER, {D::Buffer, GL_TEXTURE_BUFFER, false, false, false, I}},
+        {GL_INT_SAMPLER_1D_ARRAY, {D::Dim1D, GL_TEXTURE_1D_ARRAY, false, true, false, I}},
+        {GL_INT_SAMPLER_2D_ARRAY, {D::Dim2D, GL_TEXTURE_2D_ARRAY, false, true, false, I}},
+        {GL_UNSIGNED_INT_SAMPLER_1D, {D::Dim1D, GL_TEXTURE_1D, false, false, false, U}},
+        {GL_UNSIGNED_INT_SAMPLER_2D, {D::Dim2D, GL_TEXTURE_2D, false, false, false, U}},
+        {GL_UNSIGNED_INT_SAMPLER_3D, {D::Dim3D, GL_TEXTURE_3D, false, false, false, U}},
+        {GL_UNSIGNED_INT_SAMPLER_CUBE, {D::Cube, GL_TEXTURE_CUBE_MAP, false, false, false, U}},
+        {GL_UNSIGNED_INT_SAMPLER_2D_RECT, {D::Rect, GL_TEXTURE_RECTANGLE, false, false, false, U}},
+        {GL_UNSIGNED_INT_SAMPLER_BUFFER, {D::Buffer, GL_TEXTURE_BUFFER, false, false, false, U}},
+        {GL_UNSIGNED_INT_SAMPLER_1D_ARRAY, {D::Dim1D, GL_TEXTURE_1D_ARRAY, false, true, false, U}},
+        {GL_UNSIGNED_INT_SAMPLER_2D_ARRAY, {D::Dim2D, GL_TEXTURE_2D_ARRAY, false, true, false, U}},
+    };
+    for (const Row& r : rows)
+        if (r.type == type) return r.shape;
+    return std::nullopt;
+}
+
+struct GlSampler {
+    SamplerBinding binding; // name, dimension, kind: as the Vulkan renderer reads SPIR-V
+    GLenum target = GL_TEXTURE_2D;
+    std::vector<GLint> locations; // one per element
+};
+
+struct GlProgram {
+    GLuint id = 0;
+    cgc::Reflection reflection; // both stages' uniforms and samplers (one GL namespace)
+    cgc::Reflection vertexReflection;
+    UniformBlock block;               // the active uniforms, packed by cgrender
+    std::vector<GLint> leafLocations; // per block leaf
+    std::vector<GlSampler> samplers;
+    std::map<std::string, std::pair<GLuint, GLsizei>> vaos; // per mesh key: array, indices
+};
+
+void mergeReflection(cgc::Reflection& into, const cgc::Reflection& from) {
+    auto add = [](std::vector<cgc::ReflectedVariable>& list, const cgc::ReflectedVariable& v) {
+        for (const auto& have : list)
+            if (have.glslName == v.glslName) return;
+        list.push_back(v);
+    };
+    for (const auto& u : from.uniforms) add(into.uniforms, u);
+    for (const auto& s : from.samplers) add(into.samplers, s);
+    for (const auto& u : from.unreferencedUniforms) add(into.unreferencedUniforms, u);
+}
+
+// The active uniforms as cgrender's block of leaves (each leaf at its own 16-byte-aligned
+// offset, matrices row after row) plus the samplers.
+void introspect(GlProgram& p) {
+    GLint count = 0, maxName = 0;
+    glGetProgramiv(p.id, GL_ACTIVE_UNIFORMS, &count);
+    glGetProgramiv(p.id, GL_ACTIVE_UNIFORM_MAX_LENGTH, &maxName);
+    std::vector<char> nameBuf(size_t(std::max(maxName, 1)) + 1);
+    uint32_t offset = 0;
+    for (GLint i = 0; i < count; ++i) {
+        GLint size = 0;
+        GLenum type = 0;
+        GLsizei length = 0;
+        glGetActiveUniform(p.id, GLuint(i), GLsizei(nameBuf.size()), &length, &size, &type,
+                           nameBuf.data());
+        std::string name(nameBuf.data(), size_t(length));
+        if (name.rfind("gl_", 0) == 0) continue; // built-in state (gl_ModelViewMatrix ...)
+        bool isArray = name.size() > 3 && name.compare(name.size() - 3, 3, "[0]") == 0;
+        std::string base = isArray ? name.substr(0, name.size() - 3) : name;
+        auto element = [&](GLint k) {
+            return isArray ? base + "[" + std::to_string(k) + "]" : base;
+        };
+        if (auto s = samplerShape(type)) {
+            GlSampler gs;
+            gs.target = s->target;
+            gs.binding.name = base;
+            gs.binding.dim = s->dim;
+            gs.binding.depth = s->depth;
+            gs.binding.arrayed = s->arrayed;
+            gs.binding.multisampled = s->multisampled;
+            gs.binding.texel = s->texel;
+            gs.binding.count = uint32_t(size);
+            gs.binding.isArray = isArray;
+            for (GLint k = 0; k < size; ++k)
+                gs.locations.push_back(glGetUniformLocation(p.id, element(k).c_str()));
+            p.samplers.push_back(std::move(gs));
+            continue;
+        }
+        std::optional<ValueShape> shape = valueShape(type);
+        if (!shape)
+            throw std::runtime_error("uniform '" + name + "' has a type cgrender's GL path " +
+                                     "cannot fill (GL type 0x" + std::to_string(type) + ")");
+        for (GLint k = 0; k < size; ++k) {
+            UniformLeaf leaf;
+            leaf.path = element(k);
+            leaf.offset = offset;
+            leaf.kind = shape->kind;
+            leaf.rows = shape->rows;
+            leaf.columns = shape->columns;
+            leaf.matrixStride = uint32_t(shape->columns) * 4;
+            offset += (uint32_t(shape->rows * shape->columns) * 4 + 15) / 16 * 16;
+            p.block.leaves.push_back(leaf);
+            p.leafLocations.push_back(glGetUniformLocation(p.id, leaf.path.c_str()));
+        }
+    }
+    p.block.size = offset;
+}
+
+void uploadLeaf(const UniformLeaf& leaf, GLint location, const uint8_t* data) {
+    if (location < 0) return;
+    const void* at = data + leaf.offset;
+    const auto* f = static_cast<const GLfloat*>(at);
+    const auto* i = static_cast<const GLint*>(at);
+    const auto* u = static_cast<const GLuint*>(at);
+    int n = leaf.columns;
+    if (leaf.rows == 1) {
+        switch (leaf.kind) {
+        case ScalarKind::Float:
+            n == 1   ? glUniform1fv(location, 1, f)
+            : n == 2 ? glUniform2fv(location, 1, f)
+            : n == 3 ? glUniform3fv(location, 1, f)
+                     : glUniform4fv(location, 1, f);
+            return;
+        case ScalarKind::Int:
+        case ScalarKind::Bool: // the block holds 0/1 words; GL sets bools through the int calls
+            n == 1   ? glUniform1iv(location, 1, i)
+            : n == 2 ? glUniform2iv(location, 1, i)
+            : n == 3 ? glUniform3iv(location, 1, i)
+                     : glUniform4iv(location, 1, i);
+            return;
+        case ScalarKind::UInt:
+            n == 1   ? glUniform1uiv(location, 1, u)
+            : n == 2 ? glUniform2uiv(location, 1, u)
+            : n == 3 ? glUniform3uiv(location, 1, u)
+                     : glUniform4uiv(location, 1, u);
+            return;
+        }
+    }
+    // Cg rows are stored one after another: GL's columns of matRxC, so no transpose.
+    switch (leaf.rows * 10 + leaf.columns) {
+    case 22:
+        glUniformMatrix2fv(location, 1, GL_FALSE, f);
+        return;
+    case 33:
+        glUniformMatrix3fv(location, 1, GL_FALSE, f);
+        return;
+    case 44:
+        glUniformMatrix4fv(location, 1, GL_FALSE, f);
+        return;
+    case 23:
+        glUniformMatrix2x3fv(location, 1, GL_FALSE, f);
+        return;
+    case 24:
+        glUniformMatrix2x4fv(location, 1, GL_FALSE, f);
+        return;
+    case 32:
+        glUniformMatrix3x2fv(location, 1, GL_FALSE, f);
+        return;
+    case 34:
+        glUniformMatrix3x4fv(location, 1, GL_FALSE, f);
+        return;
+    case 42:
+        glUniformMatrix4x2fv(location, 1, GL_FALSE, f);
+        return;
+    case 43:
+        glUniformMatrix4x3fv(location, 1, GL_FALSE, f);
+        return;
+    default:
+        return;
+    }
+}
+
+// --- textures and targets ------------------------------------------------------------------
+
+struct GlTexture {
+    GLuint id = 0;
+    GLenum target = GL_TEXTURE_2D;
+    TextureKind kind = TextureKind::Tex2D;
+    bool arrayed = false;
+};
+
+struct GlTarget {
+    GLuint framebuffer = 0, color = 0, depth = 0;
+    int width = 0, height = 0;
+};
+
+class GlSceneRenderer {
+public:
+    GlSceneRenderer(const Scene& scene, const RenderOptions& options)
+        : scene_(scene), options_(options), gl_(options.glslEs) {}
+
+    ~GlSceneRenderer() {
+        for (auto& [key, p] : programs_) {
+            for (auto& [mesh, vao] : p.vaos) glDeleteVertexArrays(1, &vao.first);
+            glDeleteProgram(p.id);
+        }
+        for (auto& [key, t] : textures_) glDeleteTextures(1, &t.id);
+        for (GLuint b : buffers_) glDeleteBuffers(1, &b);
+        for (auto& [name, t] : targets_) {
+            glDeleteFramebuffers(1, &t.framebuffer);
+            glDeleteTextures(1, &t.color);
+            glDeleteRenderbuffers(1, &t.depth);
+        }
+    }
+
+    RenderResult run() {
+        RenderResult result;
+        result.deviceName = gl_.description();
+        if (options_.verbose)
+            std::fprintf(stderr, "cgrender: OpenGL %s\n", result.deviceName.c_str());
+        if (!gl_.clipDepthZeroToOne())
+            warn("the OpenGL context has no clip control: depth is -w..w, not Vulkan's 0..w");
+        glFrontFace(GL_CCW);
+        // gl_FrontColor & co are not clamped before interpolation: the Vulkan paths' varyings
+        // never are (a compatibility context clamps them by default).
+        if (!gl_.es()) glClampColor(GL_CLAMP_VERTEX_COLOR, GL_FALSE);
+        glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+        glPixelStorei(GL_PACK_ALIGNMENT, 1);
+
+        const Pass* output = &scene_.passes.back();
+        for (const Pass& p : scene_.passes)
+            if (p.name == scene_.output) output = &p;
+
+        std::set<std::string> used, given;
+        auto frame = [&] {
+            for (const Pass& pass : scene_.passes) drawPass(pass, used, given);
+            glFinish();
+        };
+        frame();
+        checkGl("rendering");
+        for (int i = 0; i < options_.frames; ++i) {
+            auto t0 = std::chrono::steady_clock::now();
+            frame();
+            auto t1 = std::chrono::steady_clock::now();
+            result.frameTimesMs.push_back(
+                std::chrono::duration<double, std::milli>(t1 - t0).count());
+        }
+        for (const std::string& s : given)
+            if (!used.count(s) && !declared(s))
+                warn("--set " + s + ": the programs have no uniform of that name");
+
+        const GlTarget& out = targets_.at(output->name);
+        result.image.width = out.width;
+        result.image.height = out.height;
+        size_t n = size_t(out.width) * size_t(out.height) * 4;
+        result.image.pixels.resize(n);
+        glBindFramebuffer(GL_FRAMEBUFFER, out.framebuffer);
+        if (output->format == TargetFormat::RGBA8) {
+            std::vector<uint8_t> px(n);
+            glReadPixels(0, 0, out.width, out.height, GL_RGBA, GL_UNSIGNED_BYTE, px.data());
+            for (size_t i = 0; i < n; ++i) result.image.pixels[i] = float(px[i]) / 255.0f;
+        } else {
+            glReadPixels(0, 0, out.width, out.height, GL_RGBA, GL_FLOAT,
+                         result.image.pixels.data());
+        }
+        checkGl("reading the output back");
+        result.warnings = warnings_;
+        return result;
+    }
+
+private:
+    void warn(const std::string& w) {
+        if (std::find(warnings_.begin(), warnings_.end(), w) == warnings_.end())
+            warnings_.push_back(w);
+    }
+
+    // A setting no active uniform took: the driver may have removed a uniform the program
+    // declares but never reads, which is no mistake of the scene's.
+    bool declared(const std::string& setting) const {
+        std::string root = setting.substr(0, setting.find_first_of(".["));
+        for (const auto& [key, p] : programs_)
+            for (const auto* list : {&p.reflection.uniforms, &p.reflection.unreferencedUniforms})
+                for (const auto& u : *list)
+                    if (u.cgName.substr(0, u.cgName.find_first_of(".[")) == root) return true;
+        return false;
+    }
+
+    GlProgram& program(const Pass& pass) {
+        std::string key =
+            pass.vs.file + ":" + pass.vs.entry + "|" + pass.fs.file + ":" + pass.fs.entry;
+        auto it = programs_.find(key);
+        if (it != programs_.end()) return it->second;
+        GlslStage vs = compileGlsl(pass.vs, true, options_);
+        GlslStage fs = compileGlsl(pass.fs, false, options_);
+        GlProgram p;
+        p.id = glCreateProgram();
+        GLuint v = compileShader(GL_VERTEX_SHADER, vs), f = compileShader(GL_FRAGMENT_SHADER, fs);
+        glAttachShader(p.id, v);
+        glAttachShader(p.id, f);
+        // Generic inputs take the location of their semantic, as on Vulkan; gl_Vertex & co
+        // are fed from client arrays (below).
+        for (const auto& in : vs.reflection.inputs)
+            if (in.location >= 0 && in.glslName.rfind("gl_", 0) != 0)
+                glBindAttribLocation(p.id, GLuint(in.location), in.glslName.c_str());
+        glLinkProgram(p.id);
+        glDeleteShader(v);
+        glDeleteShader(f);
+        GLint ok = 0, length = 0;
+        glGetProgramiv(p.id, GL_LINK_STATUS, &ok);
+        glGetProgramiv(p.id, GL_INFO_LOG_LENGTH, &length);
+        std::string log(size_t(std::max(length, 1)), '\0');
+        glGetProgramInfoLog(p.id, length, nullptr, log.data());
+        if (!ok)
+            throw std::runtime_error("the OpenGL driver could not link " + vs.what + " with " +
+                                     fs.what + ":\n" + log.c_str());
+        p.vertexReflection = vs.reflection;
+        p.reflection = vs.reflection;
+        mergeReflection(p.reflection, fs.reflection);
+        introspect(p);
+        if (options_.verbose) {
+            for (size_t i = 0; i < p.block.leaves.size(); ++i)
+                std::fprintf(stderr, "cgrender: %s: uniform %s %dx%d location %d\n", key.c_str(),
+                             p.block.leaves[i].path.c_str(), p.block.leaves[i].rows,
+                             p.block.leaves[i].columns, p.leafLocations[i]);
+            for (const GlSampler& s : p.samplers)
+                std::fprintf(stderr, "cgrender: %s: sampler %s x%u\n", key.c_str(),
+                             s.binding.name.c_str(), s.binding.count);
+        }
+        checkGl("linking the programs");
+        return programs_.emplace(key, std::move(p)).first->second;
+    }
+
+    GLuint buffer(GLenum target, const void* data, size_t bytes) {
+        GLuint b = 0;
+        glGenBuffers(1, &b);
+        glBindBuffer(target, b);
+        glBufferData(target, GLsizeiptr(bytes), data, GL_STATIC_DRAW);
+        buffers_.push_back(b);
+        return b;
+    }
+
+    // The vertex array of `mesh` for program `p`: generic inputs at their locations,
+    // fixed-function inputs (GLSL 1.10/1.20's gl_Vertex, gl_Normal, gl_Color,
+    // gl_SecondaryColor, gl_MultiTexCoordN) from client arrays, all from the same buffer.
+    GLuint vertexArray(GlProgram& p, const Draw& draw, GLsizei& indexCount) {
+        std::string key = draw.mesh + (draw.texcoords == TexcoordMode::Object ? ":object" : "");
+        auto it = p.vaos.find(key);
+        if (it != p.vaos.end()) {
+            indexCount = it->second.second;
+            return it->second.first;
+        }
+        auto m = makeMesh(draw.mesh, draw.texcoords);
+        if (!m) throw std::runtime_error("unknown mesh '" + draw.mesh + "'");
+        indexCount = GLsizei(m->indices.size());
+        GLuint vao = 0;
+        glGenVertexArrays(1, &vao);
+        glBindVertexArray(vao);
+        buffer(GL_ARRAY_BUFFER, m->vertices.data(), m->vertices.size() * sizeof(Vertex));
+        buffer(GL_ELEMENT_ARRAY_BUFFER, m->indices.data(), m->indices.size() * 4);
+        const GLsizei stride = sizeof(Vertex);
+        for (const auto& in : p.vertexReflection.inputs) {
+            if (in.location < 0) continue; // gl_VertexID & co
+            std::optional<MeshAttribute> src = meshAttributeFor(in.location);
+            if (!src)
+                throw std::runtime_error("vertex input '" + in.cgName + "' (" + in.semantic +
+                                         ") is not provided by cgrender's meshes");
+            const void* at = reinterpret_cast<const void*>(uintptr_t(src->offset));
+            const std::string& n = in.glslName;
+            if (n.rfind("gl_", 0) != 0) {
+                glEnableVertexAttribArray(GLuint(in.location));
+                glVertexAttribPointer(GLuint(in.location), src->components, GL_FLOAT, GL_FALSE,
+                                      stride, at);
+            } else if (n == "gl_Vertex") {
+                glEnableClientState(GL_VERTEX_ARRAY);
+                glVertexPointer(src->components, GL_FLOAT, stride, at);
+            } else if (n == "gl_Normal") {
+                glEnableClientState(GL_NORMAL_ARRAY);
+                glNormalPointer(GL_FLOAT, stride, at);
+            } else if (n == "gl_Color") {
+                glEnableClientState(GL_COLOR_ARRAY);
+                glColorPointer(src->components, GL_FLOAT, stride, at);
+            } else if (n == "gl_SecondaryColor") {
+                glEnableClientState(GL_SECONDARY_COLOR_ARRAY);
+                glSecondaryColorPointer(3, GL_FLOAT, stride, at);
+            } else if (n.rfind("gl_MultiTexCoord", 0) == 0) {
+                glClientActiveTexture(GLenum(GL_TEXTURE0 + std::stoi(n.substr(16))));
+                glEnableClientState(GL_TEXTURE_COORD_ARRAY);
+                glTexCoordPointer(src->components, GL_FLOAT, stride, at);
+            } else {
+                throw std::runtime_error("vertex input '" + in.cgName + "' (" + n +
+                                         ") is not provided by cgrender's GL path");
+            }
+        }
+        glBindVertexArray(0);
+        checkGl("setting up the vertex arrays");
+        p.vaos.emplace(key, std::make_pair(vao, indexCount));
+        return vao;
+    }
+
+    static void setSampling(GLenum target, bool linear, bool clamp, bool depthCompare) {
+        if (target == GL_TEXTURE_BUFFER || target == GL_TEXTURE_2D_MULTISAMPLE ||
+            target == GL_TEXTURE_2D_MULTISAMPLE_ARRAY)
+            return;
+        GLint filter = linear ? GL_LINEAR : GL_NEAREST;
+        glTexParameteri(target, GL_TEXTURE_MIN_FILTER, filter);
+        glTexParameteri(target, GL_TEXTURE_MAG_FILTER, filter);
+        // Rectangle textures cannot repeat.
+        GLint wrap = clamp || target == GL_TEXTURE_RECTANGLE ? GL_CLAMP_TO_EDGE : GL_REPEAT;
+        glTexParameteri(target, GL_TEXTURE_WRAP_S, wrap);
+        glTexParameteri(target, GL_TEXTURE_WRAP_T, wrap);
+        glTexParameteri(target, GL_TEXTURE_WRAP_R, wrap);
+        glTexParameteri(target, GL_TEXTURE_MAX_LEVEL, 0);
+        if (depthCompare) {
+            // 1 where the reference is <= the stored depth, as the Vulkan renderer compares.
+            glTexParameteri(target, GL_TEXTURE_COMPARE_MODE, GL_COMPARE_REF_TO_TEXTURE);
+            glTexParameteri(target, GL_TEXTURE_COMPARE_FUNC, GL_LEQUAL);
+        }
+    }
+
+    // The texture of a spec for sampler `s` (see the Vulkan renderer's texture(): the same
+    // rules, in GL objects).
+    GlTexture texture(const std::string& spec, const GlSampler& gs) {
+        const SamplerBinding& s = gs.binding;
+        bool integer = s.texel != ScalarKind::Float;
+        if (spec.rfind("pass:", 0) == 0) {
+            auto it = targets_.find(spec.substr(5));
+            if (it == targets_.end())
+                throw std::runtime_error(spec + ": no earlier pass of that name");
+            if (s.depth || integer)
+                throw std::runtime_error(spec + ": pass outputs are float colour images");
+            glBindTexture(GL_TEXTURE_2D, it->second.color);
+            setSampling(GL_TEXTURE_2D, true, true, false);
+            return {it->second.color, GL_TEXTURE_2D, TextureKind::Tex2D, false};
+        }
+        std::string key = spec + "#" + std::to_string(gs.target) + (s.depth ? "#depth" : "") +
+                          (integer ? (s.texel == ScalarKind::Int ? "#int" : "#uint") : "");
+        auto it = textures_.find(key);
+        if (it != textures_.end()) return it->second;
+        std::string error;
+        auto data = makeTexture(spec, error);
+        if (!data) throw std::runtime_error("texture '" + spec + "': " + error);
+        if (data->kind == TextureKind::Tex2DMS)
+            throw std::runtime_error("texture '" + spec +
+                                     "': multisample textures are not "
+                                     "supported by --path gl (use the Vulkan paths)");
+        GLenum internal = GL_RGBA32F, format = GL_RGBA, type = GL_FLOAT;
+        const void* pixels = data->texels.data();
+        std::vector<uint32_t> words;
+        std::vector<float> depths;
+        if (integer) {
+            auto w = integerTexels(*data, s.texel == ScalarKind::Int, error);
+            if (!w) throw std::runtime_error("texture '" + spec + "': " + error);
+            words = std::move(*w);
+            pixels = words.data();
+            data->linearFilter = false;
+            internal = s.texel == ScalarKind::Int ? GL_RGBA32I : GL_RGBA32UI;
+            format = GL_RGBA_INTEGER;
+            type = s.texel == ScalarKind::Int ? GL_INT : GL_UNSIGNED_INT;
+        } else if (s.depth) {
+            if (data->kind == TextureKind::Tex3D || data->kind == TextureKind::Buffer)
+                throw std::runtime_error("texture '" + spec + "' cannot be a depth texture");
+            for (size_t i = 0; i < data->texels.size(); i += 4) {
+                if (!(data->texels[i] >= 0.0f && data->texels[i] <= 1.0f))
+                    throw std::runtime_error("texture '" + spec +
+                                             "': depth texels (red) must lie in 0..1");
+                depths.push_back(data->texels[i]);
+            }
+            pixels = depths.data();
+            internal = GL_DEPTH_COMPONENT32F, format = GL_DEPTH_COMPONENT;
+        }
+        GlTexture t{0, gs.target, data->kind, data->arrayed};
+        glGenTextures(1, &t.id);
+        if (data->kind == TextureKind::Buffer) {
+            GLuint b = buffer(GL_TEXTURE_BUFFER, pixels, data->texels.size() * 4);
+            glBindTexture(GL_TEXTURE_BUFFER, t.id);
+            glTexBuffer(GL_TEXTURE_BUFFER, internal, b);
+        } else {
+            GLenum target = gs.target;
+            int w = data->width, h = data->height, d = data->depth;
+            glBindTexture(target, t.id);
+            switch (target) {
+            case GL_TEXTURE_1D:
+                glTexImage1D(target, 0, GLint(internal), w, 0, format, type, pixels);
+                break;
+            case GL_TEXTURE_2D:
+            case GL_TEXTURE_RECTANGLE:
+            case GL_TEXTURE_1D_ARRAY: // width x layers
+                glTexImage2D(target, 0, GLint(internal), w, target == GL_TEXTURE_1D_ARRAY ? d : h,
+                             0, format, type, pixels);
+                break;
+            case GL_TEXTURE_3D:
+            case GL_TEXTURE_2D_ARRAY:
+            case GL_TEXTURE_CUBE_MAP_ARRAY:
+                glTexImage3D(target, 0, GLint(internal), w, h, d, 0, format, type, pixels);
+                break;
+            case GL_TEXTURE_CUBE_MAP: {
+                size_t faceBytes = size_t(w) * size_t(h) * (s.depth ? 4 : 16);
+                for (int f = 0; f < 6; ++f)
+                    glTexImage2D(GLenum(GL_TEXTURE_CUBE_MAP_POSITIVE_X + f), 0, GLint(internal), w,
+                                 h, 0, format, type,
+                                 static_cast<const uint8_t*>(pixels) + faceBytes * size_t(f));
+                break;
+            }
+            default:
+                throw std::runtime_error("texture '" + spec + "': unsupported sampler target");
+            }
+            setSampling(target, data->linearFilter, data->clampToEdge, s.depth);
+        }
+        checkGl(("uploading texture '" + spec + "'").c_str());
+        return textures_.emplace(key, t).first->second;
+    }
+
+    GlTarget& target(const Pass& pass) {
+        auto it = targets_.find(pass.name);
+        if (it != targets_.end()) return it->second;
+        GlTarget t;
+        t.width = pass.width ? pass.width : scene_.width;
+        t.height = pass.height ? pass.height : scene_.height;
+        glGenTextures(1, &t.color);
+        glBindTexture(GL_TEXTURE_2D, t.color);
+        bool rgba8 = pass.format == TargetFormat::RGBA8;
+        glTexImage2D(GL_TEXTURE_2D, 0, rgba8 ? GL_RGBA8 : GL_RGBA32F, t.width, t.height, 0, GL_RGBA,
+                     rgba8 ? GL_UNSIGNED_BYTE : GL_FLOAT, nullptr);
+        setSampling(GL_TEXTURE_2D, true, true, false);
+        glGenRenderbuffers(1, &t.depth);
+        glBindRenderbuffer(GL_RENDERBUFFER, t.depth);
+        glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT32F, t.width, t.height);
+        glGenFramebuffers(1, &t.framebuffer);
+        glBindFramebuffer(GL_FRAMEBUFFER, t.framebuffer);
+        glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, t.color, 0);
+        glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, t.depth);
+        if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+            throw std::runtime_error("pass " + pass.name + ": the render target is incomplete");
+        return targets_.emplace(pass.name, t).first->second;
+    }
+
+    void drawPass(const Pass& pass, std::set<std::string>& used, std::set<std::string>& given) {
+        GlProgram& p = program(pass);
+        glUseProgram(p.id);
+        // The target first: making it binds its colour texture, which must not replace a
+        // sampler's texture on unit 0.
+        GlTarget& t = target(pass);
+
+        std::set<std::string> matched;
+        GLint unit = 0;
+        for (const GlSampler& s : p.samplers) {
+            if (s.binding.multisampled)
+                throw std::runtime_error("sampler " + s.binding.name +
+                                         ": multisample samplers "
+                                         "are not supported by --path gl");
+            for (uint32_t e = 0; e < s.binding.count; ++e) {
+                std::string spec = textureSpecFor(scene_, pass, p.reflection, s.binding, e, matched,
+                                                  [this](const std::string& w) { warn(w); });
+                glActiveTexture(GLenum(GL_TEXTURE0 + unit));
+                GlTexture tex = texture(spec, s);
+                TextureKind want = textureKindOf(s.binding);
+                if (tex.kind != want || tex.arrayed != s.binding.arrayed)
+                    throw std::runtime_error("pass " + pass.name + ": sampler '" + s.binding.name +
+                                             "' is " + textureKindName(want) +
+                                             (s.binding.arrayed ? " array" : "") +
+                                             " but its texture is " + textureKindName(tex.kind) +
+                                             (tex.arrayed ? " array" : ""));
+                glBindTexture(tex.target, tex.id);
+                glUniform1i(s.locations[e], unit);
+                ++unit;
+            }
+        }
+        glActiveTexture(GL_TEXTURE0);
+        for (const TextureBinding& b : pass.textures)
+            if (!matched.count(b.sampler))
+                warn("texture for '" + b.sampler + "' in pass " + pass.name +
+                     ": the programs have no such sampler");
+
+        glBindFramebuffer(GL_FRAMEBUFFER, t.framebuffer);
+        glViewport(0, 0, t.width, t.height);
+        glClearColor(pass.clear[0], pass.clear[1], pass.clear[2], pass.clear[3]);
+        glClearDepthf(1.0f);
+        glDepthMask(GL_TRUE);
+        glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+        if (pass.depthTest) {
+            glEnable(GL_DEPTH_TEST);
+            glDepthFunc(GL_LESS);
+        } else {
+            glDisable(GL_DEPTH_TEST);
+        }
+        if (pass.cull == CullMode::None) {
+            glDisable(GL_CULL_FACE);
+        } else {
+            glEnable(GL_CULL_FACE);
+            glCullFace(pass.cull == CullMode::Back ? GL_BACK : GL_FRONT);
+        }
+        if (pass.alphaBlend) {
+            glEnable(GL_BLEND);
+            glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE,
+                                GL_ONE_MINUS_SRC_ALPHA);
+        } else {
+            glDisable(GL_BLEND);
+        }
+
+        for (const Draw& draw : pass.draws) {
+            SceneState state;
+            state.eye = scene_.eye;
+            state.light = scene_.light;
+            state.aspect = float(t.width) / float(t.height);
+            state.viewFromLight = pass.fromLight;
+            state.world = draw.world;
+            std::vector<UniformSetting> settings = scene_.sets;
+            settings.insert(settings.end(), pass.sets.begin(), pass.sets.end());
+            settings.insert(settings.end(), draw.sets.begin(), draw.sets.end());
+            for (auto& s : settings) given.insert(s.name);
+            UniformFillReport report;
+            std::vector<uint8_t> bytes;
+            fillUniformBlock(p.reflection, p.block, settings, state, bytes, report);
+            for (auto& e : report.errors) throw std::runtime_error(e);
+            for (auto& w : report.warnings) warn(w);
+            used.insert(report.usedSettings.begin(), report.usedSettings.end());
+            for (size_t i = 0; i < p.block.leaves.size(); ++i)
+                uploadLeaf(p.block.leaves[i], p.leafLocations[i], bytes.data());
+            GLsizei indexCount = 0;
+            glBindVertexArray(vertexArray(p, draw, indexCount));
+            glDrawElements(GL_TRIANGLES, indexCount, GL_UNSIGNED_INT, nullptr);
+            glBindVertexArray(0);
+        }
+        checkGl(("drawing pass " + pass.name).c_str());
+    }
+
+    const Scene& scene_;
+    RenderOptions options_;
+    GlContext gl_;
+    std::map<std::string, GlProgram> programs_;
+    std::map<std::string, GlTexture> textures_;
+    std::map<std::string, GlTarget> targets_;
+    std::vector<GLuint> buffers_;
+    std::vector<std::string> warnings_;
+};
+
+} // namespace
+
+RenderResult renderSceneGl(const Scene& scene, const RenderOptions& options) {
+    return GlSceneRenderer(scene, options).run();
+}
+
+} // namespace cgrender
