@@ -164,6 +164,18 @@ std::optional<SamplerShape> samplerShape(GLenum type) {
         {GL_SAMPLER_2D_ARRAY_SHADOW, {D::Dim2D, GL_TEXTURE_2D_ARRAY, true, true, false, F}},
         {GL_SAMPLER_CUBE_MAP_ARRAY_SHADOW,
          {D::Cube, GL_TEXTURE_CUBE_MAP_ARRAY, true, true, false, F}},
+        {GL_INT_SAMPLER_2D_MULTISAMPLE,
+         {D::Dim2D, GL_TEXTURE_2D_MULTISAMPLE, false, false, true, I}},
+        {GL_INT_SAMPLER_2D_MULTISAMPLE_ARRAY,
+         {D::Dim2D, GL_TEXTURE_2D_MULTISAMPLE_ARRAY, false, true, true, I}},
+        {GL_UNSIGNED_INT_SAMPLER_2D_MULTISAMPLE,
+         {D::Dim2D, GL_TEXTURE_2D_MULTISAMPLE, false, false, true, U}},
+        {GL_UNSIGNED_INT_SAMPLER_2D_MULTISAMPLE_ARRAY,
+         {D::Dim2D, GL_TEXTURE_2D_MULTISAMPLE_ARRAY, false, true, true, U}},
+        {GL_INT_SAMPLER_CUBE_MAP_ARRAY,
+         {D::Cube, GL_TEXTURE_CUBE_MAP_ARRAY, false, true, false, I}},
+        {GL_UNSIGNED_INT_SAMPLER_CUBE_MAP_ARRAY,
+         {D::Cube, GL_TEXTURE_CUBE_MAP_ARRAY, false, true, false, U}},
         {GL_INT_SAMPLER_1D, {D::Dim1D, GL_TEXTURE_1D, false, false, false, I}},
         {GL_INT_SAMPLER_2D, {D::Dim2D, GL_TEXTURE_2D, false, false, false, I}},
         {GL_INT_SAMPLER_3D, {D::Dim3D, GL_TEXTURE_3D, false, false, false, I}},
@@ -439,6 +451,38 @@ private:
         return false;
     }
 
+    // The user clip planes a vertex program needs enabled: 6 for a clip vertex (CLPV, compared
+    // with glstate.clip[0..5].plane), else one past the highest CLPn it writes.
+    static int clipPlaneCount(const cgc::Reflection& vertex) {
+        int count = 0;
+        for (const auto& out : vertex.outputs) {
+            if (out.semantic == "CLPV") count = std::max(count, 6);
+            if (out.semantic.size() == 4 && out.semantic.compare(0, 3, "CLP") == 0 &&
+                out.semantic[3] >= '0' && out.semantic[3] <= '5')
+                count = std::max(count, out.semantic[3] - '0' + 1);
+        }
+        return count;
+    }
+
+    // GLSL 1.10/1.20 compare gl_ClipVertex with the fixed-function planes: Cg's
+    // glstate.clip[i].plane, set with glClipPlane under an identity modelview (so the plane is
+    // in the clip vertex's own space); unset planes are 0, which clips nothing.
+    static void setFixedFunctionClipPlanes(const std::vector<UniformSetting>& settings,
+                                           std::set<std::string>& used) {
+        for (int i = 0; i < 6; ++i) {
+            GLdouble plane[4] = {0, 0, 0, 0};
+            std::string name = "glstate.clip[" + std::to_string(i) + "].plane";
+            for (const UniformSetting& s : settings)
+                if (s.name == name && s.values.size() == 4) {
+                    for (int k = 0; k < 4; ++k) plane[k] = s.values[size_t(k)];
+                    used.insert(s.name);
+                }
+            glMatrixMode(GL_MODELVIEW);
+            glLoadIdentity();
+            glClipPlane(GLenum(GL_CLIP_PLANE0 + i), plane);
+        }
+    }
+
     GlProgram& program(const Pass& pass) {
         std::string key =
             pass.vs.file + ":" + pass.vs.entry + "|" + pass.fs.file + ":" + pass.fs.entry;
@@ -708,7 +752,11 @@ private:
                 glActiveTexture(GLenum(GL_TEXTURE0 + unit));
                 GlTexture tex = texture(spec, s);
                 TextureKind want = textureKindOf(s.binding);
-                if (tex.kind != want || tex.arrayed != s.binding.arrayed)
+                // GLSL ES has no 1D textures: cgc reads a sampler1D as a sampler2D of height 1
+                // (Sampler1DAs2D), and a 1D texture uploads as exactly that.
+                bool oneDAsTwoD = gl_.es() && tex.kind == TextureKind::Tex1D &&
+                                  want == TextureKind::Tex2D;
+                if ((tex.kind != want && !oneDAsTwoD) || tex.arrayed != s.binding.arrayed)
                     throw std::runtime_error("pass " + pass.name + ": sampler '" + s.binding.name +
                                              "' is " + textureKindName(want) +
                                              (s.binding.arrayed ? " array" : "") +
@@ -751,6 +799,15 @@ private:
             glDisable(GL_BLEND);
         }
 
+        int clipPlanes = clipPlaneCount(p.vertexReflection);
+        for (int i = 0; i < 8; ++i) {
+            GLenum cap = GLenum(GL_CLIP_DISTANCE0 + i);
+            if (i < clipPlanes)
+                glEnable(cap);
+            else if (!gl_.es())
+                glDisable(cap);
+        }
+
         for (const Draw& draw : pass.draws) {
             SceneState state;
             state.eye = scene_.eye;
@@ -770,6 +827,8 @@ private:
             used.insert(report.usedSettings.begin(), report.usedSettings.end());
             for (size_t i = 0; i < p.block.leaves.size(); ++i)
                 uploadLeaf(p.block.leaves[i], p.leafLocations[i], bytes.data());
+            if (clipPlanes > 0 && !gl_.es() && options_.glslVersion < 130)
+                setFixedFunctionClipPlanes(settings, used);
             GLsizei indexCount = 0;
             glBindVertexArray(vertexArray(p, draw, indexCount));
             glDrawElements(GL_TRIANGLES, indexCount, GL_UNSIGNED_INT, nullptr);

@@ -48,6 +48,9 @@ struct Target {
     bool arrayConstructors() const { return desktopAtLeast(120) || esAtLeast(300); }
     bool arrayAssignment() const { return desktopAtLeast(120) || esAtLeast(300); }
     bool arrayReturn() const { return desktopAtLeast(120) || esAtLeast(300); }
+    // Arrays as out / inout parameters: GLSL 1.20 and ES 1.00 (1.10 allows only `in`, and
+    // drivers enforce it even where glslang does not).
+    bool arrayOutParameters() const { return desktopAtLeast(120) || es; }
     bool arraysOfArrays() const { return desktopAtLeast(430); }
     bool uniformInitializers() const { return desktopAtLeast(120); }
     bool integerOps() const { return modern(); } // % << >> & | ^ ~ on int

@@ -119,6 +119,9 @@ RaisedModule raise(Module& m, const Target& t) {
         passes::FlattenArrays(m, fc);
         record(raised, flattened);
     }
+    // After the row arrays and flattening, which make arrays of their own.
+    if (!t.arrayOutParameters())
+        passes::InlineSamplerArrayCalls(m, {.everyArrayOutParameter = true});
     passes::GlobalReplacements widened;
     passes::WidenVaryingsConfig wc;
     wc.scalarFog = t.fixedFunctionInterface();

@@ -105,6 +105,10 @@ std::set<const Function*> candidates(const Module& m, const InlineSamplerArrayCa
         for (const Function* f : m.functions())
             for (const Param* p : f->params())
                 if (samplerAggregate(p->type())) add(f);
+    if (c.everyArrayOutParameter)
+        for (const Function* f : m.functions())
+            for (const Param* p : f->params())
+                if (p->type()->isPointer() && p->type()->element()->isArray()) add(f);
     // Callers passing their own sampler-holding parameters to a candidate.
     for (bool changed = true; changed;) {
         changed = false;

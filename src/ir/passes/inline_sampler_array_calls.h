@@ -18,6 +18,8 @@
 //     parameters (`t[i]`, `s.layers[i]`);
 //   - with `everySamplerAggregate`, also every function taking an array of samplers or a
 //     struct holding samplers;
+//   - with `everyArrayOutParameter`, also every function with an out / inout parameter of
+//     array type;
 //   - a function passing one of its own sampler-holding parameters (or part of one) to a
 //     candidate (`f(t, i) { return pick(t, i + 1, uv); }`): at any depth of calls.
 // Every call to a candidate is inlined, the inlined body's calls to candidates too, and the
@@ -57,6 +59,10 @@ struct InlineSamplerArrayCallsConfig {
     // Also inline every call to a function taking an array of samplers or a struct holding
     // samplers (SPIR-V cannot pass them).
     bool everySamplerAggregate = false;
+    // Also inline every call to a function with an array `out` / `inout` parameter (GLSL
+    // 1.10 allows arrays as `in` parameters only). The same inliner: such a parameter is a
+    // pointer to the caller's storage either way.
+    bool everyArrayOutParameter = false;
     int maxDepth = 16; // longest chain of inlined calls
     // Instructions a function may grow to by inlining (each copy counted).
     int maxInstructions = 65536;

@@ -33,30 +33,26 @@ attribute vec4 cg_in_BLENDWEIGHT;
 attribute vec4 cg_in_BLENDINDICES;
 attribute vec4 cg_in_TANGENT;
 
-void blendPalette(vec3 palette[96], vec4 weights, vec4 indices, out vec3 result[4]) {
-    ivec4 idx = ivec4(indices);
-    int _t1 = idx.x * 4;
-    vec3 m[4];
-    m[0] = palette[_t1] * weights.x;
-    m[1] = palette[_t1 + 1] * weights.x;
-    m[2] = palette[_t1 + 2] * weights.x;
-    m[3] = palette[_t1 + 3] * weights.x;
-    int _t2 = idx.y * 4;
-    m[0] = m[0] + palette[_t2] * weights.y;
-    m[1] = m[1] + palette[_t2 + 1] * weights.y;
-    m[2] = m[2] + palette[_t2 + 2] * weights.y;
-    m[3] = m[3] + palette[_t2 + 3] * weights.y;
-    result[0] = m[0];
-    result[1] = m[1];
-    result[2] = m[2];
-    result[3] = m[3];
-}
-
 SkinOut skin_vs(SkinVertex IN) {
     SkinOut OUT;
     vec4 w = vec4(IN.weights.x, 1.0 - IN.weights.x, 0.0, 0.0);
     vec3 blendPalette_result[4];
-    blendPalette(bones, w, IN.indices, blendPalette_result);
+    ivec4 idx = ivec4(IN.indices);
+    int _t1 = idx.x * 4;
+    vec3 m[4];
+    m[0] = bones[_t1] * w.x;
+    m[1] = bones[_t1 + 1] * w.x;
+    m[2] = bones[_t1 + 2] * w.x;
+    m[3] = bones[_t1 + 3] * w.x;
+    int _t2 = idx.y * 4;
+    m[0] = m[0] + bones[_t2] * w.y;
+    m[1] = m[1] + bones[_t2 + 1] * w.y;
+    m[2] = m[2] + bones[_t2 + 2] * w.y;
+    m[3] = m[3] + bones[_t2 + 3] * w.y;
+    blendPalette_result[0] = m[0];
+    blendPalette_result[1] = m[1];
+    blendPalette_result[2] = m[2];
+    blendPalette_result[3] = m[3];
     vec3 skin[4];
     skin[0] = blendPalette_result[0];
     skin[1] = blendPalette_result[1];
