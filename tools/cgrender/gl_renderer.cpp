@@ -5,6 +5,7 @@
 #include "core/textures.h"
 #include "core/uniform_values.h"
 #include "gl_context.h"
+#include "gl_multisample_fill.h"
 #include "programs.h"
 #include "scene_bindings.h"
 
@@ -34,6 +35,7 @@ GlslStage compileGlsl(const ProgramRef& ref, bool vertex, const RenderOptions& o
     cgc::CompileOptions opts;
     opts.entry = ref.file.empty() ? "main_v" : ref.entry;
     opts.profile = vertex ? "glslv" : "glslf";
+    opts.optimizationLevel = options.optimize ? 3 : 0; // as the other paths' -O
     // 100 and 300 are GLSL ES versions to cgc; the desktop ones are the rest.
     opts.profileOptions.push_back("version=" + std::to_string(options.glslVersion) +
                                   (options.glslEs && options.glslVersion == 300 ? "es" : ""));
@@ -637,10 +639,6 @@ private:
         std::string error;
         auto data = makeTexture(spec, error);
         if (!data) throw std::runtime_error("texture '" + spec + "': " + error);
-        if (data->kind == TextureKind::Tex2DMS)
-            throw std::runtime_error("texture '" + spec +
-                                     "': multisample textures are not "
-                                     "supported by --path gl (use the Vulkan paths)");
         GLenum internal = GL_RGBA32F, format = GL_RGBA, type = GL_FLOAT;
         const void* pixels = data->texels.data();
         std::vector<uint32_t> words;
@@ -667,6 +665,13 @@ private:
             internal = GL_DEPTH_COMPONENT32F, format = GL_DEPTH_COMPONENT;
         }
         GlTexture t{0, gs.target, data->kind, data->arrayed};
+        if (data->kind == TextureKind::Tex2DMS) {
+            if (s.depth)
+                throw std::runtime_error("texture '" + spec + "' cannot be a depth texture");
+            t.target = data->arrayed ? GL_TEXTURE_2D_MULTISAMPLE_ARRAY : GL_TEXTURE_2D_MULTISAMPLE;
+            t.id = createGlMultisampleTexture(*data, s.texel, pixels);
+            return textures_.emplace(key, t).first->second;
+        }
         glGenTextures(1, &t.id);
         if (data->kind == TextureKind::Buffer) {
             GLuint b = buffer(GL_TEXTURE_BUFFER, pixels, data->texels.size() * 4);
@@ -734,39 +739,38 @@ private:
 
     void drawPass(const Pass& pass, std::set<std::string>& used, std::set<std::string>& given) {
         GlProgram& p = program(pass);
-        glUseProgram(p.id);
-        // The target first: making it binds its colour texture, which must not replace a
-        // sampler's texture on unit 0.
+        // The target and the textures first: making them binds textures, programs and
+        // framebuffers of their own (gl_multisample_fill.h).
         GlTarget& t = target(pass);
-
         std::set<std::string> matched;
-        GLint unit = 0;
+        std::vector<GlTexture> bound; // sampler by sampler, element by element
         for (const GlSampler& s : p.samplers) {
-            if (s.binding.multisampled)
-                throw std::runtime_error("sampler " + s.binding.name +
-                                         ": multisample samplers "
-                                         "are not supported by --path gl");
             for (uint32_t e = 0; e < s.binding.count; ++e) {
                 std::string spec = textureSpecFor(scene_, pass, p.reflection, s.binding, e, matched,
                                                   [this](const std::string& w) { warn(w); });
-                glActiveTexture(GLenum(GL_TEXTURE0 + unit));
                 GlTexture tex = texture(spec, s);
                 TextureKind want = textureKindOf(s.binding);
                 // GLSL ES has no 1D textures: cgc reads a sampler1D as a sampler2D of height 1
                 // (Sampler1DAs2D), and a 1D texture uploads as exactly that.
-                bool oneDAsTwoD = gl_.es() && tex.kind == TextureKind::Tex1D &&
-                                  want == TextureKind::Tex2D;
+                bool oneDAsTwoD =
+                    gl_.es() && tex.kind == TextureKind::Tex1D && want == TextureKind::Tex2D;
                 if ((tex.kind != want && !oneDAsTwoD) || tex.arrayed != s.binding.arrayed)
                     throw std::runtime_error("pass " + pass.name + ": sampler '" + s.binding.name +
                                              "' is " + textureKindName(want) +
                                              (s.binding.arrayed ? " array" : "") +
                                              " but its texture is " + textureKindName(tex.kind) +
                                              (tex.arrayed ? " array" : ""));
-                glBindTexture(tex.target, tex.id);
-                glUniform1i(s.locations[e], unit);
-                ++unit;
+                bound.push_back(tex);
             }
         }
+        glUseProgram(p.id);
+        GLint unit = 0;
+        for (const GlSampler& s : p.samplers)
+            for (uint32_t e = 0; e < s.binding.count; ++e, ++unit) {
+                glActiveTexture(GLenum(GL_TEXTURE0 + unit));
+                glBindTexture(bound[size_t(unit)].target, bound[size_t(unit)].id);
+                glUniform1i(s.locations[e], unit);
+            }
         glActiveTexture(GL_TEXTURE0);
         for (const TextureBinding& b : pass.textures)
             if (!matched.count(b.sampler))
