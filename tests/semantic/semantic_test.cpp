@@ -3,11 +3,12 @@
 // `//!` header (the corpus grammar, tests/support/corpus.h: expect, tol, set, texture, probe,
 // render, refuse). One test per program, so a failure names the program.
 //
-// Per program: cgrender renders it 8x8 (rgba32f) through cgc's SPIR-V and through cgc's GLSL +
-// glslang and probes one pixel (default 4,4: uv = 0.5625, 0.4375), unless `render: no` (compile
-// only) or `render: spirv` (SPIR-V only); then cgc compiles it in-process for glslf at version
-// 110, 330 and 300es (glslang validates each output in-process), unless a `refuse: TARGET CODE`
-// line says the target cannot express the program (the compile must then fail with CODE).
+// Per program: cgrender renders it 8x8 (rgba32f) through cgc's SPIR-V, through cgc's GLSL +
+// glslang, and through cgc's GLSL on the OpenGL driver at 1.10, 1.20, 3.30, 4.50, ES 1.00 and
+// ES 3.00 (kGlPaths), and probes one pixel (default 4,4: uv = 0.5625, 0.4375), unless `render: no`
+// (compile only) or `render: spirv` (SPIR-V only); then cgc compiles it in-process for glslf at
+// version 110, 330 and 300es (glslang validates each output in-process), unless a `refuse: TARGET
+// CODE` line says the target cannot express the program (the compile must then fail with CODE).
 // Programs in vertex/ and textures/ are also compiled for spirvf, and those with a vertex entry
 // main_v (rendered with --vs) for glslv 110/330/300es and spirvv; each SPIR-V module is
 // validated, and where both GLSL stages of a version compile they are linked.
@@ -177,6 +178,33 @@ void checkRender(const CorpusHeader& h, const std::string& path, const ProcessRe
         << firstLines(r.output, 6);
 }
 
+// The OpenGL paths (cgrender --path gl:V, docs/gl.md): cgc's GLSL compiled by the OpenGL
+// driver itself, at the versions applications of each era used. A version is left out where
+// the program is refused (`refuse:`) at a compile target that stands for it: the headers name
+// 110, 330 and 300es, and 100 where ES 1.00 alone cannot express a program. CGC_SEMANTIC_GL=off
+// leaves them all out (a machine without EGL).
+struct GlPath {
+    const char* path;
+    std::vector<const char*> standIns; // versions whose refusal also rules this one out
+};
+const GlPath kGlPaths[] = {{"gl:110", {"110"}},
+                           {"gl:120", {"110"}},
+                           {"gl:330", {"330"}},
+                           {"gl:450", {"330"}},
+                           {"gl:es100", {"100", "110", "300es"}},
+                           {"gl:es300", {"300es"}}};
+
+bool refusedAtVersion(const CorpusHeader& h, const std::string& version) {
+    return h.refusals.count("glslf-" + version) || h.refusals.count("glslv-" + version);
+}
+
+// A GL render the driver could not run because it lacks an extension cgc's GLSL requires
+// (llvmpipe's ES has no EXT_shader_texture_lod): the GLSL is right, the driver cannot say.
+bool driverLacksExtension(const ProcessResult& r) {
+    return r.status != 0 && r.output.find("the OpenGL driver rejected") != std::string::npos &&
+           std::regex_search(r.output, std::regex(R"(extension `\w+' unsupported)"));
+}
+
 struct Target {
     std::string name;    // glslf-110, spirvv, ...
     std::string profile; // glslf, spirvv, ...
@@ -261,6 +289,16 @@ TEST_P(SemanticProgram, RendersAndCompiles) {
         }
     }
 
+    const char* gl = std::getenv("CGC_SEMANTIC_GL");
+    if (h.render != "no" && !(gl && std::string(gl) == "off"))
+        for (const GlPath& g : kGlPaths) {
+            if (std::any_of(g.standIns.begin(), g.standIns.end(),
+                            [&](const char* v) { return refusedAtVersion(h, v); }))
+                continue;
+            renders[g.path] = std::async(std::launch::async, runCommand,
+                                         renderCommand(file, h, hasVertex, g.path));
+        }
+
     std::vector<std::string> targets = {"glslf-110", "glslf-330", "glslf-300es"};
     // Top-level programs keep their original checks (glslf only).
     if (file.parent_path() != semanticDir()) {
@@ -269,6 +307,10 @@ TEST_P(SemanticProgram, RendersAndCompiles) {
             for (const char* t : {"glslv-110", "glslv-330", "glslv-300es", "spirvv"})
                 targets.push_back(t);
     }
+    // A refusal is checked wherever it is declared (e.g. glslf-100 for the GL ES 1.00 path).
+    for (const auto& [name, code] : h.refusals)
+        if (std::find(targets.begin(), targets.end(), name) == targets.end())
+            targets.push_back(name);
     std::map<std::string, std::string> fragmentGlsl, vertexGlsl; // version -> code
     for (const std::string& name : targets) {
         Target t = parseTarget(name);
@@ -282,7 +324,15 @@ TEST_P(SemanticProgram, RendersAndCompiles) {
         EXPECT_TRUE(link.ok) << "glslv/glslf " << version << " do not link\n"
                              << firstLines(link.log, 6);
     }
-    for (auto& [path, result] : renders) checkRender(h, path, result.get());
+    for (auto& [path, result] : renders) {
+        ProcessResult r = result.get();
+        if (path.rfind("gl:", 0) == 0 && driverLacksExtension(r)) {
+            std::printf("note: %s: %s left out: the OpenGL driver lacks an extension\n",
+                        file.filename().string().c_str(), path.c_str());
+            continue;
+        }
+        checkRender(h, path, r);
+    }
 }
 
 std::string testName(const ::testing::TestParamInfo<fs::path>& info) {

@@ -27,7 +27,13 @@ GlContext::GlContext(bool es) : es_(es) {
     EGLDisplay display =
         getPlatformDisplay(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
     EGLint major = 0, minor = 0;
-    if (display == EGL_NO_DISPLAY || !eglInitialize(display, &major, &minor))
+    // Drivers without Mesa's surfaceless platform (NVIDIA's) offer a headless default display.
+    if (display == EGL_NO_DISPLAY || !eglInitialize(display, &major, &minor)) {
+        display = eglGetDisplay(EGL_DEFAULT_DISPLAY);
+        if (display != EGL_NO_DISPLAY && !eglInitialize(display, &major, &minor))
+            display = EGL_NO_DISPLAY;
+    }
+    if (display == EGL_NO_DISPLAY)
         throw std::runtime_error(
             eglErrorText("--path gl: no EGL surfaceless display (Mesa's libegl-mesa0 and "
                          "libgl1-mesa-dri provide one)"));
