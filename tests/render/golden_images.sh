@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Golden images of the book's programs: every scene in tests/scenes is rendered through both
 # compile paths (cgc's SPIR-V, and cgc's GLSL compiled by glslang) and through cgc's SPIR-V
-# optimised with -O, on the Vulkan device (lavapipe in CI). The SPIR-V render must match
+# optimised with -O, on the Vulkan device (lavapipe in CI), and through cgc's GLSL on the OpenGL
+# driver (llvmpipe in CI: --path gl at 1.10, 4.50 and ES 3.00). The SPIR-V render must match
 # tests/golden/render/<scene>.png, and the other two must match it, within the tolerance below;
 # a mismatch writes a diff image (magenta = over tolerance) to SCRATCH/<scene>.*diff.png.
 #
@@ -65,6 +66,22 @@ for scene in "$ROOT"/tests/scenes/*.scene; do
     else
         notok "$name: -O changes the picture; diff in $SCRATCH/$name.opt.diff.png" "$cmp"
     fi
+    # cgc's GLSL run by the OpenGL driver itself (cgrender --path gl, docs/gl.md): GLSL 1.10
+    # (the fixed-function interface), 4.50 and ES 3.00; geometry programs need 4.10+.
+    glpaths="gl:110 gl:450 gl:es300"
+    grep -q '^gs ' "$scene" && glpaths="gl:450"
+    for glpath in $glpaths; do
+        gl="$SCRATCH/$name.$glpath.png"
+        if ! out=$(timeout 120 "$CGRENDER" "$scene" --path "$glpath" -o "$gl" 2>&1); then
+            notok "$name: render ($glpath)" "$out"; continue
+        fi
+        if cmp=$("$CGIMGDIFF" "$spv" "$gl" --tolerance $TOL --max-over $MAXOVER \
+                 --diff "$SCRATCH/$name.$glpath.diff.png" 2>&1); then
+            ok "$name: the OpenGL driver ($glpath) renders the same ($cmp)"
+        else
+            notok "$name: $glpath on the OpenGL driver differs; diff in $SCRATCH/$name.$glpath.diff.png" "$cmp"
+        fi
+    done
 done
 echo "$pass passed, $fail failed"
 [ $fail -eq 0 ] && [ $pass -gt 0 ]

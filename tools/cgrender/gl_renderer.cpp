@@ -31,10 +31,19 @@ struct GlslStage {
     std::string what;
 };
 
-GlslStage compileGlsl(const ProgramRef& ref, bool vertex, const RenderOptions& options) {
+enum class GlStage { Vertex, Geometry, Fragment };
+
+GlslStage compileGlsl(const ProgramRef& ref, GlStage stage, const RenderOptions& options) {
     cgc::CompileOptions opts;
     opts.entry = ref.file.empty() ? "main_v" : ref.entry;
-    opts.profile = vertex ? "glslv" : "glslf";
+    opts.profile = stage == GlStage::Vertex     ? "glslv"
+                   : stage == GlStage::Geometry ? "glslg"
+                                                : "glslf";
+    // A geometry program's outputs reach the fragment program by location, which GLSL states
+    // from 4.10 (docs/geometry.md); GLSL ES has no geometry programs here.
+    if (stage == GlStage::Geometry && (options.glslEs || options.glslVersion < 410))
+        throw std::runtime_error("geometry program " + ref.file + ":" + ref.entry +
+                                 ": --path gl needs GLSL 4.10 or later (gl:410 ... gl:460)");
     opts.optimizationLevel = options.optimize ? 3 : 0; // as the other paths' -O
     // 100 and 300 are GLSL ES versions to cgc; the desktop ones are the rest.
     opts.profileOptions.push_back("version=" + std::to_string(options.glslVersion) +
@@ -414,8 +423,11 @@ public:
                 std::chrono::duration<double, std::milli>(t1 - t0).count());
         }
         for (const std::string& s : given)
-            if (!used.count(s) && !declared(s))
-                warn("--set " + s + ": the programs have no uniform of that name");
+            if (!used.count(s) && !declared(s)) {
+                std::string problem = "--set " + s + ": the programs have no uniform of that name";
+                if (options_.strictSettings) throw std::runtime_error(problem + " (--strict)");
+                warn(problem);
+            }
 
         const GlTarget& out = targets_.at(output->name);
         result.image.width = out.width;
@@ -486,17 +498,24 @@ private:
     }
 
     GlProgram& program(const Pass& pass) {
-        std::string key =
-            pass.vs.file + ":" + pass.vs.entry + "|" + pass.fs.file + ":" + pass.fs.entry;
+        std::string key = pass.vs.file + ":" + pass.vs.entry + "|" + pass.gs.file + ":" +
+                          pass.gs.entry + "|" + pass.fs.file + ":" + pass.fs.entry;
         auto it = programs_.find(key);
         if (it != programs_.end()) return it->second;
-        GlslStage vs = compileGlsl(pass.vs, true, options_);
-        GlslStage fs = compileGlsl(pass.fs, false, options_);
+        GlslStage vs = compileGlsl(pass.vs, GlStage::Vertex, options_);
+        GlslStage fs = compileGlsl(pass.fs, GlStage::Fragment, options_);
+        std::optional<GlslStage> gs;
+        if (!pass.gs.file.empty()) gs = compileGlsl(pass.gs, GlStage::Geometry, options_);
         GlProgram p;
         p.id = glCreateProgram();
         GLuint v = compileShader(GL_VERTEX_SHADER, vs), f = compileShader(GL_FRAGMENT_SHADER, fs);
         glAttachShader(p.id, v);
         glAttachShader(p.id, f);
+        if (gs) {
+            GLuint g = compileShader(GL_GEOMETRY_SHADER, *gs);
+            glAttachShader(p.id, g);
+            glDeleteShader(g); // kept alive by the program until it is deleted
+        }
         // Generic inputs take the location of their semantic, as on Vulkan; gl_Vertex & co
         // are fed from client arrays (below).
         for (const auto& in : vs.reflection.inputs)
@@ -516,6 +535,7 @@ private:
         p.vertexReflection = vs.reflection;
         p.reflection = vs.reflection;
         mergeReflection(p.reflection, fs.reflection);
+        if (gs) mergeReflection(p.reflection, gs->reflection);
         introspect(p);
         if (options_.verbose) {
             for (size_t i = 0; i < p.block.leaves.size(); ++i)
