@@ -68,8 +68,12 @@ void Lowerer::run() {
     declareGlobals();
     for (VarDecl* p : sema_.entry->params) {
         if (!isUniformParam(p)) continue;
+        // A default (`uniform float n = 32` in the parameter list) is the uniform's initialiser,
+        // exactly as for a global, so a GL host gets it where GLSL has initialisers.
+        ir::Constant* init = p->init ? foldConstant(p->init) : nullptr;
+        if (init && init->type() != paramType(p)) init = nullptr;
         ir::Instruction* u =
-            m_.addGlobal(p->name, paramType(p), ir::AddressSpace::Uniform, nullptr, p->loc);
+            m_.addGlobal(p->name, paramType(p), ir::AddressSpace::Uniform, init, p->loc);
         ir::UniformInfo& info = m_.uniformOf(u);
         info.cgName = p->glstatePath.empty() ? p->name : p->glstatePath;
         info.glstate = p->glstatePath;

@@ -255,4 +255,33 @@ float4 main(float4 p : POSITION) : POSITION { return p * corner[1].y * fixedCorn
     EXPECT_EQ(r.output.find("3.0, 4.0)"), std::string::npos) << r.output;
 }
 
+// An entry parameter's default reaches a GL host exactly as a global's does: as the GLSL
+// initialiser where the version has them (1.20+ desktop; not 1.10 or ES), in reflection always.
+TEST(UniformDefaultInitializers, EntryParametersAsGlobals) {
+    const char* src = R"(
+uniform float2 g = float2(0.25, 1);
+float4 main_f(uniform float2 j = float2(0.5, 0), uniform float3 c = 0.5) : COLOR {
+    return float4(j, g) + c.xyzz;
+}
+)";
+    for (const char* version : {"110", "120", "330", "450", "100", "300es"}) {
+        cgc::CompileOptions o;
+        o.profile = "glslf";
+        o.entry = "main_f";
+        o.profileOptions = {std::string("version=") + version};
+        auto r = cgc::compileSource(src, "defaults.cg", o);
+        ASSERT_TRUE(r.success) << version << ": " << r.diagnosticText;
+        bool initializers = std::string(version) != "110" && std::string(version) != "100" &&
+                            std::string(version) != "300es";
+        for (const char* decl : {"uniform vec2 g = vec2(0.25, 1.0);",
+                                 "uniform vec2 j = vec2(0.5, 0.0);",
+                                 "uniform vec3 c = vec3(0.5);"}) {
+            bool found = r.output.find(decl) != std::string::npos;
+            EXPECT_EQ(found, initializers) << version << ": " << decl << "\n" << r.output;
+        }
+        for (const auto& u : r.reflection.uniforms)
+            EXPECT_FALSE(u.defaultValue.empty()) << version << ": " << u.cgName;
+    }
+}
+
 } // namespace

@@ -4,7 +4,7 @@ layout(triangles) in;
 layout(line_strip, max_vertices = 6) out;
 
 uniform mat4 modelViewProj;
-uniform float length_;
+uniform float length_ = 0.1;
 in vec4 cg_v_TEXCOORD1[3];
 out vec4 cg_g_COLOR0;
 

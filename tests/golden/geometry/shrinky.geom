@@ -3,7 +3,7 @@
 layout(triangles) in;
 layout(triangle_strip, max_vertices = 3) out;
 
-uniform float shrinkFactor;
+uniform float shrinkFactor = 0.5;
 in vec4 cg_v_COLOR0[3];
 in vec4 cg_v_TEXCOORD0[3];
 out vec4 cg_g_COLOR0;

@@ -5,7 +5,7 @@ layout(triangle_strip, max_vertices = 15) out;
 
 uniform vec3 lightPosition;
 uniform mat4 viewProj;
-uniform float extrude;
+uniform float extrude = 100.0;
 
 float facing(vec4 a, vec4 b, vec4 c, vec3 light) {
     vec3 n = cross(b.xyz - a.xyz, c.xyz - a.xyz);

@@ -29,7 +29,7 @@ uniform input_ PREV;
 uniform orig_tex ORIG_TEX;
 uniform sampler2D PREV_texture;
 uniform sampler2D PASS1_texture;
-uniform float trail_decay;
+uniform float trail_decay = 0.75;
 in vec4 cg_v_TEXCOORD0;
 in vec4 cg_v_TEXCOORD1;
 in vec4 cg_v_TEXCOORD2;

@@ -10,7 +10,7 @@ struct DispOut {
 uniform sampler2D grassTex;
 uniform sampler2D rockTex;
 uniform vec3 sunDir;
-uniform float snowLine;
+uniform float snowLine = 0.8;
 in vec4 cg_v_TEXCOORD0;
 in vec4 cg_v_TEXCOORD1;
 in vec4 cg_v_TEXCOORD2;

@@ -12,7 +12,7 @@ struct vfconn {
 uniform sampler2D furNoise;
 uniform sampler2D furColor;
 uniform vec3 lightColor;
-uniform float specExponent;
+uniform float specExponent = 48.0;
 in vec4 cg_v_COLOR0;
 in vec4 cg_v_TEXCOORD0;
 in vec4 cg_v_TEXCOORD1;

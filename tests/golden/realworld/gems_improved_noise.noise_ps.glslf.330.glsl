@@ -8,8 +8,8 @@ struct NoiseOut {
 
 uniform sampler2D permTexture;
 uniform sampler1D gradTexture;
-uniform float lacunarity;
-uniform float gain;
+uniform float lacunarity = 2.0;
+uniform float gain = 0.5;
 in vec4 cg_v_TEXCOORD0;
 in vec4 cg_v_TEXCOORD1;
 layout(location = 0) out vec4 cg_out_COLOR0;

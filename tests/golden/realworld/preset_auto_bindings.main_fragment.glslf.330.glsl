@@ -19,8 +19,8 @@ struct out_vertex {
 
 uniform sampler2D decal;
 uniform input_ IN;
-uniform float SHARPNESS;
-uniform float ORIG_MIX;
+uniform float SHARPNESS = 0.5;
+uniform float ORIG_MIX = 0.25;
 uniform vec2 ORIG_video_size;
 uniform vec2 ORIG_texture_size;
 uniform sampler2D ORIG_texture;

@@ -1,14 +1,14 @@
 #version 330
 
 uniform vec3 globalAmbient;
-uniform vec3 lightColor;
+uniform vec3 lightColor = vec3(1.0);
 uniform vec3 lightPosition;
 uniform vec3 eyePosition;
 uniform vec3 Ke;
 uniform vec3 Ka;
 uniform vec3 Kd;
 uniform vec3 Ks;
-uniform float shininess;
+uniform float shininess = 32.0;
 in vec4 cg_v_TEXCOORD0;
 in vec4 cg_v_TEXCOORD1;
 layout(location = 0) out vec4 cg_out_COLOR0;

@@ -13,7 +13,7 @@ struct v2g {
 };
 
 uniform sampler2D decal;
-uniform float exposure;
+uniform float exposure = 1.5;
 in vec4 cg_v_COLOR0;
 in vec4 cg_v_TEXCOORD0;
 in vec4 cg_v_TEXCOORD1;
