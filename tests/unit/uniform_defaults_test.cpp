@@ -273,9 +273,9 @@ float4 main_f(uniform float2 j = float2(0.5, 0), uniform float3 c = 0.5) : COLOR
         ASSERT_TRUE(r.success) << version << ": " << r.diagnosticText;
         bool initializers = std::string(version) != "110" && std::string(version) != "100" &&
                             std::string(version) != "300es";
-        for (const char* decl : {"uniform vec2 g = vec2(0.25, 1.0);",
-                                 "uniform vec2 j = vec2(0.5, 0.0);",
-                                 "uniform vec3 c = vec3(0.5);"}) {
+        for (const char* decl :
+             {"uniform vec2 g = vec2(0.25, 1.0);", "uniform vec2 j = vec2(0.5, 0.0);",
+              "uniform vec3 c = vec3(0.5);"}) {
             bool found = r.output.find(decl) != std::string::npos;
             EXPECT_EQ(found, initializers) << version << ": " << decl << "\n" << r.output;
         }

@@ -5,8 +5,8 @@
 // usage; everything that can be checked before rendering (the -o file) is, so a typo costs
 // no render.
 #include "base/output_file.h"
-#include "cgc/version.h"
 #include "cgc/compiler.h"
+#include "cgc/version.h"
 #include "core/image_output_check.h"
 #include "renderer.h"
 #include "vulkan_context.h"

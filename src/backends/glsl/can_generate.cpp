@@ -162,8 +162,9 @@ private:
                 error("C3501", loc,
                       "GLSL has no " + std::string(scalarKindName(ty->scalarKind())) +
                           " matrices (" + ty->str() + ")");
-            // Before 1.20 non-square matrices are arrays of rows (ir/passes/matrices_as_row_arrays.h);
-            // global() and reach() refuse the places where arrays cannot go.
+            // Before 1.20 non-square matrices are arrays of rows
+            // (ir/passes/matrices_as_row_arrays.h); global() and reach() refuse the places where
+            // arrays cannot go.
             break;
         case Type::Kind::Sampler:
             // Integer samplers are GLSL 1.30 / ES 3.00 types (before: EXT_gpu_shader4, which
