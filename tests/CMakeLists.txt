@@ -64,7 +64,8 @@ if(TARGET cgrender)
   gtest_discover_tests(cgrender_builtin_image_library_test DISCOVERY_TIMEOUT 60 TEST_PREFIX "render.")
   # cgrender's command line: usage errors, -o checked before rendering, --strict, -v.
   add_test(NAME cgrender_options COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/render/cgrender_options.sh
-           $<TARGET_FILE:cgrender> ${CMAKE_CURRENT_BINARY_DIR}/cgrender_options_scratch)
+           $<TARGET_FILE:cgrender> ${CMAKE_CURRENT_BINARY_DIR}/cgrender_options_scratch
+           $<TARGET_FILE:cgimgdiff>)
   set_tests_properties(cgrender_options PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0" TIMEOUT 300)
   if(CGC_IMAGE_IO STREQUAL "oiio") # both write and compare PNG files
     add_test(NAME render_smoke COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/render/render_smoke.sh

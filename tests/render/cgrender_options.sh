@@ -1,13 +1,15 @@
 #!/usr/bin/env bash
 # cgrender's command line (issue 15): one error and a hint for a bad option, -o checked before
 # rendering, --set names under --strict, --version, -v timings.
-# usage: cgrender_options.sh PATH/TO/cgrender SCRATCH_DIR
+# usage: cgrender_options.sh PATH/TO/cgrender SCRATCH_DIR [PATH/TO/cgimgdiff]
 # Prints "ok - name" / "not ok - name" per test, then "N passed, M failed"; exits non-zero if
 # any failed. Every cgrender run is under `timeout 60`.
 set -u
 CGRENDER=${1:?usage: cgrender_options.sh CGRENDER SCRATCH_DIR}
 SCRATCH=${2:?usage: cgrender_options.sh CGRENDER SCRATCH_DIR}
+CGIMGDIFF=${3:-}
 case $CGRENDER in /*) ;; *) CGRENDER=$(pwd)/$CGRENDER ;; esac
+case $CGIMGDIFF in /* | "") ;; *) CGIMGDIFF=$(pwd)/$CGIMGDIFF ;; esac
 rm -rf "$SCRATCH" && mkdir -p "$SCRATCH" || exit 2
 cd "$SCRATCH" || exit 2
 pass=0; fail=0
@@ -64,6 +66,44 @@ run --fs uv.cg:main_f --size 8x8 --set tint=1,1,1,1 -v
 check "-v prints compile and render times" \
     '[ $rc -eq 0 ] && grep -Eq "^cgrender: f:uv.cg:main_f: compiled in [0-9.]+ ms$" <<<"$out" &&
      grep -Eq "^cgrender: rendered in [0-9.]+ ms$" <<<"$out"'
+
+# Issue 14's tool items: non-finite output is reported, --format reaches a scene's output, and a
+# command-line --set wins over the scene's own value. (An 8-bit target never holds NaN: the GPU
+# converts it before cgrender reads it back, so the check renders rgba32f.) 8-bit probes read
+# uv * tint rounded to 1/255: 0.28125 is 72/255 = 0.2824.
+cat >nonfinite.cg <<'CG'
+float4 main_f(float2 uv : TEXCOORD0, uniform float zero) : COLOR {
+    return float4(sqrt(zero - 1), 1 / zero, -1 / zero, 1);
+}
+CG
+run --fs nonfinite.cg:main_f --size 4x2 --set zero=0 --format rgba32f -o nonfinite.exr
+check "non-finite output: a warning naming the counts per channel" \
+    '[ $rc -eq 0 ] && grep -q "^cgrender: warning: the output 8 pixels hold NaN or infinite values (R: 8 NaN; G: 8 +inf; B: 8 -inf)" <<<"$out"'
+if [ -n "$CGIMGDIFF" ]; then
+    out=$("$CGIMGDIFF" --stats nonfinite.exr 2>&1); rc=$?
+    check "cgimgdiff --stats counts them per channel" \
+        '[ $rc -eq 0 ] && grep -q "^R: min 0 max 0 mean 0 nan 8 +inf 0 -inf 0 negative 0$" <<<"$out" &&
+         grep -q "^B: min 0 max 0 mean 0 nan 0 +inf 0 -inf 8 negative 0$" <<<"$out" &&
+         grep -q "^non-finite pixels: 8 of 4 x 2$" <<<"$out"'
+fi
+run --fs uv.cg:main_f --size 4x2 --set tint=1,1,1,1 -o finite.png
+check "finite output: no such warning" '[ $rc -eq 0 ] && ! grep -q "NaN or infinite" <<<"$out"'
+
+cat >tinted.scene <<'SCENE'
+size 8x8
+pass main
+fs uv.cg:main_f
+set tint=0.5,0.5,0.5,1
+draw quad
+SCENE
+run tinted.scene --probe 4,4
+check "a scene's own setting applies" '[ $rc -eq 0 ] && grep -q "^probe 4,4: 0.2824 0.2196 0.1255 1.0000" <<<"$out"'
+run tinted.scene --set tint=1,1,1,1 --probe 4,4
+check "a command-line --set wins over the scene's pass setting" \
+    '[ $rc -eq 0 ] && grep -q "^probe 4,4: 0.5608 0.4392 0.2510 1.0000" <<<"$out"'
+run tinted.scene --format rgba32f --set tint=0.3,1,1,1 --probe 4,4 -o tinted.exr
+check "--format rgba32f reaches a scene's output (a value 8 bits cannot hold)" \
+    '[ $rc -eq 0 ] && grep -q "^probe 4,4: 0.1688 0.4375 0.2500 1.0000" <<<"$out"'
 
 echo "$pass passed, $fail failed"
 [ "$fail" -eq 0 ]

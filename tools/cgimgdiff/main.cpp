@@ -1,6 +1,7 @@
 // cgimgdiff: compares a rendered image with a golden one for the golden-image tests.
 //
 //   cgimgdiff EXPECTED ACTUAL [--tolerance T] [--max-over N] [--diff OUT.png]
+//   cgimgdiff --stats IMAGE (core/image_stats.h)
 //
 // Prints one line, e.g.
 //   cgimgdiff: max 0.0039 mean 0.0001 over-tolerance 0 pixels (tolerance 0.02): ok
@@ -9,6 +10,7 @@
 // Exit status: 0 pass, 1 mismatch (including different sizes), 2 usage or I/O error.
 #include "cgc/version.h"
 #include "core/image_io.h"
+#include "core/image_stats.h"
 
 #include <cmath>
 #include <cstdio>
@@ -20,6 +22,8 @@ namespace {
 
 constexpr const char* kUsage =
     "usage: cgimgdiff EXPECTED ACTUAL [--tolerance T] [--max-over N] [--diff OUT.png]\n"
+    "       cgimgdiff --stats IMAGE   per channel: min, max, mean (finite values), NaN, +inf,\n"
+    "                                 -inf and negative counts (.exr/.pfm keep them exactly)\n"
     "  --tolerance T   per-channel absolute difference allowed (default 0.02)\n"
     "  --max-over N    pixels allowed over the tolerance (default 0)\n"
     "  --diff OUT      write a diff image (over-tolerance pixels magenta) when it fails\n"
@@ -56,7 +60,7 @@ std::string pixelText(const cgrender::Image& image, int x, int yTop) {
 } // namespace
 
 int main(int argc, char** argv) {
-    std::string expectedPath, actualPath, diffPath;
+    std::string expectedPath, actualPath, diffPath, statsPath;
     double tolerance = 0.02;
     long maxOver = 0;
     int positional = 0;
@@ -84,6 +88,9 @@ int main(int argc, char** argv) {
         } else if (name == "--version") {
             std::printf("cgimgdiff %s\n", CGC_VERSION);
             return 0;
+        } else if (name == "--stats") {
+            if (!takeValue() || value.empty()) return usageError("--stats needs an image");
+            statsPath = value;
         } else if (name == "--tolerance") {
             if (!takeValue() || !parseDouble(value, tolerance))
                 return usageError("--tolerance needs a non-negative number");
@@ -104,6 +111,19 @@ int main(int argc, char** argv) {
                 return usageError("too many arguments");
             ++positional;
         }
+    }
+    if (!statsPath.empty()) {
+        if (positional) return usageError("--stats takes one image and no comparison");
+        std::string error;
+        auto image = cgrender::readImage(statsPath, error);
+        if (!image) {
+            std::fprintf(stderr, "cgimgdiff: cannot read %s: %s\n", statsPath.c_str(),
+                         error.c_str());
+            return 2;
+        }
+        std::fputs(cgrender::formatImageStats(cgrender::imageStats(*image), *image).c_str(),
+                   stdout);
+        return 0;
     }
     if (positional != 2) return usageError("needs EXPECTED and ACTUAL image files");
 

@@ -842,6 +842,7 @@ private:
             std::vector<UniformSetting> settings = scene_.sets;
             settings.insert(settings.end(), pass.sets.begin(), pass.sets.end());
             settings.insert(settings.end(), draw.sets.begin(), draw.sets.end());
+            settings.insert(settings.end(), scene_.overrides.begin(), scene_.overrides.end());
             for (auto& s : settings) given.insert(s.name);
             UniformFillReport report;
             std::vector<uint8_t> bytes;

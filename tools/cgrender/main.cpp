@@ -8,6 +8,7 @@
 #include "cgc/compiler.h"
 #include "cgc/version.h"
 #include "core/image_output_check.h"
+#include "core/image_stats.h"
 #include "renderer.h"
 #include "vulkan_context.h"
 
@@ -90,6 +91,7 @@ struct CommandLine {
     Pass pass; // the one pass of a command-line scene
     Draw draw;
     bool passGiven = false;
+    bool formatGiven = false; // --format: also the output pass's format of a scene file
     std::vector<UniformSetting> sets;
     std::vector<TextureBinding> textures;
     int width = 0, height = 0;
@@ -164,6 +166,7 @@ CommandLine parseArgs(int argc, char** argv) {
             if (!parseSize(v, c.width, c.height)) usageError("bad --size '" + v + "'");
         } else if (a == "--format") {
             std::string v = next();
+            c.formatGiven = true;
             if (v == "rgba8")
                 c.pass.format = TargetFormat::RGBA8;
             else if (v == "rgba32f")
@@ -246,7 +249,15 @@ Scene buildScene(const CommandLine& c) {
         scene.passes.push_back(p);
     }
     if (c.width) scene.width = c.width, scene.height = c.height;
-    scene.sets.insert(scene.sets.end(), c.sets.begin(), c.sets.end());
+    if (!c.sceneFile.empty() && c.formatGiven) {
+        // The format of the result: the output pass's target (docs/scenes.md).
+        Pass* output = &scene.passes.back();
+        for (Pass& p : scene.passes)
+            if (p.name == scene.output) output = &p;
+        output->format = c.pass.format;
+    }
+    // Command-line settings win over the scene file's, whichever pass or draw sets the name.
+    scene.overrides = c.sets;
     // Command-line textures win over the scene file's.
     scene.textures.insert(scene.textures.begin(), c.textures.begin(), c.textures.end());
     return scene;
@@ -266,6 +277,9 @@ int run(int argc, char** argv) {
     RenderResult r = renderScene(scene, c.render);
     if (scene.opaqueOutput || c.opaque)
         for (size_t i = 3; i < r.image.pixels.size(); i += 4) r.image.pixels[i] = 1.0f;
+    // An 8-bit file would store NaN as 0 and infinities as 0 or 1: say so before writing.
+    std::string nonFinite = nonFiniteSummary(imageStats(r.image));
+    if (!nonFinite.empty()) r.warnings.push_back("the output " + nonFinite);
     for (const std::string& w : r.warnings)
         std::fprintf(stderr, "cgrender: warning: %s\n", w.c_str());
     if (!c.out.empty()) {

@@ -487,6 +487,7 @@ private:
             std::vector<UniformSetting> settings = scene_.sets;
             settings.insert(settings.end(), pass.sets.begin(), pass.sets.end());
             settings.insert(settings.end(), draw.sets.begin(), draw.sets.end());
+            settings.insert(settings.end(), scene_.overrides.begin(), scene_.overrides.end());
             for (auto& s : settings) givenSettings.insert(s.name);
             VkDescriptorSetAllocateInfo ai{};
             ai.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO;

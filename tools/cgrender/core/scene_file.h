@@ -58,7 +58,10 @@ struct Scene {
     int width = 256, height = 256;
     Camera eye;
     Light light;
-    std::vector<UniformSetting> sets;     // for every pass
+    std::vector<UniformSetting> sets; // for every pass
+    // The command line's --set: applied after every pass's and draw's own settings, so they
+    // win over the scene file's values.
+    std::vector<UniformSetting> overrides;
     std::vector<TextureBinding> textures; // for every pass
     std::vector<Pass> passes;
     std::string output; // pass whose target is the result; empty: the last pass
