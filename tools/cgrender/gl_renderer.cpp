@@ -833,16 +833,8 @@ private:
         }
 
         for (const Draw& draw : pass.draws) {
-            SceneState state;
-            state.eye = scene_.eye;
-            state.light = scene_.light;
-            state.aspect = float(t.width) / float(t.height);
-            state.viewFromLight = pass.fromLight;
-            state.world = draw.world;
-            std::vector<UniformSetting> settings = scene_.sets;
-            settings.insert(settings.end(), pass.sets.begin(), pass.sets.end());
-            settings.insert(settings.end(), draw.sets.begin(), draw.sets.end());
-            settings.insert(settings.end(), scene_.overrides.begin(), scene_.overrides.end());
+            SceneState state = drawState(scene_, pass, draw, uint32_t(t.width), uint32_t(t.height));
+            std::vector<UniformSetting> settings = drawSettings(scene_, pass, draw);
             for (auto& s : settings) given.insert(s.name);
             UniformFillReport report;
             std::vector<uint8_t> bytes;

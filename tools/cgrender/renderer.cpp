@@ -478,16 +478,8 @@ private:
         std::vector<std::array<VkDescriptorSet, 3>> sets(draws);
         for (uint32_t d = 0; d < draws; ++d) {
             const Draw& draw = pass.draws[d];
-            SceneState state;
-            state.eye = scene_.eye;
-            state.light = scene_.light;
-            state.aspect = float(t.width) / float(t.height);
-            state.viewFromLight = pass.fromLight;
-            state.world = draw.world;
-            std::vector<UniformSetting> settings = scene_.sets;
-            settings.insert(settings.end(), pass.sets.begin(), pass.sets.end());
-            settings.insert(settings.end(), draw.sets.begin(), draw.sets.end());
-            settings.insert(settings.end(), scene_.overrides.begin(), scene_.overrides.end());
+            SceneState state = drawState(scene_, pass, draw, uint32_t(t.width), uint32_t(t.height));
+            std::vector<UniformSetting> settings = drawSettings(scene_, pass, draw);
             for (auto& s : settings) givenSettings.insert(s.name);
             VkDescriptorSetAllocateInfo ai{};
             ai.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO;

@@ -88,4 +88,22 @@ std::string textureSpecFor(const Scene& scene, const Pass& pass, const cgc::Refl
     return defaultTextureSpec(k, s.arrayed);
 }
 
+SceneState drawState(const Scene& scene, const Pass& pass, const Draw& draw, uint32_t width,
+                     uint32_t height) {
+    SceneState state;
+    state.eye = scene.eye;
+    state.light = scene.light;
+    state.aspect = float(width) / float(height);
+    state.viewFromLight = pass.fromLight;
+    state.world = draw.world;
+    return state;
+}
+
+std::vector<UniformSetting> drawSettings(const Scene& scene, const Pass& pass, const Draw& draw) {
+    std::vector<UniformSetting> settings = scene.sets;
+    for (const auto* list : {&pass.sets, &draw.sets, &scene.overrides})
+        settings.insert(settings.end(), list->begin(), list->end());
+    return settings;
+}
+
 } // namespace cgrender

@@ -44,4 +44,13 @@ std::string textureSpecFor(const Scene& scene, const Pass& pass, const cgc::Refl
                            std::set<std::string>& matched,
                            const std::function<void(const std::string&)>& warn);
 
+// The scene state a draw of `pass` sees (camera, light, its world matrix) on a target of
+// `width` x `height`.
+SceneState drawState(const Scene& scene, const Pass& pass, const Draw& draw, uint32_t width,
+                     uint32_t height);
+
+// The settings of a draw in the order they apply, later ones winning: the scene's, the pass's,
+// the draw's, then the command line's (Scene::overrides).
+std::vector<UniformSetting> drawSettings(const Scene& scene, const Pass& pass, const Draw& draw);
+
 } // namespace cgrender
