@@ -10,6 +10,8 @@
 #include "ir/types.h"
 
 #include <cstddef>
+#include <map>
+#include <string>
 
 namespace cgc::test {
 
@@ -45,6 +47,39 @@ inline const ir::Type* instantiatePattern(ir::TypeTable& T, const ir::TypePatter
     if (p.dims == 0) return T.scalar(k);
     if (p.dims == 1) return T.vector(k, sizes.of(p.dim[0]));
     return T.matrix(k, sizes.of(p.dim[0]), sizes.of(p.dim[1]));
+}
+
+// A concrete Cg spelling for a pattern under a size binding; `texel` "i" / "u" spells the
+// samplers as isampler* / usampler* and texel results (builtins.def `t`) as int / uint.
+inline std::string spellPattern(const ir::TypePattern& p, const std::map<char, int>& sizes,
+                                const std::string& texel = "") {
+    auto size = [&](char c) { return c >= '1' && c <= '4' ? c - '0' : sizes.at(c); };
+    std::string base;
+    switch (p.base) {
+    case ir::TypePattern::Base::Void:
+        return "void";
+    case ir::TypePattern::Base::Sampler:
+        return texel + "sampler" + p.sampler;
+    case ir::TypePattern::Base::Float:
+        base = p.floatKind == 'h' ? "half" : "float";
+        if (p.texel && !texel.empty()) base = texel == "i" ? "int" : "uint";
+        break;
+    case ir::TypePattern::Base::Int:
+        base = "int";
+        break;
+    case ir::TypePattern::Base::UInt:
+        base = "uint";
+        break;
+    case ir::TypePattern::Base::Bool:
+        base = "bool";
+        break;
+    }
+    if (p.dims == 0) return base;
+    if (p.dims == 1) {
+        int n = size(p.dim[0]);
+        return n == 1 ? base : base + std::to_string(n);
+    }
+    return base + std::to_string(size(p.dim[0])) + "x" + std::to_string(size(p.dim[1]));
 }
 
 } // namespace cgc::test

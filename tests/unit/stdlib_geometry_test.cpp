@@ -21,35 +21,6 @@ namespace {
 
 using cgc::ir::TypePattern;
 
-std::string spell(const TypePattern& p, const std::map<char, int>& sizes) {
-    auto size = [&](char c) { return c >= '1' && c <= '4' ? c - '0' : sizes.at(c); };
-    std::string base;
-    switch (p.base) {
-    case TypePattern::Base::Void:
-        return "void";
-    case TypePattern::Base::Sampler:
-        return std::string("sampler") + p.sampler;
-    case TypePattern::Base::Float:
-        base = p.floatKind == 'h' ? "half" : "float";
-        break;
-    case TypePattern::Base::Int:
-        base = "int";
-        break;
-    case TypePattern::Base::UInt:
-        base = "uint";
-        break;
-    case TypePattern::Base::Bool:
-        base = "bool";
-        break;
-    }
-    if (p.dims == 0) return base;
-    if (p.dims == 1) {
-        int n = size(p.dim[0]);
-        return n == 1 ? base : base + std::to_string(n);
-    }
-    return base + std::to_string(size(p.dim[0])) + "x" + std::to_string(size(p.dim[1]));
-}
-
 // The first component of a value of Cg type t, as a float expression.
 std::string firstComponent(const std::string& t, const std::string& v) {
     if (t.find('x') != std::string::npos) return "float(" + v + "[0][0])";
@@ -71,7 +42,7 @@ std::vector<Generated> generateGeometryPrograms() {
         std::map<char, int> sizes{{'N', 3}, {'R', 2}, {'C', 3}, {'K', 4}};
         std::string params, args, outs;
         for (size_t i = 0; i < sig.params.size(); ++i) {
-            std::string t = spell(sig.params[i], sizes);
+            std::string t = cgc::test::spellPattern(sig.params[i], sizes);
             std::string a = "a" + std::to_string(i);
             if (sig.params[i].texelOffset) {
                 args += std::string(i ? ", " : "") + "-1";
@@ -83,7 +54,7 @@ std::vector<Generated> generateGeometryPrograms() {
                 params += ", uniform " + t + " " + a;
             args += (i ? ", " : "") + a;
         }
-        std::string rt = spell(sig.result, sizes);
+        std::string rt = cgc::test::spellPattern(sig.result, sizes);
         std::string call = std::string(info.name) + "(" + args + ")";
         std::string body = outs;
         std::string color = "float4(1)";

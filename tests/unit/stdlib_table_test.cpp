@@ -17,39 +17,6 @@ namespace {
 
 using cgc::ir::TypePattern;
 
-// A concrete Cg spelling for a pattern under a size binding; `texel` "i" / "u" spells the
-// samplers as isampler* / usampler* and texel results (builtins.def `t`) as int / uint.
-std::string spell(const TypePattern& p, const std::map<char, int>& sizes,
-                  const std::string& texel = "") {
-    auto size = [&](char c) { return c >= '1' && c <= '4' ? c - '0' : sizes.at(c); };
-    std::string base;
-    switch (p.base) {
-    case TypePattern::Base::Void:
-        return "void";
-    case TypePattern::Base::Sampler:
-        return texel + "sampler" + p.sampler;
-    case TypePattern::Base::Float:
-        base = p.floatKind == 'h' ? "half" : "float";
-        if (p.texel && !texel.empty()) base = texel == "i" ? "int" : "uint";
-        break;
-    case TypePattern::Base::Int:
-        base = "int";
-        break;
-    case TypePattern::Base::UInt:
-        base = "uint";
-        break;
-    case TypePattern::Base::Bool:
-        base = "bool";
-        break;
-    }
-    if (p.dims == 0) return base;
-    if (p.dims == 1) {
-        int n = size(p.dim[0]);
-        return n == 1 ? base : base + std::to_string(n);
-    }
-    return base + std::to_string(size(p.dim[0])) + "x" + std::to_string(size(p.dim[1]));
-}
-
 // Turns a value of Cg type `t` into a float4 expression, so every result is used.
 std::string toFloat4(const std::string& t, const std::string& v) {
     if (t == "void") return "float4(0, 0, 0, 1)";
@@ -97,7 +64,7 @@ std::vector<Generated> generatePrograms() {
             std::string texel = variant == 2 ? "i" : variant == 3 ? "u" : "";
             std::string params, args, outs;
             for (size_t i = 0; i < sig.params.size(); ++i) {
-                std::string t = spell(sig.params[i], sizes, texel);
+                std::string t = cgc::test::spellPattern(sig.params[i], sizes, texel);
                 std::string a = "a" + std::to_string(i);
                 if (sig.params[i].texelOffset) {
                     // A constant: a smeared scalar, then a vector of the offset's size.
@@ -114,7 +81,7 @@ std::vector<Generated> generatePrograms() {
                     params += ", uniform " + t + " " + a;
                 args += (i ? ", " : "") + a;
             }
-            std::string rt = spell(sig.result, sizes, texel);
+            std::string rt = cgc::test::spellPattern(sig.result, sizes, texel);
             std::string body = outs;
             if (rt == "void")
                 body +=
