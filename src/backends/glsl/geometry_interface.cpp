@@ -1,6 +1,7 @@
 // GLSL geometry shader interface (geometry_interface.h).
 #include "geometry_interface.h"
 
+#include "glsl_interface.h"
 #include "glsl_names.h"
 
 namespace cgc::glsl {
@@ -8,21 +9,6 @@ namespace cgc::glsl {
 using namespace cgc::ir;
 
 namespace {
-
-const char* interpolationWord(Interpolation mode, bool integer) {
-    if (integer) return "flat ";
-    switch (mode) {
-    case Interpolation::Flat:
-        return "flat ";
-    case Interpolation::NoPerspective:
-        return "noperspective ";
-    case Interpolation::Centroid:
-        return "centroid ";
-    case Interpolation::Default:
-        break;
-    }
-    return "";
-}
 
 std::string claimName(EmitContext& ctx, const std::string& wanted) {
     std::string name = wanted;
@@ -76,7 +62,8 @@ bool planGeometryVar(EmitContext& ctx, const Instruction* g, std::string& name, 
         q = "layout(location = " + std::to_string(location) + ") ";
     const Type* e = ty;
     while (e->isArray()) e = e->element();
-    q += interpolationWord(info.interpolation, e->isNumeric() && !isFloatKind(e->scalarKind()));
+    q +=
+        interpolationQualifier(info.interpolation, e->isNumeric() && !isFloatKind(e->scalarKind()));
     decl = q + (input ? "in " : "out ") + ctx.declare(ty, name) + ";";
     return true;
 }

@@ -66,23 +66,6 @@ std::optional<BuiltinSlot> fixedVarying(const std::string& sem, bool vertexSide)
     return std::nullopt;
 }
 
-// GLSL 1.30+ / ES 3.00 qualifiers of a user varying: Cg's semantic modifier (canGenerate
-// refused it where the version lacks it); integer varyings are always flat.
-const char* interpolationQualifier(Interpolation mode, bool integer) {
-    if (integer) return mode == Interpolation::Centroid ? "flat centroid " : "flat ";
-    switch (mode) {
-    case Interpolation::Flat:
-        return "flat ";
-    case Interpolation::NoPerspective:
-        return "noperspective ";
-    case Interpolation::Centroid:
-        return "centroid ";
-    case Interpolation::Default:
-        break;
-    }
-    return "";
-}
-
 int colorIndex(const std::string& sem) {
     auto [base, index] = splitSemanticIndex(sem);
     return base == "COLOR" ? index : -1;
@@ -110,6 +93,23 @@ std::string claimExact(EmitContext& ctx, const std::string& n) {
 }
 
 } // namespace
+
+// GLSL 1.30+ / ES 3.00 qualifiers of a user varying: Cg's semantic modifier (canGenerate
+// refused it where the version lacks it); integer varyings are always flat.
+const char* interpolationQualifier(Interpolation mode, bool integer) {
+    if (integer) return mode == Interpolation::Centroid ? "flat centroid " : "flat ";
+    switch (mode) {
+    case Interpolation::Flat:
+        return "flat ";
+    case Interpolation::NoPerspective:
+        return "noperspective ";
+    case Interpolation::Centroid:
+        return "centroid ";
+    case Interpolation::Default:
+        break;
+    }
+    return "";
+}
 
 std::string normalizedSemantic(const std::string& semantic) {
     if (semantic == "COLOR") return "COLOR0";

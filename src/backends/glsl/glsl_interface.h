@@ -49,4 +49,8 @@ bool splitsIntoFixedSlots(const ir::Module& m, const Target& t, const ir::Instru
 // express (C3511): all three need 1.30 / ES 3.00, and ES has no noperspective.
 void checkInterpolationModifiers(const ir::Module& m, const Target& t, DiagnosticEngine& diags);
 
+// GLSL 1.30+ / ES 3.00 qualifiers of a user varying ("flat ", "centroid " ...): Cg's semantic
+// modifier; integer varyings are always flat. Vertex, geometry and fragment programs alike.
+const char* interpolationQualifier(ir::Interpolation mode, bool integer);
+
 } // namespace cgc::glsl
