@@ -145,5 +145,21 @@ check "C0004: a line's unknown option, located" has "$SCRATCH/err7" 'lines\.jobs
 check "C0013: stdin in a batch" has "$SCRATCH/err7" 'lines\.jobs\(4\) : error C0013'
 check "C0001: a line's unknown profile" has "$SCRATCH/err7" 'lines\.jobs\(5\) : error C0001'
 
+# A job is the command line's own compile: several inputs, a depfile and the diagnostic format.
+cat >"$J/driver.jobs" <<'EOF'
+-profile glslf -entry main_f -Iinc -MD shaders/f.cg -o out/dep.frag
+-fdiagnostics-format=gcc -profile glslf -entry main_f shaders/bad.cg -o out/gcc.frag
+-profile glslv -entry main_v -profile glslf -entry main_f -Iinc shaders/v.cg shaders/f.cg -o out/two.vert -o out/two.frag
+EOF
+"$CGC" -batch "$J/driver.jobs" -j 2 >"$SCRATCH/out_driver" 2>"$SCRATCH/err_driver"
+rc=$?
+check "driver options in a job: one failure, exit 1" [ $rc -eq 1 ]
+check "-MD in a job writes the depfile (the -o name with .d), naming the include" \
+    bash -c "grep -q 'out/dep\.frag: ' '$J/out/dep.d' && grep -q 'shaders/f\.cg' '$J/out/dep.d' &&
+             grep -q 'inc/common\.h' '$J/out/dep.d'"
+check "-fdiagnostics-format=gcc in a job" has "$SCRATCH/err_driver" 'shaders/bad\.cg:2:[0-9]+: error: C1008'
+check "several inputs in one job, each with its own -o" \
+    bash -c "[ -s '$J/out/two.vert' ] && [ -s '$J/out/two.frag' ]"
+
 echo "$passed passed, $failed failed"
 [ "$failed" -eq 0 ]

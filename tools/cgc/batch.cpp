@@ -21,17 +21,19 @@
 //     without -o goes to stdout, also in order. Groups are headed by the job's line; a job
 //     that succeeds silently prints nothing. Then one summary line on stderr:
 //     `N jobs: P succeeded, F failed`. Exit status 1 if any job failed.
-//   * A job's compile mirrors main.cpp's run() (read the input, compile, -reflect, -o, -l)
-//     with its streams replaced by buffers; keep the two in step.
+//   * A job's compile is the command line's own (compile_job.h: read, compile, -reflect, -o,
+//     -MD, several inputs, -fdiagnostics-format), its messages into a buffer; -l as cgc's.
 // Errors: C0010 the JOBS file cannot be read, C0011 bad batch command line, C0012 a line
-// with an unterminated quote, C0013 a line that does not compile exactly one file (help,
-// version, stdin). A line's own option errors keep their C0004 / C0001, located at the line.
+// with an unterminated quote, C0013 a line that does not compile files (help, version,
+// stdin). A line's own option errors keep their C0004 / C0001, located at the line.
 #include "batch.h"
 
 #include "base/output_file.h"
 #include "base/source_file.h"
 #include "cgc/compiler.h"
 #include "cgc/reflection_output.h"
+#include "compile_job.h"
+#include "diagnostic_output.h"
 #include "options.h"
 
 #include <algorithm>
@@ -45,6 +47,7 @@
 #include <memory>
 #include <mutex>
 #include <optional>
+#include <sstream>
 #include <string>
 #include <string_view>
 #include <thread>
@@ -98,78 +101,20 @@ std::string relativeTo(const fs::path& folder, const std::string& path) {
     return (folder / path).lexically_normal().string();
 }
 
-std::string readInputError(const std::string& path, const cgc::SourceFileRead& r) {
-    using S = cgc::SourceFileRead::Status;
-    switch (r.status) {
-    case S::Ok:
-        break;
-    case S::NotFound:
-        return "fatal error C9999: Can't open file:" + path;
-    case S::ReadError:
-        return "fatal error C9999: Can't read file \"" + path + "\": " + r.reason;
-    case S::NotRegular:
-        return "fatal error C0117: Can't read file \"" + path + "\": " + r.reason +
-               ", not a regular file";
-    case S::TooLarge:
-        return "fatal error C0116: Can't read file \"" + path + "\": " + r.reason;
-    }
-    return {};
-}
-
-// One compile, as main.cpp's run() does it, into `result`'s buffers.
+// One job: every input of the line compiled as the command line compiles it (compile_job.h),
+// its messages and program text kept in `result` for printing in order.
 void compileJob(const Options& o, JobResult& result) {
-    std::string& msgs = result.messages;
-    for (auto& w : o.warnings) msgs += "cgc: warning: " + w + '\n';
-    const std::string& input = o.inputs.front();
-    cgc::SourceFileRead read = cgc::readSourceFile(input);
-    if (read.status != cgc::SourceFileRead::Status::Ok) {
-        msgs += readInputError(input, read) + '\n';
-        return;
+    std::ostringstream messages;
+    int status = 0;
+    {
+        DiagnosticSink sink(messages, o.compile.diagnosticFormat);
+        for (auto& w : o.warnings) sink.driverMessage("warning", "", w, "cgc: warning: " + w);
+        for (size_t i = 0; i < o.inputs.size(); ++i)
+            status |= compileOne(o, i, sink, &result.program);
+        sink.finish();
     }
-    cgc::CompileOptions copts = o.compile;
-    copts.dumpIr = o.emitIr && !copts.preprocessOnly;
-    copts.reflectionHeader = o.comments && !copts.dumpIr;
-    copts.headerCommandLine = o.commandLine;
-    cgc::CompileResult compiled;
-    try {
-        compiled = cgc::compileSource(read.text, input, copts);
-    } catch (const std::exception& e) {
-        msgs += std::string("cgc: internal error: ") + e.what() + '\n';
-        return;
-    } catch (...) {
-        msgs += "cgc: internal error: unknown exception\n";
-        return;
-    }
-    msgs += compiled.diagnosticText;
-    if (!msgs.empty() && msgs.back() != '\n') msgs += '\n';
-    if (!compiled.success) {
-        if (compiled.diagnosticText.empty()) msgs += "cgc: error: compilation failed\n";
-        return;
-    }
-    if (!o.reflectFile.empty()) {
-        cgc::ReflectionContext context{copts.profile, copts.entry, input, o.commandLine};
-        std::string json = cgc::formatReflectionJson(compiled.reflection, context);
-        if (auto err = cgc::writeOutputFile(o.reflectFile, json)) {
-            msgs += "cgc: error C0005: " + *err + '\n';
-            return;
-        }
-    }
-    if (copts.noCode || copts.noEntry) {
-        result.ok = true;
-        return;
-    }
-    std::string binary;
-    if (!copts.dumpIr && compiled.output.empty() && !compiled.spirv.empty())
-        binary.assign(reinterpret_cast<const char*>(compiled.spirv.data()),
-                      compiled.spirv.size() * sizeof(uint32_t));
-    std::string& text = copts.dumpIr ? compiled.ir : binary.empty() ? compiled.output : binary;
-    if (o.outputFile.empty() || o.outputFile == "-") {
-        result.program = std::move(text);
-    } else if (auto err = cgc::writeOutputFile(o.outputFile, text)) {
-        msgs += "cgc: error C0005: " + *err + '\n';
-        return;
-    }
-    result.ok = true;
+    result.messages = messages.str();
+    result.ok = status == 0;
 }
 
 // Parses, checks and runs one line of the JOBS file.
@@ -183,14 +128,17 @@ JobResult runJobLine(const JobLine& job, const std::string& jobsName, const fs::
         result.messages = where + "error " + err->code + ": " + err->message + '\n';
         return result;
     }
-    if (o.action != Action::Compile || o.inputs.front() == "-") {
-        result.messages = where + "error C0013: a batch job compiles one file (no -h, -help, "
+    if (o.action != Action::Compile ||
+        std::find(o.inputs.begin(), o.inputs.end(), "-") != o.inputs.end()) {
+        result.messages = where + "error C0013: a batch job compiles files (no -h, -help, "
                                   "--version, -profiles, or stdin)\n";
         return result;
     }
-    o.inputs.front() = relativeTo(folder, o.inputs.front());
-    o.outputFile = relativeTo(folder, o.outputFile);
-    o.reflectFile = relativeTo(folder, o.reflectFile);
+    for (std::string& input : o.inputs) input = relativeTo(folder, input);
+    for (std::string* path : {&o.outputFile, &o.reflectFile, &o.depfilePath})
+        *path = relativeTo(folder, *path);
+    for (PerFileOption* list : {&o.outputs, &o.reflects, &o.depfiles})
+        for (std::string& path : list->values) path = relativeTo(folder, path);
     for (std::string& dir : o.compile.includeDirs) dir = relativeTo(folder, dir);
     if (o.listingFile.empty()) {
         compileJob(o, result);
