@@ -1,101 +1,116 @@
-// ShadowSamplers (ir/passes/shadow_samplers.h).
-// The test builds a module the way lowering does, runs the pass and compares the printed module
-// (src/ir/printer.cpp's text form) before and after; every result is also run through the
-// verifier. Split from the former ir_passes_test.cpp: one file per pass.
-#include "ir/ir.h"
+// ShadowSamplers (ir/passes/shadow_samplers.h): Cg snippets lowered to IR, the pass run alone
+// (it needs no earlier raise pass), the result verified. The printer spells a sampler the Cg way,
+// shadow or not, so the printed module stays the same and the tests check the retyped values'
+// types.
 #include "ir/passes/shadow_samplers.h"
-#include "ir/printer.h"
-#include "ir/verifier.h"
-#include "ir_fixtures.h"
+#include "ir_function_text.h"
+#include "ir_lookup.h"
+#include "lower_cg.h"
 
 #include <gtest/gtest.h>
 
 #include <string>
-#include <vector>
 
 namespace cgc::ir {
 namespace {
 
-using SK = ScalarKind;
-using test::interfaceVar;
+using test::functionNamed;
+using test::globalNamed;
+using test::instructionsOf;
+using test::localNamed;
+using test::lowerCg;
+const auto function = test::functionText;
 
 TEST(IrPasses, ShadowSamplersRetypeEveryValueOfACompareGroup) {
-    Module m(Stage::Fragment);
-    TypeTable& T = m.types();
-    const Type* s2 = T.sampler(SamplerDim::Dim2D);
-    const Type* f3 = T.vector(SK::Float, 3);
-    const Type* f4 = T.vector(SK::Float, 4);
-    Instruction* shadowMap = m.addGlobal("shadowMap", s2, AddressSpace::Uniform);
-    Instruction* colorMap = m.addGlobal("colorMap", s2, AddressSpace::Uniform);
-    Instruction* out = interfaceVar(m, "out_COLOR0", f4, AddressSpace::Output, "COLOR0", 0);
-    Function* lit = m.createFunction(
-        "lit", f4, {{s2, ParamDirection::In}, {f3, ParamDirection::In}}, {"s", "c"});
-    Builder b(m);
-    b.setInsertBlock(lit->body());
-    Instruction* local = b.var("alias", s2, lit->params()[0]);
-    b.ret(b.builtin(BuiltinFn::Tex2D, 1, f4, {b.load(local), lit->params()[1]}));
-    Function* main = m.createFunction("main", T.voidType(), {}, {});
-    m.setEntryPoint(main);
-    b.setInsertBlock(main->body());
-    Value* c = b.construct(f3, {b.constFloat(0.5), b.constFloat(0.5), b.constFloat(0.5)});
-    Value* shadowed = b.call(lit, {b.load(shadowMap), c});
-    Value* colour = b.builtin(BuiltinFn::Tex2D, 0, f4, {b.load(colorMap), b.swizzle(c, {0, 1})});
-    b.store(out, b.binary(BinaryOp::Mul, f4, shadowed, colour));
-    b.ret();
-    EXPECT_VALID(m);
+    // shadowMap reaches a compare lookup (tex2D with a float3) through a helper's parameter and
+    // a local sampler variable; colorMap only plain lookups.
+    auto l = lowerCg(R"(uniform sampler2D shadowMap;
+uniform sampler2D colorMap;
+float4 lit(sampler2D s, float3 c) { sampler2D alias = s; return tex2D(alias, c); }
+float4 main_f() : COLOR
+{
+    float3 c = float3(0.5, 0.5, 0.5);
+    return lit(shadowMap, c) * tex2D(colorMap, c.xy);
+})",
+                     "glslf", "main_f");
+    ASSERT_TRUE(l->ok()) << l->diagnostics;
+    Module& m = *l->module;
+    std::string before = l->text();
+    EXPECT_EQ(function(before, "lit"), R"(func lit(%s: sampler2D, %c: float3) -> float4 {
+  %alias = var function sampler2D, %s
+  %1:sampler2D = load %alias
+  %2:float4 = builtin tex2D#1 %1, %c
+  return %2
+}
+)");
 
     auto reports = passes::analyzeShadowSamplers(m);
     ASSERT_EQ(reports.size(), 1u);
+    EXPECT_EQ(reports[0].name, "shadowMap");
     EXPECT_EQ(reports[0].plain, nullptr);
     EXPECT_FALSE(reports[0].aggregate);
 
     EXPECT_TRUE(passes::ShadowSamplers(m));
-    EXPECT_VALID(m);
+    EXPECT_EQ(l->verifierErrors(), "");
+    EXPECT_EQ(l->text(), before); // Cg spelling kept
+    Instruction* shadowMap = globalNamed(m, "shadowMap");
+    Instruction* colorMap = globalNamed(m, "colorMap");
+    Function* lit = functionNamed(m, "lit");
+    ASSERT_TRUE(shadowMap && colorMap && lit);
+    Instruction* alias = localNamed(*lit, "alias");
+    ASSERT_NE(alias, nullptr);
     EXPECT_TRUE(shadowMap->type()->element()->isShadowSampler());
     EXPECT_TRUE(lit->params()[0]->type()->isShadowSampler());
-    EXPECT_TRUE(local->type()->element()->isShadowSampler());
+    EXPECT_TRUE(alias->type()->element()->isShadowSampler());
+    for (const Instruction* lookup : instructionsOf(*lit, Op::Builtin)) // the value loaded too
+        EXPECT_TRUE(lookup->operand(0)->type()->isShadowSampler());
     EXPECT_FALSE(colorMap->type()->element()->isShadowSampler());
     EXPECT_EQ(shadowMap->type()->element()->samplerDim(), SamplerDim::Dim2D);
-    EXPECT_EQ(shadowMap->type()->element()->str(), "sampler2D"); // Cg spelling kept
+    EXPECT_EQ(shadowMap->type()->element()->str(), "sampler2D");
 }
 
 TEST(IrPasses, ShadowSamplersReportAMixedGroupAndLeaveItAlone) {
-    Module m(Stage::Fragment);
-    TypeTable& T = m.types();
-    const Type* s2 = T.sampler(SamplerDim::Dim2D);
-    const Type* f4 = T.vector(SK::Float, 4);
-    Instruction* sm = m.addGlobal("sm", s2, AddressSpace::Uniform);
-    Instruction* out = interfaceVar(m, "out_COLOR0", f4, AddressSpace::Output, "COLOR0", 0);
-    Function* main = m.createFunction("main", T.voidType(), {}, {});
-    m.setEntryPoint(main);
-    Builder b(m);
-    b.setInsertBlock(main->body());
-    Value* c = b.construct(T.vector(SK::Float, 3),
-                           {b.constFloat(0.5), b.constFloat(0.5), b.constFloat(0.5)});
-    Value* cmp = b.builtin(BuiltinFn::Tex2D, 1, f4, {b.load(sm), c});
-    Value* size =
-        b.builtin(BuiltinFn::Tex2DSize, 0, T.vector(SK::Int, 3), {b.load(sm), b.constInt(0)});
-    (void)size;
-    Value* plain = b.builtin(BuiltinFn::Tex2D, 0, f4, {b.load(sm), b.swizzle(c, {0, 1})});
-    b.store(out, b.binary(BinaryOp::Add, f4, cmp, plain));
-    b.ret();
+    // sm is read by a compare lookup, a size query (fits both) and a plain lookup.
+    auto l = lowerCg(R"(uniform sampler2D sm;
+float4 main_f() : COLOR
+{
+    float3 c = float3(0.5, 0.5, 0.5);
+    float4 cmp = tex2D(sm, c);
+    int3 size = tex2Dsize(sm, 0);
+    return cmp + tex2D(sm, c.xy);
+})",
+                     "glslf", "main_f");
+    ASSERT_TRUE(l->ok()) << l->diagnostics;
+    Module& m = *l->module;
+    std::string before = l->text();
+    Function* mainF = functionNamed(m, "main_f");
+    ASSERT_NE(mainF, nullptr);
+    auto lookups = instructionsOf(*mainF, Op::Builtin);
+    ASSERT_EQ(lookups.size(), 3u);
+    EXPECT_EQ(lookups[0]->builtin(), BuiltinFn::Tex2D);
+    EXPECT_EQ(lookups[1]->builtin(), BuiltinFn::Tex2DSize);
+    EXPECT_EQ(lookups[2]->builtin(), BuiltinFn::Tex2D);
+
     auto reports = passes::analyzeShadowSamplers(m);
     ASSERT_EQ(reports.size(), 1u);
-    EXPECT_EQ(reports[0].compare, cmp);
-    EXPECT_EQ(reports[0].plain, plain);
+    EXPECT_EQ(reports[0].compare, lookups[0]);
+    EXPECT_EQ(reports[0].plain, lookups[2]);
     EXPECT_EQ(reports[0].name, "sm");
     EXPECT_EQ(reports[0].lookups.size(), 3u);
     EXPECT_FALSE(passes::ShadowSamplers(m));
-    EXPECT_FALSE(sm->type()->element()->isShadowSampler());
+    EXPECT_EQ(l->text(), before);
+    EXPECT_EQ(l->verifierErrors(), "");
+    EXPECT_FALSE(globalNamed(m, "sm")->type()->element()->isShadowSampler());
+}
+
+// How each library function uses its sampler: a table, no IR involved.
+TEST(IrPasses, ShadowSamplersClassifyLibraryLookups) {
     // Size queries fit both kinds; tex2Dproj(s, float4) compares only on shadow samplers.
     EXPECT_EQ(passes::builtinSamplerUse(BuiltinFn::Tex2DSize, 0), passes::SamplerUse::Size);
     EXPECT_EQ(passes::builtinSamplerUse(BuiltinFn::Tex2DProj, 1), passes::SamplerUse::Either);
     EXPECT_EQ(passes::builtinSamplerUse(BuiltinFn::Tex2DFetch, 0), passes::SamplerUse::Plain);
     EXPECT_EQ(passes::builtinSamplerUse(BuiltinFn::Dot, 0), passes::SamplerUse::None);
 }
-
-// Sampler1DAs2D: a sampler1D uniform, a struct uniform holding one and a helper's parameter
-// become sampler2D (the depth-compare flag kept), each 1D lookup the 2D one at (x, 0.5).
 
 } // namespace
 } // namespace cgc::ir
