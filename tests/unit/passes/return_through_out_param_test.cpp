@@ -1,86 +1,91 @@
-// ReturnThroughOutParam (ir/passes/return_through_out_param.h).
-// The test builds a module the way lowering does, runs the pass and compares the printed module
-// (src/ir/printer.cpp's text form) before and after; every result is also run through the
-// verifier. Split from the former ir_passes_test.cpp: one file per pass.
-#include "ir/ir.h"
+// ReturnThroughOutParam (ir/passes/return_through_out_param.h): a Cg snippet lowered to IR, the
+// pass run alone with its default config (arrays and structs holding one), the printed
+// functions compared before and after, and the result verified.
 #include "ir/passes/return_through_out_param.h"
-#include "ir/printer.h"
-#include "ir/verifier.h"
-#include "ir_fixtures.h"
+#include "ir_function_text.h"
+#include "lower_cg.h"
 
 #include <gtest/gtest.h>
 
 #include <string>
-#include <vector>
 
 namespace cgc::ir {
 namespace {
 
-using SK = ScalarKind;
-using test::interfaceVar;
+using test::lowerCg;
+const auto function = test::functionText;
 
 TEST(IrPasses, ReturnThroughOutParamRewritesStructsHoldingArrays) {
-    // struct S { float4 a[2]; } f(float4 v) { S s; s.a[0] = v; s.a[1] = v; return s; }
-    // main: S r = f(1); -> void f(float4 v, out S result) and a local f_result at the call.
-    Module m(Stage::Fragment);
-    TypeTable& T = m.types();
-    const Type* f4 = T.vector(SK::Float, 4);
-    Type* st = T.createStruct("S");
-    T.setStructMembers(st, {{"a", T.array(f4, 2), ""}});
-    m.addStruct(st);
-    const Type* s = st;
-    Instruction* out = interfaceVar(m, "out_COLOR0", f4, AddressSpace::Output, "COLOR0", 0);
-    Function* f = m.createFunction("f", s, {{f4, ParamDirection::In}}, {"v"});
-    Builder b(m);
-    b.setInsertBlock(f->body());
-    Instruction* local = b.var("s", s);
-    Value* arr = b.access(local, {b.constInt(0)}, T.array(f4, 2));
-    b.store(b.access(arr, {b.constInt(0)}, f4), f->params()[0]);
-    b.store(b.access(arr, {b.constInt(1)}, f4), f->params()[0]);
-    b.ret(b.load(local));
-    Function* main = m.createFunction("main", T.voidType(), {}, {});
-    m.setEntryPoint(main);
-    b.setInsertBlock(main->body());
-    Value* r = b.call(f, {m.splatConstant(f4, 1.0)});
-    Value* a = b.access(r, {b.constInt(0)}, T.array(f4, 2));
-    b.store(out, b.access(a, {b.constInt(1)}, f4));
-    b.ret();
-    EXPECT_VALID(m);
+    // f returns a struct holding an array: it becomes void f(float4 v, out S result), and the
+    // call stores into a local f_result that the caller then reads.
+    auto l = lowerCg(R"(struct S { float4 a[2]; };
+S f(float4 v) { S s; s.a[0] = v; s.a[1] = v; return s; }
+float4 main_f() : COLOR
+{
+    S r = f(1);
+    return r.a[1];
+})",
+                     "glslf", "main_f");
+    ASSERT_TRUE(l->ok()) << l->diagnostics;
+    std::string before = l->text();
+    EXPECT_EQ(function(before, "f"), R"(func f(%v: float4) -> S {
+  %s = var function S
+  %1:ptr<function, float4[2]> = access %s, 0i
+  %2:ptr<function, float4> = access %1, 0i
+  store %2, %v
+  %3:ptr<function, float4[2]> = access %s, 0i
+  %4:ptr<function, float4> = access %3, 1i
+  store %4, %v
+  %5:S = load %s
+  return %5
+}
+)");
+    EXPECT_EQ(function(before, "main_f"), R"(func main_f() -> float4 {
+  %1:S = call f(float4(1, 1, 1, 1))
+  %r = var function S, %1
+  %2:ptr<function, float4[2]> = access %r, 0i
+  %3:ptr<function, float4> = access %2, 1i
+  %4:float4 = load %3
+  return %4
+}
+)");
 
-    EXPECT_TRUE(passes::ReturnThroughOutParam(m));
-    EXPECT_VALID(m);
-    EXPECT_EQ(printModule(m), "stage fragment\n"
-                              "\n"
-                              "struct S { float4[2] a; }\n"
-                              "\n"
-                              "%out_COLOR0 = var out float4 @semantic(COLOR0) @location(0)\n"
-                              "\n"
-                              "func f(%v: float4, %result: ptr<function, S> out) -> void {\n"
-                              "  %s = var function S\n"
-                              "  %1:ptr<function, float4[2]> = access %s, 0i\n"
-                              "  %2:ptr<function, float4> = access %1, 0i\n"
-                              "  store %2, %v\n"
-                              "  %3:ptr<function, float4> = access %1, 1i\n"
-                              "  store %3, %v\n"
-                              "  %4:S = load %s\n"
-                              "  store %result, %4\n"
-                              "  return\n"
-                              "}\n"
-                              "\n"
-                              "func main() -> void {\n"
-                              "  %f_result = var function S\n"
-                              "  call f(float4(1, 1, 1, 1), %f_result)\n"
-                              "  %1:S = load %f_result\n"
-                              "  %2:float4[2] = access %1, 0i\n"
-                              "  %3:float4 = access %2, 1i\n"
-                              "  store %out_COLOR0, %3\n"
-                              "  return\n"
-                              "}\n"
-                              "\n"
-                              "entry main\n");
-    EXPECT_FALSE(passes::ReturnThroughOutParam(m));
+    EXPECT_TRUE(passes::ReturnThroughOutParam(*l->module));
+    EXPECT_EQ(l->verifierErrors(), "");
+    std::string after = l->text();
+    EXPECT_EQ(function(after, "f"), R"(func f(%v: float4, %result: ptr<function, S> out) -> void {
+  %s = var function S
+  %1:ptr<function, float4[2]> = access %s, 0i
+  %2:ptr<function, float4> = access %1, 0i
+  store %2, %v
+  %3:ptr<function, float4[2]> = access %s, 0i
+  %4:ptr<function, float4> = access %3, 1i
+  store %4, %v
+  %5:S = load %s
+  store %result, %5
+  return
+}
+)");
+    EXPECT_EQ(function(after, "main_f"), R"(func main_f() -> float4 {
+  %f_result = var function S
+  call f(float4(1, 1, 1, 1), %f_result)
+  %1:S = load %f_result
+  %r = var function S, %1
+  %2:ptr<function, float4[2]> = access %r, 0i
+  %3:ptr<function, float4> = access %2, 1i
+  %4:float4 = load %3
+  return %4
+}
+)");
+    // The entry's wrapper (main_f returns a float4) is left alone.
+    EXPECT_EQ(function(after, "main"), function(before, "main"));
+    EXPECT_FALSE(passes::ReturnThroughOutParam(*l->module));
+    EXPECT_EQ(l->text(), after);
+
+    ASSERT_EQ(l->module->structs().size(), 1u);
+    const Type* s = l->module->structs()[0];
     EXPECT_TRUE(passes::holdsArray(s));
-    EXPECT_FALSE(passes::holdsArray(f4));
+    EXPECT_FALSE(passes::holdsArray(l->module->types().vector(ScalarKind::Float, 4)));
 }
 
 } // namespace
