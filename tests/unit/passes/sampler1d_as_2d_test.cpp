@@ -1,168 +1,236 @@
-// Sampler1DAs2D (ir/passes/sampler1d_as_2d.h).
-// The test builds a module the way lowering does, runs the pass and compares the printed module
-// (src/ir/printer.cpp's text form) before and after; every result is also run through the
-// verifier. Split from the former ir_passes_test.cpp: one file per pass.
-#include "ir/ir.h"
+// Sampler1DAs2D (ir/passes/sampler1d_as_2d.h): Cg snippets lowered to IR for GLSL ES, the pass
+// run after ShadowSamplers as raise.cpp runs them (it classifies the 1D compare lookups first),
+// the printed module compared before and after, and the result verified.
 #include "ir/passes/sampler1d_as_2d.h"
 #include "ir/passes/shadow_samplers.h"
-#include "ir/printer.h"
-#include "ir/verifier.h"
-#include "ir_fixtures.h"
+#include "ir_function_text.h"
+#include "ir_lookup.h"
+#include "lower_cg.h"
 
 #include <gtest/gtest.h>
 
 #include <map>
 #include <string>
-#include <vector>
 
 namespace cgc::ir {
 namespace {
 
-using SK = ScalarKind;
-using test::interfaceVar;
+using test::globalNamed;
+using test::lowerCg;
+const auto function = test::functionText;
 
 TEST(IrPasses, Sampler1DAs2DReadsATextureOfHeightOneAtItsRowCentre) {
-    Module m(Stage::Fragment);
-    TypeTable& T = m.types();
-    const Type* s1 = T.sampler(SamplerDim::Dim1D);
-    const Type* f = T.floatType();
-    const Type* f2 = T.vector(SK::Float, 2);
-    const Type* f3 = T.vector(SK::Float, 3);
-    const Type* f4 = T.vector(SK::Float, 4);
-    const Type* i3 = T.vector(SK::Int, 3);
-    const Type* i4 = T.vector(SK::Int, 4);
-    Type* ramps = T.createStruct("Ramps");
-    T.setStructMembers(ramps, {{"warm", s1, ""}, {"k", f, ""}});
-    m.addStruct(ramps);
-    Instruction* ramp = m.addGlobal("ramp", s1, AddressSpace::Uniform);
-    m.uniformOf(ramp).cgName = "ramp";
-    Instruction* depth = m.addGlobal("depth", s1, AddressSpace::Uniform);
-    m.uniformOf(depth).cgName = "depth";
-    Instruction* rs = m.addGlobal("rs", ramps, AddressSpace::Uniform);
-    m.uniformOf(rs).cgName = "rs";
-    Instruction* in = interfaceVar(m, "in_TEXCOORD0", f4, AddressSpace::Input, "TEXCOORD0", 0);
-    Instruction* out = interfaceVar(m, "out_COLOR0", f4, AddressSpace::Output, "COLOR0", 0);
-    Function* look = m.createFunction(
-        "look", f4, {{s1, ParamDirection::In}, {f2, ParamDirection::In}}, {"s", "t"});
-    Builder b(m);
-    b.setInsertBlock(look->body());
-    b.ret(b.builtin(BuiltinFn::Tex1DProj, 0, f4, {look->params()[0], look->params()[1]}));
-    Function* main = m.createFunction("main", T.voidType(), {}, {});
-    m.setEntryPoint(main);
-    b.setInsertBlock(main->body());
-    Value* a = b.load(in);
-    Value* x = b.swizzle(a, {0});
-    Value* r = b.builtin(BuiltinFn::Tex1D, 0, f4, {b.load(ramp), x});
-    auto add = [&](Value* v) { r = b.binary(BinaryOp::Add, f4, r, v); };
-    add(b.call(look, {b.load(ramp), b.swizzle(a, {0, 1})}));
-    Value* warm = b.load(b.access(rs, {b.constInt(0)}, s1));
-    add(b.builtin(BuiltinFn::Tex1D, 2, f4, {warm, x, b.swizzle(a, {1}), b.swizzle(a, {2})}));
-    add(b.builtin(BuiltinFn::Tex1DProj, 1, f4, {b.load(depth), b.swizzle(a, {0, 1, 2})}));
-    add(b.builtin(BuiltinFn::Tex1DLod, 0, f4, {b.load(ramp), a}));
-    add(b.builtin(BuiltinFn::Tex1DCmpBias, 0, f4, {b.load(depth), a}));
-    add(b.builtin(BuiltinFn::Tex1DFetch, 0, f4, {b.load(ramp), b.convert(i4, a)}));
-    Value* size = b.builtin(BuiltinFn::Tex1DSize, 0, i3, {b.load(ramp), b.constInt(0)});
-    add(b.construct(f4, {b.convert(f3, size), b.constFloat(1)}));
-    b.store(out, r);
-    b.ret();
-    EXPECT_VALID(m);
+    // A sampler1D uniform, one read by compare lookups (depth), one in a struct uniform and a
+    // helper's parameter; every 1D lookup form.
+    auto l = lowerCg(R"(struct Ramps { sampler1D warm; float k; };
+uniform sampler1D ramp;
+uniform sampler1D depth;
+uniform Ramps rs;
+float4 look(sampler1D s, float2 t) { return tex1Dproj(s, t); }
+float4 main_f(float4 a : TEXCOORD0) : COLOR
+{
+    float x = a.x;
+    float4 r = tex1D(ramp, x);
+    r += look(ramp, a.xy);
+    r += tex1D(rs.warm, x, a.y, a.z);
+    r += tex1Dproj(depth, a.xyz);
+    r += tex1Dlod(ramp, a);
+    r += tex1Dcmpbias(depth, a);
+    r += tex1Dfetch(ramp, int4(a));
+    r += float4(tex1Dsize(ramp, 0), 1);
+    return r;
+})",
+                     "glesf", "main_f");
+    ASSERT_TRUE(l->ok()) << l->diagnostics;
+    Module& m = *l->module;
+    Instruction* ramp = globalNamed(m, "ramp");
+    Instruction* depth = globalNamed(m, "depth");
+    Instruction* rs = globalNamed(m, "rs");
+    ASSERT_TRUE(ramp && depth && rs);
+    ASSERT_EQ(m.structs().size(), 1u);
+    const Type* ramps = m.structs()[0];
+    const Type* s1 = ramp->type()->element();
+    std::string lowered = l->text();
+    EXPECT_NE(lowered.find("%ramp = var uniform sampler1D @cgname(\"ramp\")\n"
+                           "%depth = var uniform sampler1D @cgname(\"depth\")\n"
+                           "%rs = var uniform Ramps @cgname(\"rs\")\n"),
+              std::string::npos)
+        << lowered;
+    EXPECT_EQ(function(lowered, "look"), R"(func look(%s: sampler1D, %t: float2) -> float4 {
+  %1:float4 = builtin tex1Dproj#0 %s, %t
+  return %1
+}
+)");
+    EXPECT_EQ(function(lowered, "main_f"), R"(func main_f(%a.1: float4) -> float4 {
+  %1:float = swizzle %a.1 .x
+  %x = var function float, %1
+  %2:sampler1D = load %ramp
+  %3:float = load %x
+  %4:float4 = builtin tex1D#0 %2, %3
+  %r = var function float4, %4
+  %5:sampler1D = load %ramp
+  %6:float2 = swizzle %a.1 .xy
+  %7:float4 = call look(%5, %6)
+  %8:float4 = load %r
+  %9:float4 = add %8, %7
+  store %r, %9
+  %10:ptr<uniform, sampler1D> = access %rs, 0i
+  %11:sampler1D = load %10
+  %12:float = load %x
+  %13:float = swizzle %a.1 .y
+  %14:float = swizzle %a.1 .z
+  %15:float4 = builtin tex1D#2 %11, %12, %13, %14
+  %16:float4 = load %r
+  %17:float4 = add %16, %15
+  store %r, %17
+  %18:sampler1D = load %depth
+  %19:float3 = swizzle %a.1 .xyz
+  %20:float4 = builtin tex1Dproj#1 %18, %19
+  %21:float4 = load %r
+  %22:float4 = add %21, %20
+  store %r, %22
+  %23:sampler1D = load %ramp
+  %24:float4 = builtin tex1Dlod#0 %23, %a.1
+  %25:float4 = load %r
+  %26:float4 = add %25, %24
+  store %r, %26
+  %27:sampler1D = load %depth
+  %28:float4 = builtin tex1Dcmpbias#0 %27, %a.1
+  %29:float4 = load %r
+  %30:float4 = add %29, %28
+  store %r, %30
+  %31:sampler1D = load %ramp
+  %32:int4 = convert %a.1
+  %33:int4 = construct %32
+  %34:float4 = builtin tex1Dfetch#0 %31, %33
+  %35:float4 = load %r
+  %36:float4 = add %35, %34
+  store %r, %36
+  %37:sampler1D = load %ramp
+  %38:int3 = builtin tex1Dsize#0 %37, 0i
+  %39:float3 = convert %38
+  %40:float4 = construct %39, 1.0f
+  %41:float4 = load %r
+  %42:float4 = add %41, %40
+  store %r, %42
+  %43:float4 = load %r
+  return %43
+}
+)");
+
     ASSERT_TRUE(passes::ShadowSamplers(m)); // depth: sampler1D, shadow
+    std::string before = l->text();
     std::map<const Instruction*, const Type*> cgTypes;
     passes::Sampler1DAs2DConfig config;
     config.cgTypes = &cgTypes;
     EXPECT_TRUE(passes::Sampler1DAs2D(m, config));
-    EXPECT_VALID(m);
-    EXPECT_EQ(printModule(m), "stage fragment\n"
-                              "\n"
-                              // The old struct stays in the module's list, unused.
-                              "struct Ramps { sampler1D warm; float k; }\n"
-                              "struct Ramps { sampler2D warm; float k; }\n"
-                              "\n"
-                              "%ramp = var uniform sampler2D @cgname(\"ramp\")\n"
-                              "%depth = var uniform sampler2D @cgname(\"depth\")\n"
-                              "%rs = var uniform Ramps @cgname(\"rs\")\n"
-                              "%in_TEXCOORD0 = var in float4 @semantic(TEXCOORD0) @location(0)\n"
-                              "%out_COLOR0 = var out float4 @semantic(COLOR0) @location(0)\n"
-                              "\n"
-                              // tex1Dproj(s, (x, q)): (x, 0.5 * q, q).
-                              "func look(%s: sampler2D, %t: float2) -> float4 {\n"
-                              "  %1:float = swizzle %t .x\n"
-                              "  %2:float = swizzle %t .y\n"
-                              "  %3:float = mul 0.5f, %2\n"
-                              "  %4:float3 = construct %1, %3, %2\n"
-                              "  %5:float4 = builtin tex2Dproj#0 %s, %4\n"
-                              "  return %5\n"
-                              "}\n"
-                              "\n"
-                              "func main() -> void {\n"
-                              "  %1:float4 = load %in_TEXCOORD0\n"
-                              "  %2:float = swizzle %1 .x\n"
-                              "  %3:sampler2D = load %ramp\n"
-                              // tex1D(ramp, x): tex2D(ramp, (x, 0.5)).
-                              "  %4:float2 = construct %2, 0.5f\n"
-                              "  %5:float4 = builtin tex2D#0 %3, %4\n"
-                              "  %6:sampler2D = load %ramp\n"
-                              "  %7:float2 = swizzle %1 .xy\n"
-                              "  %8:float4 = call look(%6, %7)\n"
-                              "  %9:float4 = add %5, %8\n"
-                              "  %10:ptr<uniform, sampler2D> = access %rs, 0i\n"
-                              "  %11:sampler2D = load %10\n"
-                              "  %12:float = swizzle %1 .y\n"
-                              "  %13:float = swizzle %1 .z\n"
-                              // tex1D(warm, x, dx, dy): the derivatives (d, 0).
-                              "  %14:float2 = construct %2, 0.5f\n"
-                              "  %15:float2 = construct %12, 0.0f\n"
-                              "  %16:float2 = construct %13, 0.0f\n"
-                              "  %17:float4 = builtin tex2D#2 %11, %14, %15, %16\n"
-                              "  %18:float4 = add %9, %17\n"
-                              "  %19:sampler2D = load %depth\n"
-                              "  %20:float3 = swizzle %1 .xyz\n"
-                              // tex1Dproj(depth, (x, c, q)): (x, 0.5 * q, c, q), still comparing.
-                              "  %21:float = swizzle %20 .x\n"
-                              "  %22:float = swizzle %20 .z\n"
-                              "  %23:float = mul 0.5f, %22\n"
-                              "  %24:float = swizzle %20 .y\n"
-                              "  %25:float4 = construct %21, %23, %24, %22\n"
-                              "  %26:float4 = builtin tex2Dproj#1 %19, %25\n"
-                              "  %27:float4 = add %18, %26\n"
-                              "  %28:sampler2D = load %ramp\n"
-                              // tex1Dlod: (x, 0.5, z, w).
-                              "  %29:float = swizzle %1 .x\n"
-                              "  %30:float = swizzle %1 .z\n"
-                              "  %31:float = swizzle %1 .w\n"
-                              "  %32:float4 = construct %29, 0.5f, %30, %31\n"
-                              "  %33:float4 = builtin tex2Dlod#0 %28, %32\n"
-                              "  %34:float4 = add %27, %33\n"
-                              "  %35:sampler2D = load %depth\n"
-                              // tex1Dcmpbias: (x, 0.5, compare, bias).
-                              "  %36:float = swizzle %1 .x\n"
-                              "  %37:float = swizzle %1 .y\n"
-                              "  %38:float = swizzle %1 .w\n"
-                              "  %39:float4 = construct %36, 0.5f, %37, %38\n"
-                              "  %40:float4 = builtin tex2Dcmpbias#0 %35, %39\n"
-                              "  %41:float4 = add %34, %40\n"
-                              "  %42:sampler2D = load %ramp\n"
-                              "  %43:int4 = convert %1\n"
-                              // tex1Dfetch: row 0, level in .w.
-                              "  %44:int = swizzle %43 .x\n"
-                              "  %45:int = swizzle %43 .z\n"
-                              "  %46:int = swizzle %43 .w\n"
-                              "  %47:int4 = construct %44, 0i, %45, %46\n"
-                              "  %48:float4 = builtin tex2Dfetch#0 %42, %47\n"
-                              "  %49:float4 = add %41, %48\n"
-                              "  %50:sampler2D = load %ramp\n"
-                              // tex1Dsize: .y and .z stay 0 (the 2D query's .y is the height, 1).
-                              "  %51:int3 = builtin tex2Dsize#0 %50, 0i\n"
-                              "  %52:int = swizzle %51 .x\n"
-                              "  %53:int3 = construct %52, 0i, 0i\n"
-                              "  %54:float3 = convert %53\n"
-                              "  %55:float4 = construct %54, 1.0f\n"
-                              "  %56:float4 = add %49, %55\n"
-                              "  store %out_COLOR0, %56\n"
-                              "  return\n"
-                              "}\n"
-                              "\n"
-                              "entry main\n");
+    EXPECT_EQ(l->verifierErrors(), "");
+    std::string after = l->text();
+    // The old struct stays in the module's list, unused.
+    EXPECT_NE(after.find("struct Ramps { sampler1D warm; float k; }\n"
+                         "struct Ramps { sampler2D warm; float k; }\n"),
+              std::string::npos)
+        << after;
+    EXPECT_NE(after.find("%ramp = var uniform sampler2D @cgname(\"ramp\")\n"
+                         "%depth = var uniform sampler2D @cgname(\"depth\")\n"
+                         "%rs = var uniform Ramps @cgname(\"rs\")\n"),
+              std::string::npos)
+        << after;
+    EXPECT_EQ(after.find("sampler1D %"), std::string::npos) << after;
+    // tex1Dproj(s, (x, q)): (x, 0.5 * q, q).
+    EXPECT_EQ(function(after, "look"), R"(func look(%s: sampler2D, %t: float2) -> float4 {
+  %1:float = swizzle %t .x
+  %2:float = swizzle %t .y
+  %3:float = mul 0.5f, %2
+  %4:float3 = construct %1, %3, %2
+  %5:float4 = builtin tex2Dproj#0 %s, %4
+  return %5
+}
+)");
+    // tex1D(ramp, x): tex2D(ramp, (x, 0.5)); tex1D(warm, x, dx, dy): the derivatives (d, 0);
+    // tex1Dproj(depth, (x, c, q)): (x, 0.5 * q, c, q), still comparing; tex1Dlod:
+    // (x, 0.5, z, w); tex1Dcmpbias: (x, 0.5, compare, bias); tex1Dfetch: row 0, level in .w;
+    // tex1Dsize: .y and .z stay 0 (the 2D query's .y is the height, 1).
+    EXPECT_EQ(function(after, "main_f"), R"(func main_f(%a.1: float4) -> float4 {
+  %1:float = swizzle %a.1 .x
+  %x = var function float, %1
+  %2:sampler2D = load %ramp
+  %3:float = load %x
+  %4:float2 = construct %3, 0.5f
+  %5:float4 = builtin tex2D#0 %2, %4
+  %r = var function float4, %5
+  %6:sampler2D = load %ramp
+  %7:float2 = swizzle %a.1 .xy
+  %8:float4 = call look(%6, %7)
+  %9:float4 = load %r
+  %10:float4 = add %9, %8
+  store %r, %10
+  %11:ptr<uniform, sampler2D> = access %rs, 0i
+  %12:sampler2D = load %11
+  %13:float = load %x
+  %14:float = swizzle %a.1 .y
+  %15:float = swizzle %a.1 .z
+  %16:float2 = construct %13, 0.5f
+  %17:float2 = construct %14, 0.0f
+  %18:float2 = construct %15, 0.0f
+  %19:float4 = builtin tex2D#2 %12, %16, %17, %18
+  %20:float4 = load %r
+  %21:float4 = add %20, %19
+  store %r, %21
+  %22:sampler2D = load %depth
+  %23:float3 = swizzle %a.1 .xyz
+  %24:float = swizzle %23 .x
+  %25:float = swizzle %23 .z
+  %26:float = mul 0.5f, %25
+  %27:float = swizzle %23 .y
+  %28:float4 = construct %24, %26, %27, %25
+  %29:float4 = builtin tex2Dproj#1 %22, %28
+  %30:float4 = load %r
+  %31:float4 = add %30, %29
+  store %r, %31
+  %32:sampler2D = load %ramp
+  %33:float = swizzle %a.1 .x
+  %34:float = swizzle %a.1 .z
+  %35:float = swizzle %a.1 .w
+  %36:float4 = construct %33, 0.5f, %34, %35
+  %37:float4 = builtin tex2Dlod#0 %32, %36
+  %38:float4 = load %r
+  %39:float4 = add %38, %37
+  store %r, %39
+  %40:sampler2D = load %depth
+  %41:float = swizzle %a.1 .x
+  %42:float = swizzle %a.1 .y
+  %43:float = swizzle %a.1 .w
+  %44:float4 = construct %41, 0.5f, %42, %43
+  %45:float4 = builtin tex2Dcmpbias#0 %40, %44
+  %46:float4 = load %r
+  %47:float4 = add %46, %45
+  store %r, %47
+  %48:sampler2D = load %ramp
+  %49:int4 = convert %a.1
+  %50:int4 = construct %49
+  %51:int = swizzle %50 .x
+  %52:int = swizzle %50 .z
+  %53:int = swizzle %50 .w
+  %54:int4 = construct %51, 0i, %52, %53
+  %55:float4 = builtin tex2Dfetch#0 %48, %54
+  %56:float4 = load %r
+  %57:float4 = add %56, %55
+  store %r, %57
+  %58:sampler2D = load %ramp
+  %59:int3 = builtin tex2Dsize#0 %58, 0i
+  %60:int = swizzle %59 .x
+  %61:int3 = construct %60, 0i, 0i
+  %62:float3 = convert %61
+  %63:float4 = construct %62, 1.0f
+  %64:float4 = load %r
+  %65:float4 = add %64, %63
+  store %r, %65
+  %66:float4 = load %r
+  return %66
+}
+)");
+    EXPECT_EQ(function(after, "main"), function(before, "main"));
     EXPECT_TRUE(depth->type()->element()->isShadowSampler());
     EXPECT_FALSE(ramp->type()->element()->isShadowSampler());
     ASSERT_EQ(cgTypes.size(), 3u);
@@ -172,76 +240,70 @@ TEST(IrPasses, Sampler1DAs2DReadsATextureOfHeightOneAtItsRowCentre) {
     EXPECT_EQ(m.globals().front(), ramp); // retyped in place: handles and order kept
     EXPECT_EQ(ramp->uniform().cgName, "ramp");
     EXPECT_FALSE(passes::Sampler1DAs2D(m)); // nothing left to rewrite
+    EXPECT_EQ(l->text(), after);
 }
 
 // With `arrays` (GLSL ES 3.00) sampler1DARRAY becomes sampler2DArray, the layer after v = 0.5;
 // without, 1D array samplers are left alone.
 TEST(IrPasses, Sampler1DAs2DMakesOneDArraysTwoDArraysOnRequest) {
-    auto build = [](Module& m) {
-        TypeTable& T = m.types();
-        const Type* s1a = T.sampler(SamplerDim::Dim1DArray);
-        const Type* f4 = T.vector(SK::Float, 4);
-        Instruction* layers = m.addGlobal("layers", s1a, AddressSpace::Uniform);
-        m.uniformOf(layers).cgName = "layers";
-        Instruction* in = interfaceVar(m, "in_TEXCOORD0", f4, AddressSpace::Input, "TEXCOORD0", 0);
-        Instruction* out = interfaceVar(m, "out_COLOR0", f4, AddressSpace::Output, "COLOR0", 0);
-        Function* main = m.createFunction("main", T.voidType(), {}, {});
-        m.setEntryPoint(main);
-        Builder b(m);
-        b.setInsertBlock(main->body());
-        Value* a = b.load(in);
-        // tex1DARRAYproj(s, (x, layer, compare, q)) and tex1DARRAYsize(s, 0).
-        Value* p = b.builtin(BuiltinFn::Tex1DArrayProj, 1, f4, {b.load(layers), a});
-        Value* size = b.builtin(BuiltinFn::Tex1DArraySize, 0, T.vector(SK::Int, 3),
-                                {b.load(layers), b.constInt(0)});
-        b.store(out, b.binary(BinaryOp::Add, f4, p,
-                              b.construct(
-                                  f4, {b.convert(T.vector(SK::Float, 3), size), b.constFloat(0)})));
-        b.ret();
-    };
-    Module plain(Stage::Fragment);
-    build(plain);
-    EXPECT_FALSE(passes::Sampler1DAs2D(plain)); // ES 1.00: refused by the GLSL check instead
+    const char* source = R"(uniform sampler1DARRAY layers;
+float4 main_f(float4 a : TEXCOORD0) : COLOR
+{
+    return tex1DARRAYproj(layers, a) + float4(tex1DARRAYsize(layers, 0), 0);
+})";
+    auto plain = lowerCg(source, "glesf", "main_f");
+    ASSERT_TRUE(plain->ok()) << plain->diagnostics;
+    std::string lowered = plain->text();
+    EXPECT_EQ(function(lowered, "main_f"), R"(func main_f(%a.1: float4) -> float4 {
+  %1:sampler1DARRAY = load %layers
+  %2:float4 = builtin tex1DARRAYproj#1 %1, %a.1
+  %3:sampler1DARRAY = load %layers
+  %4:int3 = builtin tex1DARRAYsize#0 %3, 0i
+  %5:float3 = convert %4
+  %6:float4 = construct %5, 0.0f
+  %7:float4 = add %2, %6
+  return %7
+}
+)");
+    passes::ShadowSamplers(*plain->module);
+    std::string before = plain->text();
+    EXPECT_FALSE(passes::Sampler1DAs2D(*plain->module)); // ES 1.00: refused by the GLSL check
+    EXPECT_EQ(plain->text(), before);
 
-    Module m(Stage::Fragment);
-    build(m);
+    auto l = lowerCg(source, "glesf", "main_f");
+    ASSERT_TRUE(l->ok()) << l->diagnostics;
+    passes::ShadowSamplers(*l->module);
     passes::Sampler1DAs2DConfig config;
     config.arrays = true;
-    EXPECT_TRUE(passes::Sampler1DAs2D(m, config));
-    EXPECT_VALID(m);
-    EXPECT_EQ(printModule(m),
-              "stage fragment\n"
-              "\n"
-              "%layers = var uniform sampler2DARRAY @cgname(\"layers\")\n"
-              "%in_TEXCOORD0 = var in float4 @semantic(TEXCOORD0) @location(0)\n"
-              "%out_COLOR0 = var out float4 @semantic(COLOR0) @location(0)\n"
-              "\n"
-              "func main() -> void {\n"
-              "  %1:float4 = load %in_TEXCOORD0\n"
-              "  %2:sampler2DARRAY = load %layers\n"
-              // No projective compare of 2D arrays: x / q, 0.5, the layer, compare / q.
-              "  %3:float = swizzle %1 .x\n"
-              "  %4:float = swizzle %1 .w\n"
-              "  %5:float = div %3, %4\n"
-              "  %6:float = swizzle %1 .y\n"
-              "  %7:float = swizzle %1 .z\n"
-              "  %8:float = div %7, %4\n"
-              "  %9:float4 = construct %5, 0.5f, %6, %8\n"
-              "  %10:float4 = builtin tex2DARRAY#1 %2, %9\n"
-              "  %11:sampler2DARRAY = load %layers\n"
-              // (width, layers, 0) from (width, 1, layers).
-              "  %12:int3 = builtin tex2DARRAYsize#0 %11, 0i\n"
-              "  %13:int = swizzle %12 .x\n"
-              "  %14:int = swizzle %12 .z\n"
-              "  %15:int3 = construct %13, %14, 0i\n"
-              "  %16:float3 = convert %15\n"
-              "  %17:float4 = construct %16, 0.0f\n"
-              "  %18:float4 = add %10, %17\n"
-              "  store %out_COLOR0, %18\n"
-              "  return\n"
-              "}\n"
-              "\n"
-              "entry main\n");
+    EXPECT_TRUE(passes::Sampler1DAs2D(*l->module, config));
+    EXPECT_EQ(l->verifierErrors(), "");
+    std::string after = l->text();
+    EXPECT_NE(after.find("%layers = var uniform sampler2DARRAY @cgname(\"layers\")\n"),
+              std::string::npos)
+        << after;
+    // No projective compare of 2D arrays: x / q, 0.5, the layer, compare / q; the size is
+    // (width, layers, 0) from (width, 1, layers).
+    EXPECT_EQ(function(after, "main_f"), R"(func main_f(%a.1: float4) -> float4 {
+  %1:sampler2DARRAY = load %layers
+  %2:float = swizzle %a.1 .x
+  %3:float = swizzle %a.1 .w
+  %4:float = div %2, %3
+  %5:float = swizzle %a.1 .y
+  %6:float = swizzle %a.1 .z
+  %7:float = div %6, %3
+  %8:float4 = construct %4, 0.5f, %5, %7
+  %9:float4 = builtin tex2DARRAY#1 %1, %8
+  %10:sampler2DARRAY = load %layers
+  %11:int3 = builtin tex2DARRAYsize#0 %10, 0i
+  %12:int = swizzle %11 .x
+  %13:int = swizzle %11 .z
+  %14:int3 = construct %12, %13, 0i
+  %15:float3 = convert %14
+  %16:float4 = construct %15, 0.0f
+  %17:float4 = add %9, %16
+  return %17
+}
+)");
 }
 
 } // namespace
