@@ -1,267 +1,249 @@
-// WidenVaryings (ir/passes/widen_varyings.h).
-// The test builds a module the way lowering does, runs the pass and compares the printed module
-// (src/ir/printer.cpp's text form) before and after; every result is also run through the
-// verifier. Split from the former ir_passes_test.cpp: one file per pass.
+// WidenVaryings (ir/passes/widen_varyings.h): Cg snippets lowered to IR, the pass run alone
+// (scalarFog as the GLSL backend sets it for the fixed-function interface), the printed module
+// compared before and after, and the result verified. One test builds its IR by hand (see its
+// comment): lowering never writes a stage output piecewise.
 #include "ir/ir.h"
 #include "ir/passes/widen_varyings.h"
 #include "ir/printer.h"
-#include "ir/verifier.h"
 #include "ir_fixtures.h"
+#include "ir_function_text.h"
+#include "ir_lookup.h"
+#include "lower_cg.h"
 
 #include <gtest/gtest.h>
 
 #include <string>
-#include <vector>
 
 namespace cgc::ir {
 namespace {
 
 using SK = ScalarKind;
+using test::globalNamed;
 using test::interfaceVar;
-
-// The Bank BRDF vertex program's interface: float4 POSITION in, float4 POSITION and
-// float3 TEXCOORD0 out, written through the Cg entry's out parameters.
-struct VertexFixture {
-    Module m{Stage::Vertex};
-    Instruction* outTex = nullptr;
-    VertexFixture() {
-        TypeTable& T = m.types();
-        const Type* f3 = T.vector(SK::Float, 3);
-        const Type* f4 = T.vector(SK::Float, 4);
-        Instruction* inPos = interfaceVar(m, "in_POSITION", f4, AddressSpace::Input, "POSITION", 0);
-        Instruction* outPos = interfaceVar(m, "out_POSITION", f4, AddressSpace::Output, "POSITION",
-                                           -1, BuiltinVar::Position);
-        outTex = interfaceVar(m, "out_TEXCOORD0", f3, AddressSpace::Output, "TEXCOORD0", 2);
-        Function* mainV =
-            m.createFunction("main_v", T.voidType(),
-                             {{f4, ParamDirection::In},
-                              {T.pointer(f4, AddressSpace::Function), ParamDirection::Out},
-                              {T.pointer(f3, AddressSpace::Function), ParamDirection::Out}},
-                             {"position", "oPosition", "worldPos"});
-        Builder b(m);
-        b.setInsertBlock(mainV->body());
-        b.store(mainV->params()[1], mainV->params()[0]);
-        b.store(mainV->params()[2], b.swizzle(mainV->params()[0], {0, 1, 2}));
-        b.ret();
-        Function* main = m.createFunction("main", T.voidType(), {}, {});
-        m.setEntryPoint(main);
-        b.setInsertBlock(main->body());
-        Instruction* oPos = b.var("oPosition", f4);
-        Instruction* wp = b.var("worldPos", f3);
-        b.call(mainV, {b.load(inPos), oPos, wp});
-        b.store(outPos, b.load(oPos));
-        b.store(outTex, b.load(wp));
-        b.ret();
-    }
-};
-
-const char* const kVertexCgEntry =
-    "func main_v(%position: float4, %oPosition: ptr<function, float4> out, %worldPos: "
-    "ptr<function, float3> out) -> void {\n"
-    "  store %oPosition, %position\n"
-    "  %1:float3 = swizzle %position .xyz\n"
-    "  store %worldPos, %1\n"
-    "  return\n"
-    "}\n";
+using test::lowerCg;
+const auto function = test::functionText;
 
 TEST(IrPasses, WidenVaryingsPadsVertexOutputs) {
-    VertexFixture f;
-    EXPECT_VALID(f.m);
-    EXPECT_EQ(printModule(f.m),
-              std::string("stage vertex\n"
-                          "\n"
-                          "%in_POSITION = var in float4 @semantic(POSITION) @location(0)\n"
-                          "%out_POSITION = var out float4 @builtin(position) @semantic(POSITION)\n"
-                          "%out_TEXCOORD0 = var out float3 @semantic(TEXCOORD0) @location(2)\n"
-                          "\n") +
-                  kVertexCgEntry +
-                  "\n"
-                  "func main() -> void {\n"
-                  "  %oPosition = var function float4\n"
-                  "  %worldPos = var function float3\n"
-                  "  %1:float4 = load %in_POSITION\n"
-                  "  call main_v(%1, %oPosition, %worldPos)\n"
-                  "  %2:float4 = load %oPosition\n"
-                  "  store %out_POSITION, %2\n"
-                  "  %3:float3 = load %worldPos\n"
-                  "  store %out_TEXCOORD0, %3\n"
-                  "  return\n"
-                  "}\n"
-                  "\n"
-                  "entry main\n");
+    // The Bank BRDF vertex program's interface: float4 POSITION in, float4 POSITION and float3
+    // TEXCOORD0 out, written through the Cg entry's out parameters.
+    auto l = lowerCg(R"(void main_v(float4 position : POSITION, out float4 oPosition : POSITION,
+            out float3 worldPos : TEXCOORD0)
+{
+    oPosition = position;
+    worldPos = position.xyz;
+})",
+                     "glslv", "main_v");
+    ASSERT_TRUE(l->ok()) << l->diagnostics;
+    Module& m = *l->module;
+    std::string before = l->text();
+    EXPECT_NE(before.find("%position = var in float4 @semantic(POSITION) @location(0)\n"
+                          "%oPosition = var out float4 @builtin(position) @semantic(POSITION)\n"
+                          "%worldPos = var out float3 @semantic(TEXCOORD0) @location(2)\n"),
+              std::string::npos)
+        << before;
+    EXPECT_EQ(function(before, "main"), R"(func main() -> void {
+  %1:float4 = load %position
+  %oPosition.1 = var function float4
+  %worldPos.1 = var function float3
+  call main_v(%1, %oPosition.1, %worldPos.1)
+  %2:float4 = load %oPosition.1
+  store %oPosition, %2
+  %3:float3 = load %worldPos.1
+  store %worldPos, %3
+  return
+}
+)");
+    Instruction* worldPos = globalNamed(m, "worldPos");
+    ASSERT_NE(worldPos, nullptr);
 
     passes::GlobalReplacements replaced;
     passes::WidenVaryingsConfig config;
     config.replaced = &replaced;
-    EXPECT_TRUE(passes::WidenVaryings(f.m, config));
-    EXPECT_VALID(f.m);
-    // The float3 varying is now a float4 written as float4(v, 1); the builtin POSITION
-    // output and the float4 input are untouched; the Cg entry is copied unchanged.
-    EXPECT_EQ(printModule(f.m),
-              std::string("stage vertex\n"
-                          "\n"
-                          "%in_POSITION = var in float4 @semantic(POSITION) @location(0)\n"
-                          "%out_POSITION = var out float4 @builtin(position) @semantic(POSITION)\n"
-                          "%out_TEXCOORD0 = var out float4 @semantic(TEXCOORD0) @location(2)\n"
-                          "\n") +
-                  kVertexCgEntry +
-                  "\n"
-                  "func main() -> void {\n"
-                  "  %oPosition = var function float4\n"
-                  "  %worldPos = var function float3\n"
-                  "  %1:float4 = load %in_POSITION\n"
-                  "  call main_v(%1, %oPosition, %worldPos)\n"
-                  "  %2:float4 = load %oPosition\n"
-                  "  store %out_POSITION, %2\n"
-                  "  %3:float3 = load %worldPos\n"
-                  "  %4:float4 = construct %3, 1.0f\n"
-                  "  store %out_TEXCOORD0, %4\n"
-                  "  return\n"
-                  "}\n"
-                  "\n"
-                  "entry main\n");
+    EXPECT_TRUE(passes::WidenVaryings(m, config));
+    EXPECT_EQ(l->verifierErrors(), "");
+    std::string after = l->text();
+    // The float3 varying is now a float4 written as float4(v, 1); the builtin POSITION output
+    // and the float4 input are untouched; the Cg entry is copied unchanged.
+    EXPECT_NE(after.find("%position = var in float4 @semantic(POSITION) @location(0)\n"
+                         "%oPosition = var out float4 @builtin(position) @semantic(POSITION)\n"
+                         "%worldPos = var out float4 @semantic(TEXCOORD0) @location(2)\n"),
+              std::string::npos)
+        << after;
+    EXPECT_EQ(function(after, "main"), R"(func main() -> void {
+  %1:float4 = load %position
+  %oPosition.1 = var function float4
+  %worldPos.1 = var function float3
+  call main_v(%1, %oPosition.1, %worldPos.1)
+  %2:float4 = load %oPosition.1
+  store %oPosition, %2
+  %3:float3 = load %worldPos.1
+  %4:float4 = construct %3, 1.0f
+  store %worldPos, %4
+  return
+}
+)");
+    EXPECT_EQ(function(after, "main_v"), function(before, "main_v"));
     ASSERT_EQ(replaced.size(), 1u);
-    EXPECT_EQ(replaced.begin()->first, f.outTex);
+    EXPECT_EQ(replaced.begin()->first, worldPos);
     EXPECT_EQ(replaced.begin()->second->interface().semantic, "TEXCOORD0");
     EXPECT_EQ(replaced.begin()->second->interface().location, 2);
-    EXPECT_TRUE(f.m.entryPoint() != nullptr);
-    EXPECT_EQ(f.m.functions().size(), 2u);
+    EXPECT_TRUE(m.entryPoint() != nullptr);
+    EXPECT_EQ(m.functions().size(), 2u);
 
     // Running it again changes nothing.
-    EXPECT_FALSE(passes::WidenVaryings(f.m));
+    EXPECT_FALSE(passes::WidenVaryings(m));
+    EXPECT_EQ(l->text(), after);
 }
 
 TEST(IrPasses, WidenVaryingsPadsWithZeroZeroOne) {
-    // float2 and float varyings get (0, 1) and (0, 0, 1) as the missing components.
-    Module m(Stage::Vertex);
-    TypeTable& T = m.types();
-    Instruction* c0 =
-        interfaceVar(m, "out_COLOR0", T.floatType(), AddressSpace::Output, "COLOR0", 0);
-    Instruction* t1 = interfaceVar(m, "out_TEXCOORD1", T.vector(SK::Half, 2), AddressSpace::Output,
-                                   "TEXCOORD1", 3);
-    Function* main = m.createFunction("main", T.voidType(), {}, {});
-    m.setEntryPoint(main);
-    Builder b(m);
-    b.setInsertBlock(main->body());
-    b.store(c0, b.constFloat(0.5));
-    b.store(t1, m.constant(T.vector(SK::Half, 2), {0.25, 0.75}));
-    b.ret();
-    EXPECT_TRUE(passes::WidenVaryings(m));
-    EXPECT_VALID(m);
-    EXPECT_EQ(printFunction(*m.entryPoint()),
-              "func main() -> void {\n"
-              "  %1:float4 = construct 0.5f, 0.0f, 0.0f, 1.0f\n"
-              "  store %out_COLOR0, %1\n"
-              "  %2:half4 = construct half2(0.25, 0.75), 0.0h, 1.0h\n"
-              "  store %out_TEXCOORD1, %2\n"
-              "  return\n"
-              "}\n");
+    // float and half2 varyings get (0, 0, 1) and (0, 1) as the missing components.
+    auto l = lowerCg(R"(void main_v(float4 p : POSITION, out float4 oPos : POSITION,
+            out float c : COLOR0, out half2 t : TEXCOORD1)
+{
+    oPos = p;
+    c = 0.5;
+    t = half2(0.25, 0.75);
+})",
+                     "glslv", "main_v");
+    ASSERT_TRUE(l->ok()) << l->diagnostics;
+    EXPECT_TRUE(passes::WidenVaryings(*l->module));
+    EXPECT_EQ(l->verifierErrors(), "");
+    std::string after = l->text();
+    EXPECT_NE(after.find("%c = var out float4 @semantic(COLOR0) @location(0)\n"
+                         "%t = var out half4 @semantic(TEXCOORD1) @location(3)\n"),
+              std::string::npos)
+        << after;
+    EXPECT_EQ(function(after, "main"), R"(func main() -> void {
+  %1:float4 = load %p
+  %oPos.1 = var function float4
+  %c.1 = var function float
+  %t.1 = var function half2
+  call main_v(%1, %oPos.1, %c.1, %t.1)
+  %2:float4 = load %oPos.1
+  store %oPos, %2
+  %3:float = load %c.1
+  %4:float4 = construct %3, 0.0f, 0.0f, 1.0f
+  store %c, %4
+  %5:half2 = load %t.1
+  %6:half4 = construct %5, 0.0h, 1.0h
+  store %t, %6
+  return
+}
+)");
 }
 
 TEST(IrPasses, WidenVaryingsReadsFirstComponentsInFragmentPrograms) {
-    // float4 position : TEXCOORD0 is left alone; float3 normal : TEXCOORD1 reads .xyz of
-    // a float4; WPOS (a builtin) and the COLOR output (not a varying) are left alone.
-    Module m(Stage::Fragment);
-    TypeTable& T = m.types();
-    const Type* f3 = T.vector(SK::Float, 3);
-    const Type* f4 = T.vector(SK::Float, 4);
-    Instruction* t0 = interfaceVar(m, "in_TEXCOORD0", f4, AddressSpace::Input, "TEXCOORD0", 2);
-    Instruction* t1 = interfaceVar(m, "in_TEXCOORD1", f3, AddressSpace::Input, "TEXCOORD1", 3);
-    Instruction* wpos = interfaceVar(m, "in_WPOS", T.vector(SK::Float, 2), AddressSpace::Input,
-                                     "WPOS", -1, BuiltinVar::FragCoord);
-    Instruction* col = interfaceVar(m, "out_COLOR0", f3, AddressSpace::Output, "COLOR0", 0);
-    Function* main = m.createFunction("main", T.voidType(), {}, {});
-    m.setEntryPoint(main);
-    Builder b(m);
-    b.setInsertBlock(main->body());
-    Value* p = b.swizzle(b.load(t0), {0, 1, 2});
-    Value* n = b.load(t1);
-    Value* w = b.swizzle(b.load(wpos), {0, 0, 1});
-    Value* sum = b.binary(BinaryOp::Add, f3, b.binary(BinaryOp::Add, f3, p, n), w);
-    b.store(col, sum);
-    b.ret();
-    std::string before = printFunction(*m.entryPoint());
-    EXPECT_EQ(before, "func main() -> void {\n"
-                      "  %1:float4 = load %in_TEXCOORD0\n"
-                      "  %2:float3 = swizzle %1 .xyz\n"
-                      "  %3:float3 = load %in_TEXCOORD1\n"
-                      "  %4:float2 = load %in_WPOS\n"
-                      "  %5:float3 = swizzle %4 .xxy\n"
-                      "  %6:float3 = add %2, %3\n"
-                      "  %7:float3 = add %6, %5\n"
-                      "  store %out_COLOR0, %7\n"
-                      "  return\n"
-                      "}\n");
-    EXPECT_TRUE(passes::WidenVaryings(m));
-    EXPECT_VALID(m);
-    EXPECT_EQ(printFunction(*m.entryPoint()), "func main() -> void {\n"
-                                              "  %1:float4 = load %in_TEXCOORD0\n"
-                                              "  %2:float3 = swizzle %1 .xyz\n"
-                                              "  %3:float4 = load %in_TEXCOORD1\n"
-                                              "  %4:float3 = swizzle %3 .xyz\n"
-                                              "  %5:float2 = load %in_WPOS\n"
-                                              "  %6:float3 = swizzle %5 .xxy\n"
-                                              "  %7:float3 = add %2, %4\n"
-                                              "  %8:float3 = add %7, %6\n"
-                                              "  store %out_COLOR0, %8\n"
-                                              "  return\n"
-                                              "}\n");
+    // float4 position : TEXCOORD0 is left alone; float3 normal : TEXCOORD1 reads .xyz of a
+    // float4; WPOS (a builtin) and the COLOR output (not a varying) are left alone.
+    auto l = lowerCg(R"(float3 main_f(float4 position : TEXCOORD0, float3 normal : TEXCOORD1,
+              float2 wpos : WPOS) : COLOR
+{
+    return position.xyz + normal + wpos.xxy;
+})",
+                     "glslf", "main_f");
+    ASSERT_TRUE(l->ok()) << l->diagnostics;
+    Module& m = *l->module;
+    std::string before = l->text();
+    EXPECT_EQ(function(before, "main"), R"(func main() -> void {
+  %1:float4 = load %position
+  %2:float3 = load %normal
+  %3:float4 = load %wpos
+  %4:float2 = swizzle %3 .xy
+  %5:float3 = call main_f(%1, %2, %4)
+  store %main_f_result, %5
+  return
+}
+)");
+    Instruction* normal = globalNamed(m, "normal");
+    ASSERT_NE(normal, nullptr);
+    passes::GlobalReplacements replaced;
+    passes::WidenVaryingsConfig config;
+    config.replaced = &replaced;
+    EXPECT_TRUE(passes::WidenVaryings(m, config));
+    EXPECT_EQ(l->verifierErrors(), "");
+    std::string after = l->text();
+    EXPECT_EQ(function(after, "main"), R"(func main() -> void {
+  %1:float4 = load %position
+  %2:float4 = load %normal
+  %3:float3 = swizzle %2 .xyz
+  %4:float4 = load %wpos
+  %5:float2 = swizzle %4 .xy
+  %6:float3 = call main_f(%1, %3, %5)
+  store %main_f_result, %6
+  return
+}
+)");
+    EXPECT_EQ(function(after, "main_f"), function(before, "main_f"));
+    for (const char* kept : {"%position = var in float4 @semantic(TEXCOORD0) @location(2)\n",
+                             "%wpos = var in float4 @builtin(frag_coord) @semantic(WPOS)\n",
+                             "%main_f_result = var out float3 @semantic(COLOR0) @location(0)\n"})
+        EXPECT_NE(after.find(kept), std::string::npos) << kept << after;
+    EXPECT_NE(after.find("%normal = var in float4 @semantic(TEXCOORD1) @location(3)\n"),
+              std::string::npos)
+        << after;
     // Only TEXCOORD1 was replaced.
-    int float4Inputs = 0;
-    for (const Instruction* g : m.globals())
-        if (g->type()->addressSpace() == AddressSpace::Input && g->type()->element() == f4)
-            ++float4Inputs;
-    EXPECT_EQ(float4Inputs, 2);
+    ASSERT_EQ(replaced.size(), 1u);
+    EXPECT_EQ(replaced.begin()->first, normal);
 }
 
 TEST(IrPasses, WidenVaryingsLeavesIntegerAndWideVaryingsAlone) {
-    Module m(Stage::Vertex);
-    TypeTable& T = m.types();
-    Instruction* i = interfaceVar(m, "out_TEXCOORD0", T.vector(SK::Int, 2), AddressSpace::Output,
-                                  "TEXCOORD0", 2);
-    Instruction* n =
-        interfaceVar(m, "out_NORMALISH", T.vector(SK::Float, 3), AddressSpace::Output, "BINORMAL");
-    Function* main = m.createFunction("main", T.voidType(), {}, {});
-    m.setEntryPoint(main);
-    Builder b(m);
-    b.setInsertBlock(main->body());
-    b.store(i, m.constant(T.vector(SK::Int, 2), {1, 2}));
-    b.store(n, m.splatConstant(T.vector(SK::Float, 3), 0));
-    b.ret();
-    std::string before = printModule(m);
-    EXPECT_FALSE(passes::WidenVaryings(m));
-    EXPECT_EQ(printModule(m), before);
+    // An int2 varying (no padding value GL would agree on), a float4 one, and a float3 vertex
+    // attribute (not a varying).
+    auto l = lowerCg(R"(void main_v(float4 p : POSITION, float3 n : NORMAL,
+            out float4 oPos : POSITION, out int2 i : TEXCOORD0, out float4 wide : TEXCOORD1)
+{
+    oPos = p;
+    i = int2(1, 2);
+    wide = n.xyzz;
+})",
+                     "glslv", "main_v");
+    ASSERT_TRUE(l->ok()) << l->diagnostics;
+    std::string before = l->text();
+    EXPECT_NE(before.find("%n = var in float3 @semantic(NORMAL)"), std::string::npos) << before;
+    EXPECT_NE(before.find("%i = var out int2 @semantic(TEXCOORD0)"), std::string::npos) << before;
+    EXPECT_FALSE(passes::WidenVaryings(*l->module));
+    EXPECT_EQ(l->text(), before);
 }
 
 TEST(IrPasses, WidenVaryingsScalarFog) {
     // For gl_FogFragCoord targets FOG becomes a float: a float3 write keeps .x.
-    Module m(Stage::Vertex);
-    TypeTable& T = m.types();
-    Instruction* fog =
-        interfaceVar(m, "out_FOG", T.vector(SK::Float, 3), AddressSpace::Output, "FOG", 10);
-    Function* main = m.createFunction("main", T.voidType(), {}, {});
-    m.setEntryPoint(main);
-    Builder b(m);
-    b.setInsertBlock(main->body());
-    b.store(fog, m.constant(T.vector(SK::Float, 3), {0.5, 1, 2}));
-    b.ret();
+    auto l = lowerCg(R"(void main_v(float4 p : POSITION, out float4 oPos : POSITION,
+            out float3 fog : FOG)
+{
+    oPos = p;
+    fog = float3(0.5, 1, 2);
+})",
+                     "glslv", "main_v");
+    ASSERT_TRUE(l->ok()) << l->diagnostics;
+    std::string before = l->text();
+    EXPECT_NE(before.find("%fog = var out float3 @semantic(FOG) @location(10)\n"),
+              std::string::npos)
+        << before;
     passes::WidenVaryingsConfig config;
     config.scalarFog = true;
-    EXPECT_TRUE(passes::WidenVaryings(m, config));
-    EXPECT_VALID(m);
-    EXPECT_EQ(printModule(m), "stage vertex\n"
-                              "\n"
-                              "%out_FOG = var out float @semantic(FOG) @location(10)\n"
-                              "\n"
-                              "func main() -> void {\n"
-                              "  %1:float = swizzle float3(0.5, 1, 2) .x\n"
-                              "  store %out_FOG, %1\n"
-                              "  return\n"
-                              "}\n"
-                              "\n"
-                              "entry main\n");
+    EXPECT_TRUE(passes::WidenVaryings(*l->module, config));
+    EXPECT_EQ(l->verifierErrors(), "");
+    std::string after = l->text();
+    EXPECT_NE(after.find("%fog = var out float @semantic(FOG) @location(10)\n"), std::string::npos)
+        << after;
+    EXPECT_EQ(function(after, "main"), R"(func main() -> void {
+  %1:float4 = load %p
+  %oPos.1 = var function float4
+  %fog.1 = var function float3
+  call main_v(%1, %oPos.1, %fog.1)
+  %2:float4 = load %oPos.1
+  store %oPos, %2
+  %3:float3 = load %fog.1
+  %4:float = swizzle %3 .x
+  store %fog, %4
+  return
+}
+)");
 }
 
+// Builder-based: lowering hands the Cg entry a function local for each out parameter and copies
+// it to the stage output once, at the end of main (and Cg has no global `out` variables, C5057),
+// so only hand-built IR writes a stage output piecewise and returns in between.
 TEST(IrPasses, WidenVaryingsUsesAShadowForPartialWrites) {
     // color.xyz = ...; color.w = 1 written straight into the output, then a return in a
     // branch: the float3 storage stays (as a private shadow) and is copied out, padded,
