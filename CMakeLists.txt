@@ -155,8 +155,18 @@ if(Vulkan_FOUND AND cgrender_image_library_found AND glm_FOUND AND glslang_FOUND
   file(GLOB cgrender_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tools/cgrender/*.cpp)
   add_executable(cgrender ${cgrender_srcs})
   # --path gl: cgc's GLSL on an OpenGL driver through EGL (Mesa's surfaceless platform).
-  find_package(OpenGL REQUIRED COMPONENTS OpenGL EGL)
-  target_link_libraries(cgrender PRIVATE OpenGL::OpenGL OpenGL::EGL)
+  # CGRENDER_GL=OFF builds cgrender without it (scripts/gpu_verify.sh: binaries that need only
+  # libc and libvulkan on the GPU machine).
+  option(CGRENDER_GL "cgrender --path gl (EGL + OpenGL)" ON)
+  if(CGRENDER_GL)
+    find_package(OpenGL REQUIRED COMPONENTS OpenGL EGL)
+    target_link_libraries(cgrender PRIVATE OpenGL::OpenGL OpenGL::EGL)
+    target_compile_definitions(cgrender PRIVATE CGRENDER_HAS_GL=1)
+  else()
+    get_target_property(cgrender_all_srcs cgrender SOURCES)
+    list(FILTER cgrender_all_srcs EXCLUDE REGEX "/gl_[a-z_]+\\.cpp$")
+    set_target_properties(cgrender PROPERTIES SOURCES "${cgrender_all_srcs}")
+  endif()
   target_link_libraries(cgrender PRIVATE cgrender_core Vulkan::Vulkan glslang::glslang
                         glslang::glslang-default-resource-limits glslang::SPIRV SPIRV-Tools-static)
   add_executable(cgimgdiff tools/cgimgdiff/main.cpp)

@@ -20,7 +20,7 @@ mode=${1:-}
 case "$mode" in
 build)
     cmake -S "$ROOT" -B "$ROOT/build-device" -G Ninja -DCMAKE_BUILD_TYPE=Release \
-        -DCGC_IMAGE_IO=builtin -DCGC_STATIC_RUNTIME=ON >/dev/null || exit 1
+        -DCGC_IMAGE_IO=builtin -DCGC_STATIC_RUNTIME=ON -DCGRENDER_GL=OFF >/dev/null || exit 1
     cmake --build "$ROOT/build-device" -j "$(nproc)" \
         --target cgrender cgc_cli cgimgdiff stdlib_conformance_test semantic_test || exit 1
     ;;
@@ -68,7 +68,7 @@ device)
     tail -5 "$R/conformance/log.txt"
     echo "== semantic"
     # The semantic gtest reads the programs from this tree and runs the carried cgrender.
-    CGC_SOURCE_DIR="$ROOT" CGC_CGRENDER="$B/cgrender" timeout 600 "$B/tests/semantic_test" \
+    CGC_SEMANTIC_GL=off CGC_SOURCE_DIR="$ROOT" CGC_CGRENDER="$B/cgrender" timeout 600 "$B/tests/semantic_test" \
         >"$R/semantic/log.txt" 2>&1
     echo "rc=$?" >>"$R/semantic/log.txt"
     grep -E '^\[  FAILED|^\[  PASSED|FAILED TESTS?$' "$R/semantic/log.txt" | tail -20

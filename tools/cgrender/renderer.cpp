@@ -661,7 +661,14 @@ private:
 } // namespace
 
 RenderResult renderScene(const Scene& scene, const RenderOptions& options) {
-    if (options.path == CompilePath::Gl) return renderSceneGl(scene, options);
+    if (options.path == CompilePath::Gl) {
+#if CGRENDER_HAS_GL
+        return renderSceneGl(scene, options);
+#else
+        throw std::runtime_error("--path gl: this cgrender was built without OpenGL "
+                                 "(CGRENDER_GL=OFF)");
+#endif
+    }
     return SceneRenderer(scene, options).run();
 }
 
