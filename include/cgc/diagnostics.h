@@ -65,6 +65,9 @@ private:
 
 enum class Severity { Note, Warning, Error, Fatal };
 
+// As cgc prints it: "note", "warning", "error", "fatal error".
+const char* severityName(Severity s);
+
 struct Diagnostic {
     Severity severity = Severity::Error;
     std::string code; // "C1008"; empty for notes

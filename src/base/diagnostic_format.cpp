@@ -17,20 +17,6 @@ namespace {
 
 using Json = nlohmann::ordered_json;
 
-const char* severityWord(Severity s) {
-    switch (s) {
-    case Severity::Note:
-        return "note";
-    case Severity::Warning:
-        return "warning";
-    case Severity::Error:
-        return "error";
-    case Severity::Fatal:
-        return "fatal error";
-    }
-    return "error";
-}
-
 // Where a diagnostic is shown: inside a macro expansion, the macro's use.
 SourceLoc shownLoc(const Diagnostic& d) {
     return d.expansionLoc.valid() ? d.expansionLoc : d.loc;
@@ -50,7 +36,7 @@ void appendGccLine(std::string& out, const SourceManager& sm, SourceLoc loc, Sev
     } else {
         out += "cgc: ";
     }
-    out += severityWord(severity);
+    out += severityName(severity);
     out += ": ";
     if (!code.empty()) {
         out += code;
@@ -94,7 +80,7 @@ std::string formatJson(const std::vector<Diagnostic>& ds, const SourceManager& s
             continue;
         }
         Json j = located(sm, shownLoc(d));
-        j["severity"] = severityWord(d.severity);
+        j["severity"] = severityName(d.severity);
         j["code"] = d.code;
         j["message"] = d.message;
         j["notes"] = Json::array();

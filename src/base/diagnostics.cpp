@@ -95,7 +95,7 @@ void DiagnosticEngine::report(Severity severity, std::string code, SourceLoc loc
     }
 }
 
-static const char* severityName(Severity s) {
+const char* severityName(Severity s) {
     switch (s) {
     case Severity::Note:
         return "note";

@@ -57,18 +57,29 @@ bool mayBeClose(std::string_view name, std::string_view c) {
     return (c.size() > name.size() ? c.size() - name.size() : name.size() - c.size()) <= limit;
 }
 
+// The names of the symbols `wanted` accepts that may be close to `name`: innermost scope
+// first, each scope's names sorted (the scopes are hash maps; the hint must not depend on
+// their order).
+template <typename Scopes, typename Wanted>
+std::vector<std::string> closeNamesInScope(const Scopes& scopes, const std::string& name,
+                                           Wanted wanted) {
+    std::vector<std::string> names;
+    for (auto it = scopes.rbegin(); it != scopes.rend(); ++it) {
+        std::vector<std::string> scope;
+        for (const auto& [n, symbol] : *it)
+            if (wanted(symbol) && mayBeClose(name, n)) scope.push_back(n);
+        std::sort(scope.begin(), scope.end());
+        names.insert(names.end(), scope.begin(), scope.end());
+    }
+    return names;
+}
+
 } // namespace
 
 void Checker::noteSimilarVariable(const std::string& name, SourceLoc loc) {
     if (hintBudget_ == 0) return;
-    std::vector<std::string> names;
-    for (auto it = scopes_.rbegin(); it != scopes_.rend(); ++it) {
-        std::vector<std::string> scope;
-        for (const auto& [n, symbol] : *it)
-            if (symbol.var && mayBeClose(name, n)) scope.push_back(n);
-        std::sort(scope.begin(), scope.end()); // innermost scope first, then by name
-        names.insert(names.end(), scope.begin(), scope.end());
-    }
+    std::vector<std::string> names =
+        closeNamesInScope(scopes_, name, [](const auto& s) { return s.var != nullptr; });
     std::string best = closestName(name, names, &hintBudget_);
     if (!best.empty()) diags_.note(loc, didYouMeanNote(best));
 }
@@ -79,14 +90,8 @@ void Checker::noteSimilarFunction(const std::string& name, SourceLoc loc) {
         return;
     }
     if (hintBudget_ == 0) return;
-    std::vector<std::string> names;
-    for (auto it = scopes_.rbegin(); it != scopes_.rend(); ++it) {
-        std::vector<std::string> scope;
-        for (const auto& [n, symbol] : *it)
-            if (!symbol.functions.empty() && mayBeClose(name, n)) scope.push_back(n);
-        std::sort(scope.begin(), scope.end());
-        names.insert(names.end(), scope.begin(), scope.end());
-    }
+    std::vector<std::string> names =
+        closeNamesInScope(scopes_, name, [](const auto& s) { return !s.functions.empty(); });
     for (size_t i = 0; i < static_cast<size_t>(ir::BuiltinFn::Count); ++i) {
         const ir::BuiltinInfo& info = ir::builtinInfo(static_cast<ir::BuiltinFn>(i));
         if (std::string_view(info.name) != "debug") names.emplace_back(info.name);
@@ -101,14 +106,8 @@ void Checker::noteSimilarType(const std::string& name, SourceLoc loc) {
         return;
     }
     if (hintBudget_ == 0) return;
-    std::vector<std::string> names;
-    for (auto it = scopes_.rbegin(); it != scopes_.rend(); ++it) {
-        std::vector<std::string> scope;
-        for (const auto& [n, symbol] : *it)
-            if (symbol.type && mayBeClose(name, n)) scope.push_back(n);
-        std::sort(scope.begin(), scope.end());
-        names.insert(names.end(), scope.begin(), scope.end());
-    }
+    std::vector<std::string> names =
+        closeNamesInScope(scopes_, name, [](const auto& s) { return s.type != nullptr; });
     const std::vector<std::string>& words = builtinTypeWords();
     names.insert(names.end(), words.begin(), words.end());
     std::string best = closestName(name, names, &hintBudget_);

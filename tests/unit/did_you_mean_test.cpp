@@ -2,6 +2,7 @@
 // each checked at its line and column with the exact note text, as cgc prints it.
 #include "cgc/compiler.h"
 #include "ir/builtins.h"
+#include "sanitizer_build.h"
 #include "sema/did_you_mean.h"
 
 #include <gtest/gtest.h>
@@ -81,7 +82,7 @@ TEST(DidYouMean, ManyLongNamesAndMisspellingsStayFast) {
     auto r = compileFragment(src);
     std::chrono::duration<double> took = std::chrono::steady_clock::now() - start;
     EXPECT_FALSE(r.success);
-    EXPECT_LT(took.count(), 10.0);
+    EXPECT_LT(took.count(), cgc::test::timeBound(10.0)); // sanitizer_build.h
 }
 
 TEST(DidYouMean, GlslTableNamesOnlyRealCgFunctions) {

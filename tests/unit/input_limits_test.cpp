@@ -7,6 +7,7 @@
 #include "cgc/compiler.h"
 #include "frontend/lexer.h"
 #include "frontend/preprocessor.h"
+#include "sanitizer_build.h"
 
 #include "temp_dir.h"
 
@@ -337,7 +338,8 @@ TEST(InputLimits, MacroParametersAreLinear) {
     EXPECT_TRUE(diags.all().empty());
     ASSERT_EQ(r.tokens.size(), 4u);
     EXPECT_EQ(r.tokens[0].text, "1");
-    EXPECT_LT(seconds, 3.0) << "quadratic in the number of parameters? (13 s before)";
+    EXPECT_LT(seconds, cgc::test::timeBound(3.0))
+        << "quadratic in the number of parameters? (13 s before)";
     // A duplicate among many is still found.
     DiagnosticEngine dup;
     preprocess(sm, sm.addFile("dup.cg", "#define D(" + text.substr(10, 5000) + ",p7) x\n"), {},
@@ -346,18 +348,8 @@ TEST(InputLimits, MacroParametersAreLinear) {
     EXPECT_EQ(dup.all()[0].code, "C0112");
 }
 
-// Sanitizers keep freed memory in quarantine and add shadow memory: peaks mean nothing there.
-#if defined(__SANITIZE_ADDRESS__)
-constexpr bool kSanitized = true;
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-constexpr bool kSanitized = true;
-#else
-constexpr bool kSanitized = false;
-#endif
-#else
-constexpr bool kSanitized = false;
-#endif
+// Sanitizers keep freed memory in quarantine: peaks mean nothing there (sanitizer_build.h).
+using cgc::test::kSanitized;
 
 // A field of /proc/self/status in KiB ("VmRSS", "VmHWM").
 long statusKiB(const std::string& field) {

@@ -4,6 +4,7 @@
 // GLSL accepted by glslang and its SPIR-V by the validator.
 #include "cgc/compiler.h"
 #include "glslang_check.h"
+#include "sanitizer_build.h"
 #include "spirv_check.h"
 
 #include <gtest/gtest.h>
@@ -18,7 +19,7 @@ using Clock = std::chrono::steady_clock;
 
 // Before these limits the worst of these took over 10 s or gigabytes, or crashed; now each
 // ends in well under a second. The bound leaves room for a loaded machine.
-constexpr double kSecondsBound = 10.0;
+constexpr double kSecondsBound = cgc::test::timeBound(10.0); // sanitizer_build.h
 
 struct Target {
     const char* profile;
