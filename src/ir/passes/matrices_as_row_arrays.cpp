@@ -212,15 +212,21 @@ private:
                 case Op::Unary:
                     parts.push_back(b().unary(inst->unaryOp(), row(inst->operand(0), i, r)));
                     break;
-                case Op::Binary:
-                    parts.push_back(b().binary(inst->binaryOp(), rt, row(inst->operand(0), i, r),
-                                               row(inst->operand(1), i, r)));
+                // The rows are made in a fixed order (the last operand's first, as the
+                // snapshots have it), not in the unspecified order of function arguments, so
+                // GCC and clang builds emit the same module.
+                case Op::Binary: {
+                    Value* right = row(inst->operand(1), i, r);
+                    Value* left = row(inst->operand(0), i, r);
+                    parts.push_back(b().binary(inst->binaryOp(), rt, left, right));
                     break;
-                default:
-                    parts.push_back(b().select(r.lookup(inst->operand(0)),
-                                               row(inst->operand(1), i, r),
-                                               row(inst->operand(2), i, r)));
+                }
+                default: {
+                    Value* no = row(inst->operand(2), i, r);
+                    Value* yes = row(inst->operand(1), i, r);
+                    parts.push_back(b().select(r.lookup(inst->operand(0)), yes, no));
                     break;
+                }
                 }
             }
             rows_[inst] = std::move(parts);
