@@ -6,7 +6,8 @@
 // `error:`/`warning:`, checks the code is reported at that line (and that an error
 // fails the compile), and snapshots the diagnostic text in tests/golden/diagnostics/.
 // Every entry also goes through spirvv/spirvf, validated and snapshotted as disassembly
-// (tests/golden/book/<base>.<entry>.<profile>.spv10.spvasm). Manifests are read by the
+// (tests/golden/book/<base>.<entry>.<profile>.spv10.spvasm), and its lowered IR is
+// snapshotted as `cgc -ir` prints it (<base>.<entry>.<profile>.ir). Manifests are read by the
 // shared corpus header parser (tests/support/corpus.h). Snapshots are rewritten only with
 // UPDATE_GOLDEN=1.
 #include "corpus.h"
@@ -89,6 +90,22 @@ TEST_P(BookCorpus, MatchesManifest) {
                           (base + "." + entry + "." + o.profile + ".spv10.spvasm"),
                       cgc::test::disassembleSpirv(r.spirv, 0x00010000));
     };
+    // The lowered IR of every entry (what every backend starts from), as `cgc -ir` prints it.
+    auto checkIr = [&](const std::string& stage, const std::string& entry) {
+        SCOPED_TRACE(file + ":" + entry + " " + stage + " ir");
+        cgc::CompileOptions o;
+        o.profile = stage == "vertex" ? "glslv" : "glslf";
+        o.entry = entry;
+        o.dumpIr = true;
+        o.noCode = true;
+        cgc::CompileResult r = cgc::compileSource(readFile(corpusDir() / file), file, o);
+        ASSERT_TRUE(r.success) << r.diagnosticText;
+        checkSnapshot(sourceDir() / "tests/golden/book" /
+                          (base + "." + entry + "." + o.profile + ".ir"),
+                      r.ir);
+    };
+    for (const auto& e : m.vertexEntries) checkIr("vertex", e);
+    for (const auto& e : m.fragmentEntries) checkIr("fragment", e);
     for (const auto& e : m.vertexEntries) checkSpirv("vertex", e);
     for (const auto& e : m.fragmentEntries) checkSpirv("fragment", e);
 

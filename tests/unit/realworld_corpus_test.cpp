@@ -11,7 +11,8 @@
 //
 // Every output that compiles is a snapshot in tests/golden/realworld/:
 // <stem>[.<variant-slug>].<entry>.<profile>.<110|330|300es>.glsl and
-// <stem>[.<variant-slug>].<entry>.<spirvv|spirvf>.spv10.spvasm (SPIRV-Tools disassembly), the
+// <stem>[.<variant-slug>].<entry>.<spirvv|spirvf>.spv10.spvasm (SPIRV-Tools disassembly) and
+// <stem>[.<variant-slug>].<entry>.<glslv|glslf>.ir (the lowered IR, as `cgc -ir` prints it), the
 // slug as corpus.h's variantSlug makes it. UPDATE_GOLDEN=1 rewrites them (and removes files no
 // entry produces any more); otherwise they are compared, and a stray file fails the test.
 #include "corpus.h"
@@ -160,6 +161,19 @@ bool translate(const Entry& e, std::vector<std::string>& problems,
                 auto link = cgc::test::linkGlsl(vs.output, fsr.output);
                 if (!link.ok) ok = fail("link" + where + ":\n" + link.log) && ok;
             }
+        }
+        // The lowered IR of both entries (what every backend starts from), as `cgc -ir` prints it.
+        for (const auto& [profile, entry] :
+             {std::pair{"glslv", e.vertex}, std::pair{"glslf", e.fragment}}) {
+            target = std::string(profile) + ":ir";
+            cgc::CompileOptions o;
+            o.profile = profile;
+            o.entry = entry;
+            o.macros = variant;
+            o.dumpIr = true;
+            o.noCode = true;
+            cgc::CompileResult r = cgc::compileFile(path, o);
+            if (r.success) snapshot(entry + "." + profile + ".ir", r.ir);
         }
         target = "spirvv";
         cgc::CompileResult sv = compile("spirvv", e.vertex, nullptr);
