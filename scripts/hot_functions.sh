@@ -1,30 +1,66 @@
 #!/usr/bin/env bash
 # Writes cmake/cgc_hot_functions.txt, the link order of the cgc executable (CMakeLists.txt,
-# CGC_HOT_LINK_ORDER): the functions a compile runs, in the order callgrind first meets them
-# (mangled names, one per line) over one cold GLSL compile, then the book's vertex/fragment
-# entries as GLSL and as SPIR-V in one batch each. lld lays them out first, together, so a cold
-# run touches a few 64 KiB windows of code instead of most of its text (docs/performance.md,
-# "Second round").
+# CGC_HOT_LINK_ORDER). A cold process maps its code 64 KiB at a time (the kernel's fault-around
+# window), and on a paravirtualised machine every page mapped is a hypercall, so a cold compile
+# pays for every window its functions touch (docs/performance.md, "Third round"). lld lays the
+# listed functions out first, in the listed order:
+#   1. each of the book's vertex/fragment entries is compiled once to GLSL and once to SPIR-V,
+#      each in its own process under callgrind, plus `cgc --version`;
+#   2. a function comes earlier the more of those processes run it (start-up and the common
+#      compile path first, then what most shaders need, then one backend's or one stage's code),
+#      ties in the order the first process met it;
+#   3. every processor-specific variant of a C library routine the profile met is listed next
+#      to it: valgrind runs the AVX2 memcpy where the machine itself picks the AVX-512 one.
+# Mangled names, one per line; the linker ignores a name that no longer exists, and a function
+# missing from the list is only laid out as it would be anyway.
 #
 # Usage: scripts/hot_functions.sh   (CGC=path/to/cgc, default build/cgc: a GCC release build)
-# Rerun it after large changes and commit the file; a name that no longer exists is ignored by
-# the linker, and a function missing from the list is only laid out as it would be anyway.
+# Rerun it after large changes and commit the file.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 cgc=${CGC:-build/cgc}
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
-python3 scripts/lib/book_entries.py glsl >"$tmp/glsl.jobs"
-python3 scripts/lib/book_entries.py spirv >"$tmp/spirv.jobs"
-profile() { # callgrind output of one command, mangled names
-    valgrind --tool=callgrind --demangle=no --callgrind-out-file="$tmp/$1.out" "${@:2}" \
-        >/dev/null 2>&1
-}
-profile cold "$cgc" -profile glslf -entry main_f tests/cg_corpus/book/l04_06_phong.cg
-profile glsl "$cgc" -batch "$tmp/glsl.jobs" -j1
-profile spirv "$cgc" -batch "$tmp/spirv.jobs" -j1
-# fn= and cfn= lines name a function the first time it appears; later ones give its number.
-for f in cold glsl spirv; do
-    grep -oP '^c?fn=\(\d+\) \K[A-Za-z_.$][A-Za-z0-9_.$]*$' "$tmp/$f.out"
-done | awk '!seen[$0]++' >cmake/cgc_hot_functions.txt
+{
+    echo "--version"
+    python3 scripts/lib/book_entries.py glsl
+    python3 scripts/lib/book_entries.py spirv
+} >"$tmp/commands"
+# One callgrind run per command, two at a time; out.N keeps the command's line number N.
+nl -ba -w1 -s' ' "$tmp/commands" | xargs -P "$(nproc)" -L1 sh -c '
+    n=$1; shift
+    valgrind --tool=callgrind --demangle=no --callgrind-out-file="'"$tmp"'/out.$n" \
+        "'"$cgc"'" "$@" >/dev/null 2>&1 || true' sh
+nm "$cgc" >"$tmp/symbols"
+python3 - "$tmp" <<'PY' >cmake/cgc_hot_functions.txt
+import glob, os, re, sys
+tmp = sys.argv[1]
+name_re = re.compile(r"^c?fn=\(\d+\) ([A-Za-z_.$][A-Za-z0-9_.$]*)$", re.M)
+runs = sorted(glob.glob(os.path.join(tmp, "out.*")), key=lambda p: int(p.rsplit(".", 1)[1]))
+count, first = {}, {}
+for run in runs:
+    # fn=/cfn= lines name a function the first time the file mentions it.
+    for name in dict.fromkeys(name_re.findall(open(run).read())):
+        count[name] = count.get(name, 0) + 1
+        first.setdefault(name, len(first))
+order = sorted(count, key=lambda f: (-count[f], first[f]))
+# libc's string routines: __memmove_avx_unaligned_erms -> family __memmove
+variant = re.compile(r"^(__[a-z0-9]+?)_(sse|ssse|avx|evex|erms)")
+families = {}
+for line in open(os.path.join(tmp, "symbols")):
+    parts = line.split()
+    if len(parts) == 3 and parts[1] in "tTiI" and (m := variant.match(parts[2])):
+        families.setdefault(m.group(1), []).append(parts[2])
+# crtbegin's start-up and exit helpers run in every process; callgrind does not name them.
+order = ["_start", "frame_dummy", "register_tm_clones", "deregister_tm_clones",
+         "__do_global_dtors_aux"] + order
+seen, listed = set(), []
+for f in order:
+    m = variant.match(f)
+    for g in [f] + (sorted(families.get(m.group(1), [])) if m else []):
+        if g not in seen:
+            seen.add(g)
+            listed.append(g)
+print("\n".join(listed))
+PY
 echo "cmake/cgc_hot_functions.txt: $(wc -l <cmake/cgc_hot_functions.txt) functions"

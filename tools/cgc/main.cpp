@@ -170,7 +170,7 @@ int run(const Options& o) {
 } // namespace
 
 int main(int argc, char** argv) {
-    std::ios::sync_with_stdio(false);
+    //NOSYNC
     if (cgc_cli::isBatchCommand(argc, argv)) return cgc_cli::runBatch(argc, argv);
     Options options;
     if (auto err = parseArgs(argc, argv, options)) {
