@@ -2,11 +2,16 @@
 // atomically (design note in output_file.h).
 #include "base/output_file.h"
 
+#include <atomic>
 #include <cerrno>
 #include <climits>
 #include <cstdint>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <ctime>
+#include <utility>
+#include <variant>
 #include <vector>
 
 #include <fcntl.h>
@@ -57,77 +62,133 @@ bool onSpecialFileSystem(const std::string& path) {
     return path.starts_with("/dev/") || path.starts_with("/proc/");
 }
 
+// Where a write to `path` goes.
+struct Destination {
+    std::string target;   // the file at the end of any chain of links
+    bool inPlace = false; // not a regular file (or under /dev, /proc): written through
+    bool exists = false;  // target exists (st holds its status)
+    struct stat st {};
+};
+
+// One lstat for the common case (a regular file or nothing); links are followed only when
+// there is one.
+std::variant<Destination, std::string> resolve(const std::string& path) {
+    Destination d;
+    d.target = path;
+    if (onSpecialFileSystem(path)) {
+        d.inPlace = true;
+        return d;
+    }
+    const bool found = ::lstat(path.c_str(), &d.st) == 0;
+    if (found && S_ISLNK(d.st.st_mode)) {
+        std::optional<std::string> target = finalTarget(path);
+        if (!target) return "cannot resolve the symbolic link \"" + path + "\": " + errnoText();
+        d.target = *target;
+        if (onSpecialFileSystem(d.target)) {
+            d.inPlace = true;
+            return d;
+        }
+        d.exists = ::stat(d.target.c_str(), &d.st) == 0;
+    } else {
+        d.exists = found;
+    }
+    d.inPlace = d.exists && !S_ISREG(d.st.st_mode);
+    return d;
+}
+
+// Creates the temporary beside d.target: `.NAME.cgc-XXXXXX` + suffix, with an existing
+// file's mode (and, for root, owner), else what a plain create gives (0666 less the umask,
+// applied by the kernel). Returns its descriptor and name, or why not.
+std::variant<std::pair<int, std::string>, std::string> createTemporary(const Destination& d,
+                                                                       const std::string& suffix) {
+    static const char kLetters[] = "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789";
+    static std::atomic<uint64_t> counter{0};
+    const std::string stem =
+        dirOf(d.target) + "/." + d.target.substr(d.target.find_last_of('/') + 1) + ".cgc-";
+    struct timespec now {};
+    ::clock_gettime(CLOCK_REALTIME, &now);
+    uint64_t state = (static_cast<uint64_t>(::getpid()) << 32) ^
+                     static_cast<uint64_t>(now.tv_nsec) ^ (static_cast<uint64_t>(now.tv_sec) << 20);
+    for (int attempt = 0; attempt < 100; ++attempt) {
+        state += 0x9E3779B97F4A7C15ull * (counter.fetch_add(1, std::memory_order_relaxed) + 1);
+        uint64_t bits = state ^ (state >> 29);
+        std::string name = stem;
+        for (int i = 0; i < 6; ++i, bits /= 62) name += kLetters[bits % 62];
+        name += suffix;
+        int fd = ::open(name.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC | O_NOCTTY,
+                        d.exists ? 0600 : 0666);
+        if (fd < 0 && errno == EEXIST) continue;
+        if (fd < 0) break;
+        if (d.exists) {
+            if (::geteuid() == 0 && ::fchown(fd, d.st.st_uid, d.st.st_gid) != 0) {
+                // Best effort: the file is ours then, as a newly created one would be.
+            }
+            if (::fchmod(fd, d.st.st_mode & 07777) != 0) {
+                std::string msg = "cannot set permissions for \"" + d.target + "\": " + errnoText();
+                ::close(fd);
+                ::unlink(name.c_str());
+                return msg;
+            }
+        }
+        return std::pair<int, std::string>(fd, std::move(name));
+    }
+    return "cannot create a temporary file beside \"" + d.target + "\": " + errnoText();
+}
+
+// Puts the finished temporary in the target's place. An existing target is swapped with it
+// (RENAME_EXCHANGE) and the old file, now under the temporary's name, unlinked: readers see
+// the old file or the new one, never neither, as with rename; but ext4 (auto_da_alloc)
+// starts writing a file out when it is renamed over another, which cost more than the
+// compile (docs/performance.md, "Third round"), and not when two names are exchanged. Where
+// exchanging is not supported, or the target has gone meanwhile, a plain rename.
+std::optional<std::string> replaceTarget(const std::string& tmp, const Destination& d) {
+    if (d.exists &&
+        ::renameat2(AT_FDCWD, tmp.c_str(), AT_FDCWD, d.target.c_str(), RENAME_EXCHANGE) == 0) {
+        ::unlink(tmp.c_str());
+        return std::nullopt;
+    }
+    if (::rename(tmp.c_str(), d.target.c_str()) != 0) {
+        std::string msg = "cannot replace \"" + d.target + "\": " + errnoText();
+        ::unlink(tmp.c_str());
+        return msg;
+    }
+    return std::nullopt;
+}
+
 } // namespace
 
 std::optional<std::string> writeOutputFile(const std::string& path, const OutputWriter& write,
                                            const std::string& tempSuffix) {
-    // Something that is not a regular file (or a file under /dev or /proc, such as
-    // /dev/stdout redirected to a file) is written in place: never replace a device.
-    struct stat st {};
-    bool exists = ::stat(path.c_str(), &st) == 0;
+    auto resolved = resolve(path);
+    if (auto* err = std::get_if<std::string>(&resolved)) return *err;
+    const Destination& d = std::get<Destination>(resolved);
     auto writeTo = [&](const std::string& file) -> std::optional<std::string> {
         if (std::optional<std::string> reason = write(file))
             return "cannot write \"" + path + "\": " + *reason;
         return std::nullopt;
     };
-    if ((exists && !S_ISREG(st.st_mode)) || onSpecialFileSystem(path)) return writeTo(path);
-
-    std::optional<std::string> target = finalTarget(path);
-    if (!target) return "cannot resolve the symbolic link \"" + path + "\": " + errnoText();
-    if (onSpecialFileSystem(*target)) return writeTo(path);
-
-    std::string tmpl = dirOf(*target) + "/." + target->substr(target->find_last_of('/') + 1) +
-                       ".cgc-XXXXXX" + tempSuffix;
-    std::vector<char> name(tmpl.begin(), tmpl.end());
-    name.push_back('\0');
-    int fd = ::mkstemps(name.data(), static_cast<int>(tempSuffix.size()));
-    if (fd < 0) return "cannot create a temporary file beside \"" + *target + "\": " + errnoText();
-    const std::string tmp(name.data());
-    auto fail = [&](const std::string& msg) {
-        ::unlink(tmp.c_str());
-        return msg;
-    };
-    // Keep an existing file's permissions (and, for root, its owner); otherwise what a
-    // plain create would give.
-    mode_t mode;
-    if (exists) {
-        mode = st.st_mode & 07777;
-        if (::geteuid() == 0 && ::fchown(fd, st.st_uid, st.st_gid) != 0) {
-            // Best effort: the file is ours then, as a newly created one would be.
-        }
-    } else {
-        mode_t mask = ::umask(0);
-        ::umask(mask);
-        mode = 0666 & ~mask;
-    }
-    if (::fchmod(fd, mode) != 0) {
-        std::string msg = "cannot set permissions for \"" + *target + "\": " + errnoText();
-        ::close(fd);
-        return fail(msg);
-    }
+    if (d.inPlace) return writeTo(path);
+    auto created = createTemporary(d, tempSuffix);
+    if (auto* err = std::get_if<std::string>(&created)) return *err;
+    auto [fd, tmp] = std::get<std::pair<int, std::string>>(std::move(created));
     ::close(fd);
-    if (std::optional<std::string> err = writeTo(tmp)) return fail(*err);
-    if (::rename(tmp.c_str(), target->c_str()) != 0)
-        return fail("cannot replace \"" + *target + "\": " + errnoText());
-    return std::nullopt;
+    if (std::optional<std::string> err = writeTo(tmp)) {
+        ::unlink(tmp.c_str());
+        return err;
+    }
+    return replaceTarget(tmp, d);
 }
 
 namespace {
 
-// True when `path` leads to a regular file that holds exactly `data` and its times could be
-// set to now: the same outcome as replacing it, without a temporary file, a rename and the
-// writeback a file system such as ext4 starts when a file is renamed over another. Rebuilds
+// True when the regular file d.target holds exactly `data` and its times could be set to
+// now: the same outcome as replacing it, without a temporary file and a rename. Rebuilds
 // mostly reproduce their outputs, and replacing an unchanged output cost more than compiling
 // the shader (docs/performance.md, "Process start"). The times are set so that make & co see
 // the output as new, as they would after a replacement.
-bool alreadyHolds(const std::string& path, std::string_view data) {
-    std::optional<std::string> target = finalTarget(path);
-    if (!target || onSpecialFileSystem(*target)) return false;
-    struct stat st {};
-    if (::stat(target->c_str(), &st) != 0 || !S_ISREG(st.st_mode) ||
-        static_cast<uint64_t>(st.st_size) != data.size())
-        return false;
-    int fd = ::open(target->c_str(), O_RDONLY | O_CLOEXEC | O_NOCTTY);
+bool alreadyHolds(const Destination& d, std::string_view data) {
+    if (!d.exists || d.inPlace || static_cast<uint64_t>(d.st.st_size) != data.size()) return false;
+    int fd = ::open(d.target.c_str(), O_RDONLY | O_CLOEXEC | O_NOCTTY);
     if (fd < 0) return false;
     std::string existing(data.size(), '\0');
     size_t have = 0;
@@ -140,25 +201,45 @@ bool alreadyHolds(const std::string& path, std::string_view data) {
     char extra;
     bool same = have == data.size() && ::read(fd, &extra, 1) == 0 && existing == data;
     ::close(fd);
-    return same && ::utimensat(AT_FDCWD, target->c_str(), nullptr, 0) == 0;
+    return same && ::utimensat(AT_FDCWD, d.target.c_str(), nullptr, 0) == 0;
+}
+
+// Writes all of `data` to fd and closes it; strerror text on failure.
+std::optional<std::string> writeAndClose(int fd, std::string_view data) {
+    bool ok = writeAll(fd, data);
+    std::string err = ok ? std::string() : errnoText();
+    if (::close(fd) != 0 && ok) {
+        ok = false;
+        err = errnoText();
+    }
+    if (!ok) return err;
+    return std::nullopt;
 }
 
 } // namespace
 
+// The same rules as the writer overload, with the temporary written through the descriptor
+// that created it.
 std::optional<std::string> writeOutputFile(const std::string& path, std::string_view data) {
-    if (alreadyHolds(path, data)) return std::nullopt;
-    return writeOutputFile(path, [&](const std::string& p) -> std::optional<std::string> {
-        int fd = ::open(p.c_str(), O_WRONLY | O_TRUNC | O_CLOEXEC | O_NOCTTY);
-        if (fd < 0) return errnoText();
-        bool ok = writeAll(fd, data);
-        std::string err = ok ? std::string() : errnoText();
-        if (::close(fd) != 0 && ok) {
-            ok = false;
-            err = errnoText();
-        }
-        if (!ok) return err;
+    auto resolved = resolve(path);
+    if (auto* err = std::get_if<std::string>(&resolved)) return *err;
+    const Destination& d = std::get<Destination>(resolved);
+    if (alreadyHolds(d, data)) return std::nullopt;
+    if (d.inPlace) {
+        int fd = ::open(path.c_str(), O_WRONLY | O_TRUNC | O_CLOEXEC | O_NOCTTY);
+        if (fd < 0) return "cannot write \"" + path + "\": " + errnoText();
+        if (std::optional<std::string> reason = writeAndClose(fd, data))
+            return "cannot write \"" + path + "\": " + *reason;
         return std::nullopt;
-    });
+    }
+    auto created = createTemporary(d, "");
+    if (auto* err = std::get_if<std::string>(&created)) return *err;
+    auto [fd, tmp] = std::get<std::pair<int, std::string>>(std::move(created));
+    if (std::optional<std::string> reason = writeAndClose(fd, data)) {
+        ::unlink(tmp.c_str());
+        return "cannot write \"" + path + "\": " + *reason;
+    }
+    return replaceTarget(tmp, d);
 }
 
 } // namespace cgc

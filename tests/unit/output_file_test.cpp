@@ -47,6 +47,28 @@ TEST(OutputFile, NewFileGetsTheTextAndNoTemporaryRemains) {
     EXPECT_EQ(d.names(), (std::vector<std::string>{"out.vert"}));
 }
 
+// A new file gets what a plain create gives: 0666 less the umask.
+TEST(OutputFile, NewFileGetsTheUmaskMode) {
+    TempDir d;
+    mode_t old = ::umask(027);
+    auto err = writeOutputFile(d / "out.vert", "x\n");
+    ::umask(old);
+    EXPECT_EQ(err, std::nullopt);
+    EXPECT_EQ(modeOf(d / "out.vert"), 0640u);
+}
+
+// The old file is swapped out, not rewritten: another hard link to it keeps the old bytes,
+// as after a rename over it.
+TEST(OutputFile, ReplacingLeavesOtherHardLinksWithTheOldBytes) {
+    TempDir d;
+    { std::ofstream(d / "out.vert") << "old\n"; }
+    ASSERT_EQ(::link((d / "out.vert").c_str(), (d / "keep.vert").c_str()), 0);
+    EXPECT_EQ(writeOutputFile(d / "out.vert", "new\n"), std::nullopt);
+    EXPECT_EQ(slurp(d / "out.vert"), "new\n");
+    EXPECT_EQ(slurp(d / "keep.vert"), "old\n");
+    EXPECT_EQ(d.names(), (std::vector<std::string>{"keep.vert", "out.vert"}));
+}
+
 TEST(OutputFile, RegularFileIsReplacedKeepingItsMode) {
     TempDir d;
     { std::ofstream(d / "out.vert") << "stale stale stale stale\n"; }
