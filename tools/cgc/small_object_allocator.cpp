@@ -21,10 +21,14 @@
 //   * Only the executable does this: the library leaves allocation to its host. Sanitizer
 //     builds keep the sanitizer's operator new (this file is then empty), so ASan still sees
 //     every allocation.
+#include <algorithm>
+#include <cerrno>
 #include <cstddef>
 #include <cstdint>
 #include <cstdlib>
 #include <new>
+
+#include <sys/mman.h>
 
 #if defined(__has_feature)
 #if __has_feature(address_sanitizer) || __has_feature(memory_sanitizer) ||                         \
@@ -54,6 +58,7 @@ struct ThreadLists {
     FreeBlock* free[kClasses + 1]; // by size class; [0] unused
     char* cursor;                  // the rest of the current chunk
     char* end;
+    char* populated; // the chunk's pages below this are mapped (see populateAhead)
 };
 // Zero-initialised and trivial: no constructor runs, in any thread.
 thread_local ThreadLists lists;
@@ -63,6 +68,28 @@ inline size_t& classOf(void* payload) {
     return *reinterpret_cast<size_t*>(static_cast<char*>(payload) - kHeader);
 }
 
+// Maps the chunk's pages kPopulateStep bytes at a time, ahead of the cursor, with one
+// madvise(MADV_POPULATE_WRITE) each instead of a page fault per page: on a paravirtualised
+// machine a fault costs about twice as much per page as a populated range (docs/performance.md,
+// "Third round"), and a compile fills its chunks front to back, so at most one step's pages
+// go unused. Kernels before 5.14 answer EINVAL, and pages then fault in as before.
+constexpr size_t kPageBytes = 4096;
+constexpr size_t kPopulateStep = 16 * 1024;
+bool populateWorks = true;
+
+void populateAhead(char* upTo) {
+    if (!populateWorks || upTo <= lists.populated) return;
+    auto from = reinterpret_cast<uintptr_t>(lists.populated) & ~uintptr_t(kPageBytes - 1);
+    auto to =
+        std::min((reinterpret_cast<uintptr_t>(upTo) + kPopulateStep) & ~uintptr_t(kPageBytes - 1),
+                 reinterpret_cast<uintptr_t>(lists.end) & ~uintptr_t(kPageBytes - 1));
+    if (to > from &&
+        ::madvise(reinterpret_cast<void*>(from), to - from, MADV_POPULATE_WRITE) != 0 &&
+        errno == EINVAL)
+        populateWorks = false;
+    lists.populated = reinterpret_cast<char*>(to);
+}
+
 void* carve(size_t sizeClass) {
     const size_t block = kHeader + sizeClass * kGranule;
     if (static_cast<size_t>(lists.end - lists.cursor) < block) {
@@ -70,9 +97,11 @@ void* carve(size_t sizeClass) {
         if (!chunk) return nullptr;
         lists.cursor = chunk;
         lists.end = chunk + kChunkBytes;
+        lists.populated = chunk;
     }
     char* b = lists.cursor;
     lists.cursor += block;
+    if (lists.cursor > lists.populated) populateAhead(lists.cursor);
     void* p = b + kHeader;
     classOf(p) = sizeClass; // for the block's whole life: a freed block keeps its class
     return p;
