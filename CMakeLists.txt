@@ -19,6 +19,13 @@ endif()
 if(CGC_WERROR)
   add_compile_options(-Werror)
 endif()
+# Release builds at -O2, not CMake's -O3: -O3's larger code made a cold cgc process and a warm
+# batch of shaders slower (docs/performance.md, "Third round"). Given after CMake's flags, it
+# is the level the compiler uses; CGC_RELEASE_OPT_LEVEL= (empty) keeps CMake's.
+set(CGC_RELEASE_OPT_LEVEL "-O2" CACHE STRING "Optimisation flag of Release builds (empty: CMake's default)")
+if(CGC_RELEASE_OPT_LEVEL)
+  add_compile_options("$<$<CONFIG:Release>:${CGC_RELEASE_OPT_LEVEL}>")
+endif()
 if(CGC_SANITIZE)
   # glslang is built without RTTI, so UBSan's vptr check cannot link against it.
   # float-cast-overflow (a float constant folded into an int it does not fit) is not part of

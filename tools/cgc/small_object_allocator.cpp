@@ -58,7 +58,7 @@ struct ThreadLists {
     FreeBlock* free[kClasses + 1]; // by size class; [0] unused
     char* cursor;                  // the rest of the current chunk
     char* end;
-    char* populated; // the chunk's pages below this are mapped (see populateAhead)
+    char* ready; // cursor may move up to here without more work: pages mapped (populateAhead)
 };
 // Zero-initialised and trivial: no constructor runs, in any thread.
 thread_local ThreadLists lists;
@@ -77,17 +77,23 @@ constexpr size_t kPageBytes = 4096;
 constexpr size_t kPopulateStep = 16 * 1024;
 bool populateWorks = true;
 
+// Moves lists.ready past `upTo` (at most to the chunk's end), mapping the pages between.
 void populateAhead(char* upTo) {
-    if (!populateWorks || upTo <= lists.populated) return;
-    auto from = reinterpret_cast<uintptr_t>(lists.populated) & ~uintptr_t(kPageBytes - 1);
-    auto to =
-        std::min((reinterpret_cast<uintptr_t>(upTo) + kPopulateStep) & ~uintptr_t(kPageBytes - 1),
-                 reinterpret_cast<uintptr_t>(lists.end) & ~uintptr_t(kPageBytes - 1));
+    auto from = reinterpret_cast<uintptr_t>(lists.ready) & ~uintptr_t(kPageBytes - 1);
+    auto to = (reinterpret_cast<uintptr_t>(upTo) + kPopulateStep) & ~uintptr_t(kPageBytes - 1);
+    if (!populateWorks || to >= reinterpret_cast<uintptr_t>(lists.end)) {
+        to = reinterpret_cast<uintptr_t>(lists.end);
+        if (!populateWorks) {
+            lists.ready = lists.end;
+            return;
+        }
+    }
     if (to > from &&
-        ::madvise(reinterpret_cast<void*>(from), to - from, MADV_POPULATE_WRITE) != 0 &&
+        ::madvise(reinterpret_cast<void*>(from), (to - from) & ~uintptr_t(kPageBytes - 1),
+                  MADV_POPULATE_WRITE) != 0 &&
         errno == EINVAL)
         populateWorks = false;
-    lists.populated = reinterpret_cast<char*>(to);
+    lists.ready = reinterpret_cast<char*>(to);
 }
 
 void* carve(size_t sizeClass) {
@@ -97,11 +103,11 @@ void* carve(size_t sizeClass) {
         if (!chunk) return nullptr;
         lists.cursor = chunk;
         lists.end = chunk + kChunkBytes;
-        lists.populated = chunk;
+        lists.ready = chunk;
     }
     char* b = lists.cursor;
     lists.cursor += block;
-    if (lists.cursor > lists.populated) populateAhead(lists.cursor);
+    if (lists.cursor > lists.ready) populateAhead(lists.cursor);
     void* p = b + kHeader;
     classOf(p) = sizeClass; // for the block's whole life: a freed block keeps its class
     return p;
@@ -136,7 +142,7 @@ void release(void* p) noexcept {
     lists.free[sizeClass] = b;
 }
 
-void* allocateOrThrow(size_t size) {
+[[gnu::noinline]] void* allocateOrThrow(size_t size) {
     while (true) {
         if (void* p = allocate(size)) return p;
         std::new_handler handler = std::get_new_handler();
@@ -145,13 +151,34 @@ void* allocateOrThrow(size_t size) {
     }
 }
 
+// The common cases, a block of a size freed before or the next piece of the current chunk, in
+// a leaf function that saves no registers; everything else goes the long way (a third of the
+// allocator's instructions went to the long way's register saves).
+inline void* allocateFast(size_t size) {
+    if (size - 1 < kMaxPooled) {
+        const size_t sizeClass = (size + kGranule - 1) / kGranule;
+        if (FreeBlock* head = lists.free[sizeClass]) {
+            lists.free[sizeClass] = head->next;
+            return head;
+        }
+        char* b = lists.cursor;
+        const size_t block = kHeader + sizeClass * kGranule;
+        if (static_cast<size_t>(lists.ready - b) >= block) {
+            lists.cursor = b + block;
+            *reinterpret_cast<size_t*>(b) = sizeClass;
+            return b + kHeader;
+        }
+    }
+    return allocateOrThrow(size);
+}
+
 } // namespace
 
 void* operator new(size_t size) {
-    return allocateOrThrow(size);
+    return allocateFast(size);
 }
 void* operator new[](size_t size) {
-    return allocateOrThrow(size);
+    return allocateFast(size);
 }
 void* operator new(size_t size, const std::nothrow_t&) noexcept {
     try {
