@@ -9,6 +9,8 @@
 // backend lays that out is its business (see docs/matrices.md).
 #pragma once
 
+#include "base/pointer_set.h"
+
 #include <cstdint>
 #include <deque>
 #include <map>
@@ -126,12 +128,12 @@ namespace detail {
 // (`struct S2 { S1 a, b; }`: S1 twice) is not searched again, so the walk visits each distinct
 // type once however the types share parts; arrays are followed in a loop, not by recursion.
 template <typename Match>
-bool typeHoldsOnce(const Type* t, const Match& match, std::unordered_set<const Type*>& searched) {
+bool typeHoldsOnce(const Type* t, const Match& match, PointerSet<Type>& searched) {
     for (;; t = t->element()) {
         if (match(t)) return true;
         if (!t->isArray()) break;
     }
-    if (!t->isStruct() || !searched.insert(t).second) return false;
+    if (!t->isStruct() || !searched.insert(t)) return false;
     for (const StructMember& m : t->members())
         if (typeHoldsOnce(m.type, match, searched)) return true;
     return false;
@@ -141,7 +143,7 @@ bool typeHoldsOnce(const Type* t, const Match& match, std::unordered_set<const T
 // True if `match` holds for t or for any type inside it: array elements and struct members,
 // at any depth (e.g. "a struct holding an array", "anything holding a sampler").
 template <typename Match> bool typeHolds(const Type* t, const Match& match) {
-    std::unordered_set<const Type*> searched;
+    PointerSet<Type> searched;
     return detail::typeHoldsOnce(t, match, searched);
 }
 

@@ -246,7 +246,7 @@ void Verifier::checkGlobals() {
             errors_.push_back("module: null global");
             continue;
         }
-        if (!globals_.insert(g).second) {
+        if (!globals_.insert(g)) {
             error(*g, "global appears more than once in the module");
             continue;
         }
@@ -453,7 +453,7 @@ void Verifier::checkFunction(const Function& f) {
         return;
     }
     {
-        std::unordered_set<const Block*> seen;
+        PointerSet<Block> seen;
         number(body, seen);
     }
     // The walk inserts every instruction into both sets: room for them up front saves the
@@ -463,14 +463,14 @@ void Verifier::checkFunction(const Function& f) {
     if (body->parentInstruction()) functionError(f, "body block has a parent instruction");
     walkBlock(body, nullptr, LoopPart::None, true);
 
-    std::unordered_set<const Block*> exitSeen;
+    PointerSet<Block> exitSeen;
     if (f.returnType() && !f.returnType()->isVoid() && !alwaysExits(body, exitSeen))
         functionError(f, "non-void function can reach the end of its body without a return");
     fn_ = nullptr;
 }
 
-void Verifier::number(const Block* b, std::unordered_set<const Block*>& seen) {
-    if (!b || !seen.insert(b).second) return;
+void Verifier::number(const Block* b, PointerSet<Block>& seen) {
+    if (!b || !seen.insert(b)) return;
     for (const Instruction* i : b->instructions()) {
         if (!i) continue;
         order_.emplace(i, order_.size());
@@ -478,8 +478,8 @@ void Verifier::number(const Block* b, std::unordered_set<const Block*>& seen) {
     }
 }
 
-bool Verifier::hasOwnBreak(const Block* b, std::unordered_set<const Block*>& seen) {
-    if (!b || !seen.insert(b).second) return false;
+bool Verifier::hasOwnBreak(const Block* b, PointerSet<Block>& seen) {
+    if (!b || !seen.insert(b)) return false;
     for (const Instruction* i : b->instructions()) {
         if (!i) continue;
         if (i->op() == Op::Break) return true;
@@ -491,8 +491,8 @@ bool Verifier::hasOwnBreak(const Block* b, std::unordered_set<const Block*>& see
 }
 
 // `seen` guards against blocks nested in themselves (reported by the walk).
-bool Verifier::alwaysExits(const Block* b, std::unordered_set<const Block*>& seen) {
-    if (!b || b->instructions().empty() || !seen.insert(b).second) return false;
+bool Verifier::alwaysExits(const Block* b, PointerSet<Block>& seen) {
+    if (!b || b->instructions().empty() || !seen.insert(b)) return false;
     const Instruction* last = b->instructions().back();
     if (!last) return false;
     switch (last->op()) {
@@ -510,7 +510,7 @@ bool Verifier::alwaysExits(const Block* b, std::unordered_set<const Block*>& see
             const auto& comps = static_cast<const Constant*>(c)->components();
             forever = !comps.empty() && comps[0] != 0;
         }
-        std::unordered_set<const Block*> searched;
+        PointerSet<Block> searched;
         return forever && !hasOwnBreak(last->blocks()[2], searched) &&
                !hasOwnBreak(last->blocks()[3], searched);
     }
@@ -531,7 +531,7 @@ void Verifier::walkBlock(const Block* b, const Instruction* owner, LoopPart part
         if (owner) error(*owner, "null block");
         return;
     }
-    if (!walkedBlocks_.insert(b).second) {
+    if (!walkedBlocks_.insert(b)) {
         if (owner) error(*owner, "block is reachable more than once");
         return;
     }
@@ -551,7 +551,7 @@ void Verifier::walkBlock(const Block* b, const Instruction* owner, LoopPart part
             functionError(*fn_, "null instruction in a block");
             continue;
         }
-        if (!walkedInsts_.insert(i).second) {
+        if (!walkedInsts_.insert(i)) {
             error(*i, "instruction appears more than once");
             continue;
         }
@@ -612,10 +612,10 @@ bool Verifier::checkVisible(const Instruction& user, const Value* v, size_t oper
         error(user, which() + " refers to a global that is not in the module");
         return true;
     }
-    auto d = order_.find(def), u = order_.find(&user);
-    if (d == order_.end() || u == order_.end())
+    const size_t *d = order_.find(def), *u = order_.find(&user);
+    if (!d || !u)
         error(user, which() + " is not defined in this function");
-    else if (d->second >= u->second)
+    else if (*d >= *u)
         error(user, which() + " is used before its definition");
     else
         error(user, which() + " is defined in a block that does not enclose this use");

@@ -8,8 +8,10 @@
 
 #include "printer.h"
 
+#include "base/pointer_set.h"
 #include <map>
 #include <string>
+
 #include <unordered_map>
 #include <unordered_set>
 #include <vector>
@@ -85,16 +87,16 @@ public:
 private:
     const Module& m_;
     std::vector<std::string> errors_;
-    std::unordered_set<const Instruction*> globals_;
-    std::unordered_set<const Function*> functions_;
+    PointerSet<Instruction> globals_;
+    PointerSet<Function> functions_;
 
     // Per-function state.
     const Function* fn_ = nullptr;
-    std::unordered_map<const Instruction*, size_t> order_; // pre-order position
-    std::unordered_set<const Value*> visible_;
+    PointerMap<Instruction, size_t> order_; // pre-order position
+    PointerSet<Value> visible_;
     std::vector<std::vector<const Value*>> scopes_;
-    std::unordered_set<const Block*> walkedBlocks_;
-    std::unordered_set<const Instruction*> walkedInsts_;
+    PointerSet<Block> walkedBlocks_;
+    PointerSet<Instruction> walkedInsts_;
     std::unordered_map<const Function*, std::vector<const Function*>> calls_;
 
     // ------------------------------------------------------------ messages
@@ -120,12 +122,12 @@ private:
 
     void checkFunction(const Function& f);
 
-    void number(const Block* b, std::unordered_set<const Block*>& seen);
+    void number(const Block* b, PointerSet<Block>& seen);
 
-    static bool hasOwnBreak(const Block* b, std::unordered_set<const Block*>& seen);
+    static bool hasOwnBreak(const Block* b, PointerSet<Block>& seen);
 
     // `seen` guards against blocks nested in themselves (reported by the walk).
-    static bool alwaysExits(const Block* b, std::unordered_set<const Block*>& seen);
+    static bool alwaysExits(const Block* b, PointerSet<Block>& seen);
 
     // ------------------------------------------------------------ blocks
 

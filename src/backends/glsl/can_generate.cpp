@@ -35,6 +35,7 @@
 // derivatives on ES 1.00 use GL_OES_standard_derivatives; DEPTH on ES 1.00 uses
 // GL_EXT_frag_depth; tex2Dlod in 1.10/1.20 / ES 1.00 fragment programs uses
 // GL_ARB_shader_texture_lod / GL_EXT_shader_texture_lod.
+#include "base/pointer_set.h"
 #include "builtins.h"
 #include "glsl_backend.h"
 #include "glsl_interface.h"
@@ -142,7 +143,7 @@ private:
     }
 
     void type(const Type* ty, SourceLoc loc) {
-        if (!ty || !checked_.insert(ty).second) return;
+        if (!ty || !checked_.insert(ty)) return;
         switch (ty->kind()) {
         case Type::Kind::Pointer:
             type(ty->element(), loc);
@@ -446,10 +447,10 @@ private:
     Target t_;
     DiagnosticEngine& d_;
     std::set<std::string> seen_;
-    std::unordered_set<const Type*> checked_;
+    PointerSet<Type> checked_;
     std::unordered_map<const Type*, uint64_t> copies_;
     std::unordered_set<const Function*> functions_;
-    std::unordered_set<const Instruction*> compared_;
+    PointerSet<Instruction> compared_;
     std::unordered_map<const Instruction*, passes::DynamicSamplerIndex> dynamicIndex_;
 };
 

@@ -17,8 +17,10 @@
 // GlslOutput::globalNames maps every global to its name in the code (e.g.
 // "gl_TexCoord[0]"); generate() adds the variables the passes replaced, which stay valid
 // handles, by the name of their successor (RaisedModule::replacedGlobals).
-#include "glsl_backend.h"
+#include "base/pointer_set.h"
+
 #include "geometry_interface.h"
+#include "glsl_backend.h"
 #include "tessellation_interface.h"
 
 #include "glsl_emit.h"
@@ -58,9 +60,8 @@ std::vector<const Function*> printOrder(const Module& m) {
     return order;
 }
 
-void collectTypes(const Type* t, std::vector<const Type*>& structs,
-                  std::unordered_set<const Type*>& seen) {
-    if (!t || !seen.insert(t).second) return;
+void collectTypes(const Type* t, std::vector<const Type*>& structs, PointerSet<Type>& seen) {
+    if (!t || !seen.insert(t)) return;
     if (t->isPointer() || t->isArray()) collectTypes(t->element(), structs, seen);
     if (t->isStruct()) {
         for (const StructMember& m : t->members()) collectTypes(m.type, structs, seen);
@@ -68,8 +69,7 @@ void collectTypes(const Type* t, std::vector<const Type*>& structs,
     }
 }
 
-void collectBlockTypes(const Block* b, std::vector<const Type*>& structs,
-                       std::unordered_set<const Type*>& seen) {
+void collectBlockTypes(const Block* b, std::vector<const Type*>& structs, PointerSet<Type>& seen) {
     for (const Instruction* inst : b->instructions()) {
         collectTypes(inst->type(), structs, seen);
         for (const Value* op : inst->operands()) collectTypes(op->type(), structs, seen);
@@ -123,7 +123,7 @@ GlslOutput print(Module& m, const Target& t) {
                           [](const Function* f) { return f->isLibraryHelper(); });
 
     std::vector<const Type*> structs;
-    std::unordered_set<const Type*> seenTypes;
+    PointerSet<Type> seenTypes;
     for (const Instruction* g : m.globals()) collectTypes(g->type(), structs, seenTypes);
     for (const Function* f : order) {
         collectTypes(f->returnType(), structs, seenTypes);
@@ -133,10 +133,11 @@ GlslOutput print(Module& m, const Target& t) {
     // Declaration order of the module where it is known (dependencies still first).
     std::vector<const Type*> structOrder;
     {
-        std::unordered_set<const Type*> used(structs.begin(), structs.end());
-        std::unordered_set<const Type*> placed;
+        PointerSet<Type> used;
+        for (const Type* s : structs) used.insert(s);
+        PointerSet<Type> placed;
         std::function<void(const Type*)> place = [&](const Type* s) {
-            if (!used.count(s) || !placed.insert(s).second) return;
+            if (!used.count(s) || !placed.insert(s)) return;
             for (const StructMember& mem : s->members()) {
                 const Type* e = mem.type;
                 while (e->isArray()) e = e->element();

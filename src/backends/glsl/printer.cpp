@@ -182,8 +182,8 @@ Expr FunctionPrinter::cheap(const Expr& e, const Type* t) {
 }
 
 void FunctionPrinter::define(const Instruction* inst, Expr e) {
-    auto found = uses_.find(inst);
-    Use u = found != uses_.end() ? found->second : Use{};
+    const Use* found = uses_.find(inst);
+    Use u = found ? *found : Use{};
     if (u.count == 0) {
         if (e.call || !e.writes.empty()) statement(e.text);
         return;
@@ -349,8 +349,8 @@ Expr FunctionPrinter::peekPointer(const Value* p) {
 void FunctionPrinter::releasePointer(const Value* p) {
     const Instruction* i = asInst(p);
     if (!i || i->op() != Op::Access) return;
-    auto it = pointerUses_.find(p);
-    if (it == pointerUses_.end() || --it->second > 0) return;
+    int* remaining = pointerUses_.findMutable(p);
+    if (!remaining || --*remaining > 0) return;
     releasePointer(i->operand(0));
     for (size_t k = 1; k < i->operands().size(); ++k) value(i->operand(k));
 }

@@ -33,6 +33,8 @@
 
 #include "glsl_emit.h"
 
+#include "base/pointer_set.h"
+
 #include <functional>
 #include <memory>
 #include <optional>
@@ -141,10 +143,10 @@ private:
     EmitContext& ctx_;
     const ir::Function& f_;
     NameSet names_;
-    std::unordered_map<const ir::Value*, Use> uses_;
+    PointerMap<ir::Value, Use> uses_;
     std::unordered_map<const ir::Value*, Expr> values_; // materialised / named values
     std::vector<Pending> pending_;
-    std::unordered_map<const ir::Value*, int> pointerUses_;
+    PointerMap<ir::Value, int> pointerUses_;
     std::unordered_map<const ir::Value*, std::string> locals_; // Var / Param -> name
     std::unordered_map<const ir::Value*, Expr> samplerAlias_;  // sampler-typed local Vars
     std::vector<Stmt>* out_ = nullptr;

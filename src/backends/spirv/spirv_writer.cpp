@@ -8,6 +8,8 @@
 // GLSL backend's matCxR-in-column-terms (docs/matrices.md): M[i] is column i here.
 // std140: scalars 4, vec2 8, vec3/vec4 16 aligned; matrices and array elements are
 // rounded up to 16 bytes; structs align to 16 and round their size up to 16.
+#include "base/pointer_set.h"
+
 #include "spirv_internal.h"
 
 #include "ir/constant_fold.h"
@@ -345,28 +347,28 @@ int ModuleWriter::memberIndex(const Type* st, int member) {
 // Both walks go through struct members only, and visit each struct type once (`searched`:
 // structs whose search ended without a match), so a struct built by doubling
 // (`struct S2 { S1 a, b; }`) costs one visit per distinct type, not per path.
-static bool holdsSamplerMember(const Type* t, std::unordered_set<const Type*>& searched) {
-    if (!t->isStruct() || !searched.insert(t).second) return false;
+static bool holdsSamplerMember(const Type* t, PointerSet<Type>& searched) {
+    if (!t->isStruct() || !searched.insert(t)) return false;
     for (const StructMember& m : t->members())
         if (isSamplerLike(m.type) || holdsSamplerMember(m.type, searched)) return true;
     return false;
 }
 
-static bool holdsDataMember(const Type* t, std::unordered_set<const Type*>& searched) {
+static bool holdsDataMember(const Type* t, PointerSet<Type>& searched) {
     if (!t->isStruct()) return !isSamplerLike(t);
-    if (!searched.insert(t).second) return false;
+    if (!searched.insert(t)) return false;
     for (const StructMember& m : t->members())
         if (holdsDataMember(m.type, searched)) return true;
     return false;
 }
 
 bool ModuleWriter::hasSamplerMember(const Type* t) {
-    std::unordered_set<const Type*> searched;
+    PointerSet<Type> searched;
     return holdsSamplerMember(t, searched);
 }
 
 bool ModuleWriter::hasDataMember(const Type* t) {
-    std::unordered_set<const Type*> searched;
+    PointerSet<Type> searched;
     return holdsDataMember(t, searched);
 }
 
