@@ -8,7 +8,8 @@
 
 #include "glsl_spellings.h"
 
-#include <bitset>
+#include <algorithm>
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <optional>
@@ -31,22 +32,26 @@ struct ParseError {}; // thrown after the error is reported; caught at a recover
 class WordSet {
 public:
     void insert(std::string_view w) {
-        if (w.empty()) return;
-        initials_[static_cast<unsigned char>(w[0])] = true;
+        if (w.empty() || static_cast<unsigned char>(w[0]) >= kInitials) return;
         lengths_ |= lengthBit(w.size());
-        words_.insert(w);
+        std::vector<std::string_view>& bucket = byInitial_[static_cast<unsigned char>(w[0])];
+        if (std::find(bucket.begin(), bucket.end(), w) == bucket.end()) bucket.push_back(w);
     }
+    // A handful of words share an initial: comparing them beats hashing the word (the parser
+    // asks about most identifiers it meets).
     size_t count(std::string_view w) const {
         if (w.empty() || !(lengths_ & lengthBit(w.size())) ||
-            !initials_[static_cast<unsigned char>(w[0])])
+            static_cast<unsigned char>(w[0]) >= kInitials)
             return 0;
-        return words_.count(w);
+        for (std::string_view candidate : byInitial_[static_cast<unsigned char>(w[0])])
+            if (candidate == w) return 1;
+        return 0;
     }
 
 private:
+    static constexpr size_t kInitials = 128; // the words are ASCII
     static uint64_t lengthBit(size_t n) { return uint64_t{1} << (n < 63 ? n : 63); }
-    std::unordered_set<std::string_view> words_;
-    std::bitset<256> initials_;
+    std::array<std::vector<std::string_view>, kInitials> byInitial_;
     uint64_t lengths_ = 0;
 };
 
@@ -293,7 +298,9 @@ private:
     bool isTypeName(const Token& t) const {
         if (!t.is(TokenKind::Identifier)) return false;
         if (isBuiltinTypeName(t.text)) return !(t.text == "sampler" && isHiddenType(t.text));
-        return isUserType(t.text) || isGlslTypeWord(t.text);
+        // isUserType || isGlslTypeWord, with one lookup of the name.
+        if (const Scopes::Declaration* d = scopes_.innermost(t.text)) return d->isType;
+        return cgTypeForGlslType(t.text).has_value();
     }
     // ------------------------------------------------------------ compat syntax
     // (docs/compatibility.md; the GLSL spellings' table is glsl_spellings.h)
