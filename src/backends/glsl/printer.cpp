@@ -83,6 +83,9 @@ void FunctionPrinter::analyze(const Block* b) {
 // ------------------------------------------------------------------ function
 
 std::string FunctionPrinter::print() {
+    // Room for a small function's values up front: growing the tables from empty rehashed
+    // them a handful of times per function.
+    uses_.reserve(128);
     analyze(f_.body());
     std::string sig;
     if (f_.isEntryPoint()) {
@@ -212,8 +215,7 @@ Expr FunctionPrinter::peekValue(const Value* v) {
     case Value::Kind::Undef: {
         std::string z = ctx_.zeroValue(v->type());
         if (!z.empty()) return Expr(z, kPostfix, true);
-        auto it = values_.find(v);
-        if (it != values_.end()) return it->second;
+        if (auto known = values_.find(v); known != values_.end()) return known->second;
         std::string name = tempName(nullptr);
         Stmt s;
         s.kind = Stmt::Kind::Decl;
@@ -229,8 +231,7 @@ Expr FunctionPrinter::peekValue(const Value* v) {
     case Value::Kind::Instruction:
         break;
     }
-    auto it = values_.find(v);
-    if (it != values_.end()) return it->second;
+    if (auto known = values_.find(v); known != values_.end()) return known->second;
     for (Pending& p : pending_)
         if (p.value == v) return *p.expr;
     const Instruction* inst = asInst(v);
@@ -240,8 +241,7 @@ Expr FunctionPrinter::peekValue(const Value* v) {
 
 Expr FunctionPrinter::value(const Value* v) {
     if (v->valueKind() != Value::Kind::Instruction) return peekValue(v);
-    auto it = values_.find(v);
-    if (it != values_.end()) return it->second;
+    if (auto known = values_.find(v); known != values_.end()) return known->second;
     for (size_t i = 0; i < pending_.size(); ++i) {
         if (pending_[i].value != v) continue;
         if (--pending_[i].remaining > 0) return *pending_[i].expr;
@@ -310,7 +310,7 @@ Expr FunctionPrinter::peekPointer(const Value* p) {
     const Instruction* i = asInst(p);
     if (!i) return Expr("0 /* bad pointer */", kPostfix, true);
     if (i->op() == Op::Var) {
-        if (auto a = samplerAlias_.find(p); a != samplerAlias_.end()) return a->second;
+        if (auto alias = samplerAlias_.find(p); alias != samplerAlias_.end()) return alias->second;
         Expr e;
         e.cheap = true;
         if (i->parent() == nullptr) {
@@ -503,7 +503,8 @@ void FunctionPrinter::visitVar(const Instruction* inst) {
         inst->operand(0)->valueKind() == Value::Kind::Param && inst->operand(0)->type() == t &&
         uses_[inst->operand(0)].count == 1 &&
         static_cast<const Param*>(inst->operand(0))->function() == &f_) {
-        locals_[inst] = locals_[inst->operand(0)];
+        std::string paramName = locals_[inst->operand(0)]; // a copy: inserting may move slots
+        locals_[inst] = std::move(paramName);
         return;
     }
     std::string name = names_.claim(inst->name(), "v");

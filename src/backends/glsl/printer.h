@@ -147,8 +147,8 @@ private:
     std::unordered_map<const ir::Value*, Expr> values_; // materialised / named values
     std::vector<Pending> pending_;
     PointerMap<ir::Value, int> pointerUses_;
-    std::unordered_map<const ir::Value*, std::string> locals_; // Var / Param -> name
-    std::unordered_map<const ir::Value*, Expr> samplerAlias_;  // sampler-typed local Vars
+    PointerMap<ir::Value, std::string> locals_;               // Var / Param -> name
+    std::unordered_map<const ir::Value*, Expr> samplerAlias_; // sampler-typed local Vars
     std::vector<Stmt>* out_ = nullptr;
     std::vector<LoopFrame> loops_;
     int tempCounter_ = 0;

@@ -9,8 +9,14 @@ namespace cgc::ir::passes {
 bool TypeRewriter::changesBlock(const Block* b) {
     for (const Instruction* inst : b->instructions()) {
         if (inst->type() && changes(inst->type())) return true;
-        for (const Value* op : inst->operands())
-            if (changes(op->type())) return true;
+        // An instruction's or parameter's type is asked about where it is defined (every
+        // instruction, global and parameter of the module is visited): only constants and
+        // undefs are asked about here.
+        for (const Value* op : inst->operands()) {
+            Value::Kind k = op->valueKind();
+            if (k != Value::Kind::Instruction && k != Value::Kind::Param && changes(op->type()))
+                return true;
+        }
         for (const Block* child : inst->blocks())
             if (changesBlock(child)) return true;
     }
@@ -31,7 +37,12 @@ bool TypeRewriter::changesModule() {
 
 const Type* TypeRewriter::operator()(const Type* t) {
     if (!t) return t;
-    if (auto it = cache_.find(t); it != cache_.end()) return it->second;
+    if (t == lastAsked_) return lastAnswer_; // most instructions repeat their neighbour's type
+    if (const Type* const* cached = cache_.find(t)) {
+        lastAsked_ = t;
+        lastAnswer_ = *cached;
+        return *cached;
+    }
     TypeTable& T = m_.types();
     const Type* r = leaf_(t, *this);
     if (!r) {
@@ -66,6 +77,8 @@ const Type* TypeRewriter::operator()(const Type* t) {
         }
     }
     cache_[t] = r;
+    lastAsked_ = t;
+    lastAnswer_ = r;
     return r;
 }
 

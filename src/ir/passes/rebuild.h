@@ -23,6 +23,7 @@
 // constants, globals) count both; code that needs exact counts computes its own.
 #pragma once
 
+#include "base/pointer_set.h"
 #include "ir/ir.h"
 
 #include <functional>
@@ -58,7 +59,9 @@ private:
 
     Module& m_;
     Leaf leaf_;
-    std::unordered_map<const Type*, const Type*> cache_;
+    PointerMap<Type, const Type*> cache_;
+    const Type* lastAsked_ = nullptr;
+    const Type* lastAnswer_ = nullptr;
 };
 
 class ModuleRebuilder {
