@@ -227,49 +227,55 @@ public:
 
     // The next token; EndOfFile at the end (and on every call after it).
     Token next() {
+        // The cursor lives in a local while blanks are skipped: as a member it was stored
+        // and reloaded around every byte read (a char access may alias it).
         const size_t n = text_.size();
-        while (p_ < n) {
-            int c = at(p_);
+        const char* s = text_.data();
+        size_t p = p_;
+        while (p < n) {
+            const unsigned char c = static_cast<unsigned char>(s[p]);
             if (c == '\n') {
                 atStart_ = true;
                 space_ = false;
-                ++p_;
+                ++p;
                 continue;
             }
             if (isBlank(c)) {
                 space_ = true;
-                do ++p_;
-                while (p_ < n && isBlank(static_cast<unsigned char>(text_[p_])));
+                do ++p;
+                while (p < n && isBlank(static_cast<unsigned char>(s[p])));
                 continue;
             }
-            if (c == '/' && at(p_ + 1) == '/') {
-                size_t nl = text_.find('\n', p_);
-                p_ = nl == std::string_view::npos ? n : nl;
+            if (c == '/' && p + 1 < n && s[p + 1] == '/') {
+                size_t nl = text_.find('\n', p);
+                p = nl == std::string_view::npos ? n : nl;
                 space_ = true;
                 continue;
             }
-            if (c == '/' && at(p_ + 1) == '*') {
-                SourceLoc start = locAt(p_);
-                size_t close = text_.find("*/", p_ + 2);
+            if (c == '/' && p + 1 < n && s[p + 1] == '*') {
+                SourceLoc start = locAt(p);
+                size_t close = text_.find("*/", p + 2);
                 size_t end = close == std::string_view::npos ? n : close;
-                if (text_.substr(p_ + 2, end - (p_ + 2)).find('\n') != std::string_view::npos)
+                if (text_.substr(p + 2, end - (p + 2)).find('\n') != std::string_view::npos)
                     atStart_ = true;
-                p_ = close == std::string_view::npos ? n : close + 2;
+                p = close == std::string_view::npos ? n : close + 2;
                 if (close == std::string_view::npos && diags_)
                     diags_->error("C0100", start, "unterminated comment");
                 space_ = true;
                 continue;
             }
+            p_ = p;
             Token t;
             t.loc = locAt(p_);
             t.atLineStart = atStart_;
             t.leadingSpace = space_;
             atStart_ = space_ = false;
-            size_t start = p_;
+            const size_t start = p_;
             t.kind = lexOne();
-            t.text.assign(text_.substr(start, p_ - start));
+            t.text.assign(s + start, p_ - start);
             return t;
         }
+        p_ = p;
         Token eof;
         eof.kind = TokenKind::EndOfFile;
         if (n == 0) {
@@ -320,8 +326,10 @@ private:
         int c = at(p_);
         if (isIdentStart(c)) {
             const size_t n = text_.size();
-            ++p_;
-            while (p_ < n && kIdentChar[static_cast<unsigned char>(text_[p_])]) ++p_;
+            const char* s = text_.data();
+            size_t p = p_ + 1;
+            while (p < n && kIdentChar[static_cast<unsigned char>(s[p])]) ++p;
+            p_ = p;
             return TokenKind::Identifier;
         }
         if (isDigit(c) || (c == '.' && isDigit(at(p_ + 1)))) return lexNumber();

@@ -11,10 +11,10 @@
 //     at blanks; '...' and "..." quote, a backslash escapes the next character; a word that
 //     starts with '#' starts a comment. Relative paths (the input, -o, -l, -reflect, -I) are
 //     relative to the JOBS file's folder, so a jobs file works from any current directory.
-//   * Jobs run on a pool of N threads (default: the hardware's), each job independent: the
-//     library keeps no mutable global state (every cache lives in the compile's own objects;
-//     the only shared tables are function-local `static const` built once, which C++ makes
-//     thread-safe). tests/unit/parallel_compile_test.cpp compiles the corpus on many threads
+//   * Jobs run on N threads (default: the hardware's), the printing one among them, each job
+//     independent: the library keeps no mutable global state (every cache lives in the
+//     compile's own objects; the only shared tables are function-local `static const` built
+//     once, which C++ makes thread-safe). tests/unit/parallel_compile_test.cpp compiles the corpus on many threads
 //     against the serial result.
 //   * Each job's messages are buffered and printed as one group, in the JOBS file's order
 //     (not completion order), so the output is the same for every N. A job's program text
@@ -240,37 +240,45 @@ int runBatch(int argc, char** argv) {
         else
             results[i] = runJobLine(jobs[i], command.jobsFile, folder);
     };
-    // Workers mark a job done; the printing thread sleeps only when the job it needs next is
-    // not, and a worker wakes it only for that job (a wake-up per job cost more than a book
-    // shader's compile). seq_cst on `done` and `awaited` closes the race between the two checks.
+    // N threads compile, this one among them: it prints the next job's result as soon as it
+    // is done and otherwise takes a job itself, so no thread sits waiting while jobs are
+    // left, and it sleeps only when every job is taken and the one it must print next is not
+    // done. A worker wakes it only for that job (waking it per job cost more than a book
+    // shader's compile). seq_cst on `done` and `awaited` closes the race between the two
+    // checks.
     std::unique_ptr<std::atomic<bool>[]> done(new std::atomic<bool>[jobs.size()]());
     constexpr size_t kNone = size_t(-1);
     std::atomic<size_t> awaited{kNone};
     std::mutex mutex;
     std::condition_variable finished;
     std::atomic<size_t> next{0};
+    auto finish = [&](size_t i) {
+        done[i].store(true);
+        if (awaited.load() == i) {
+            std::lock_guard lock(mutex);
+            finished.notify_one();
+        }
+    };
     auto worker = [&] {
         for (size_t i; (i = next.fetch_add(1)) < jobs.size();) {
             runJob(i);
-            done[i].store(true);
-            if (awaited.load() == i) {
-                std::lock_guard lock(mutex);
-                finished.notify_one();
-            }
+            finish(i);
         }
     };
     unsigned threads = command.threads ? command.threads : std::thread::hardware_concurrency();
     threads = std::max(1u, std::min<unsigned>(threads, unsigned(jobs.size())));
     std::vector<std::thread> pool;
-    if (threads > 1)
-        for (unsigned t = 0; t < threads; ++t) pool.emplace_back(worker);
+    for (unsigned t = 1; t < threads; ++t) pool.emplace_back(worker);
 
-    // Print in the JOBS file's order as results arrive (-j1: run each job here, then print it).
+    // Print in the JOBS file's order as results arrive.
     size_t succeeded = 0;
     for (size_t i = 0; i < jobs.size(); ++i) {
-        if (pool.empty()) {
-            runJob(i);
-        } else if (!done[i].load()) {
+        while (!done[i].load()) {
+            if (size_t mine = next.fetch_add(1); mine < jobs.size()) {
+                runJob(mine);
+                finish(mine);
+                continue;
+            }
             std::unique_lock lock(mutex);
             awaited.store(i);
             finished.wait(lock, [&] { return done[i].load(); });

@@ -72,7 +72,12 @@ void collectTypes(const Type* t, std::vector<const Type*>& structs, PointerSet<T
 void collectBlockTypes(const Block* b, std::vector<const Type*>& structs, PointerSet<Type>& seen) {
     for (const Instruction* inst : b->instructions()) {
         collectTypes(inst->type(), structs, seen);
-        for (const Value* op : inst->operands()) collectTypes(op->type(), structs, seen);
+        // Instructions and parameters are collected where they are defined, which comes
+        // first (globals, then program order): only constants and undefs are new here.
+        for (const Value* op : inst->operands())
+            if (op->valueKind() != Value::Kind::Instruction &&
+                op->valueKind() != Value::Kind::Param)
+                collectTypes(op->type(), structs, seen);
         for (const Block* child : inst->blocks()) collectBlockTypes(child, structs, seen);
     }
 }
