@@ -32,26 +32,34 @@ struct ParseError {}; // thrown after the error is reported; caught at a recover
 class WordSet {
 public:
     void insert(std::string_view w) {
-        if (w.empty() || static_cast<unsigned char>(w[0]) >= kInitials) return;
+        if (w.empty() || static_cast<unsigned char>(w[0]) >= kInitials || count(w)) return;
         lengths_ |= lengthBit(w.size());
-        std::vector<std::string_view>& bucket = byInitial_[static_cast<unsigned char>(w[0])];
-        if (std::find(bucket.begin(), bucket.end(), w) == bucket.end()) bucket.push_back(w);
+        auto byInitial = [](std::string_view a, std::string_view b) { return a[0] < b[0]; };
+        words_.insert(std::upper_bound(words_.begin(), words_.end(), w, byInitial), w);
+        size_t i = 0;
+        for (size_t c = 0; c <= kInitials; ++c) {
+            while (i < words_.size() && static_cast<unsigned char>(words_[i][0]) < c) ++i;
+            start_[c] = static_cast<uint16_t>(i);
+        }
     }
     // A handful of words share an initial: comparing them beats hashing the word (the parser
-    // asks about most identifiers it meets).
+    // asks about most identifiers it meets). Kept small (one array of words and an index by
+    // initial): the sets are static, and their pages are touched in every cold process.
     size_t count(std::string_view w) const {
         if (w.empty() || !(lengths_ & lengthBit(w.size())) ||
             static_cast<unsigned char>(w[0]) >= kInitials)
             return 0;
-        for (std::string_view candidate : byInitial_[static_cast<unsigned char>(w[0])])
-            if (candidate == w) return 1;
+        const auto c = static_cast<unsigned char>(w[0]);
+        for (size_t i = start_[c]; i < start_[c + 1]; ++i)
+            if (words_[i] == w) return 1;
         return 0;
     }
 
 private:
     static constexpr size_t kInitials = 128; // the words are ASCII
     static uint64_t lengthBit(size_t n) { return uint64_t{1} << (n < 63 ? n : 63); }
-    std::array<std::vector<std::string_view>, kInitials> byInitial_;
+    std::vector<std::string_view> words_; // by initial
+    std::array<uint16_t, kInitials + 1> start_{}; // words_[start_[c], start_[c + 1]): initial c
     uint64_t lengths_ = 0;
 };
 
