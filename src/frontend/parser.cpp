@@ -55,14 +55,14 @@ namespace parser_detail {
 
 // A set of the space-separated words of a string literal.
 WordSet wordSet(std::string_view list) {
-    WordSet set;
+    std::vector<std::string_view> words;
     while (!list.empty()) {
         size_t end = list.find(' ');
-        if (end != 0) set.insert(list.substr(0, end));
+        words.push_back(list.substr(0, end));
         if (end == std::string_view::npos) break;
         list.remove_prefix(end + 1);
     }
-    return set;
+    return WordSet(std::move(words));
 }
 
 // Words with a meaning in the grammar; never identifiers.

@@ -31,16 +31,20 @@ struct ParseError {}; // thrown after the error is reported; caught at a recover
 // without hashing them.
 class WordSet {
 public:
-    void insert(std::string_view w) {
-        if (w.empty() || static_cast<unsigned char>(w[0]) >= kInitials || count(w)) return;
-        lengths_ |= lengthBit(w.size());
-        auto byInitial = [](std::string_view a, std::string_view b) { return a[0] < b[0]; };
-        words_.insert(std::upper_bound(words_.begin(), words_.end(), w, byInitial), w);
+    // The set of `words` (ASCII; duplicates and empty words ignored).
+    explicit WordSet(std::vector<std::string_view> words = {}) {
+        std::erase_if(words, [](std::string_view w) {
+            return w.empty() || static_cast<unsigned char>(w[0]) >= kInitials;
+        });
+        std::sort(words.begin(), words.end());
+        words.erase(std::unique(words.begin(), words.end()), words.end());
+        words_ = std::move(words);
         size_t i = 0;
         for (size_t c = 0; c <= kInitials; ++c) {
             while (i < words_.size() && static_cast<unsigned char>(words_[i][0]) < c) ++i;
             start_[c] = static_cast<uint16_t>(i);
         }
+        for (std::string_view w : words_) lengths_ |= lengthBit(w.size());
     }
     // A handful of words share an initial: comparing them beats hashing the word (the parser
     // asks about most identifiers it meets). Kept small (one array of words and an index by
@@ -58,7 +62,7 @@ public:
 private:
     static constexpr size_t kInitials = 128; // the words are ASCII
     static uint64_t lengthBit(size_t n) { return uint64_t{1} << (n < 63 ? n : 63); }
-    std::vector<std::string_view> words_; // by initial
+    std::vector<std::string_view> words_;         // by initial
     std::array<uint16_t, kInitials + 1> start_{}; // words_[start_[c], start_[c + 1]): initial c
     uint64_t lengths_ = 0;
 };
