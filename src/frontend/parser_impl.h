@@ -36,9 +36,12 @@ public:
         std::erase_if(words, [](std::string_view w) {
             return w.empty() || static_cast<unsigned char>(w[0]) >= kInitials;
         });
-        std::sort(words.begin(), words.end());
-        words.erase(std::unique(words.begin(), words.end()), words.end());
-        words_ = std::move(words);
+        // By initial only (a byte compare; sets are built at start-up, once per process).
+        std::stable_sort(words.begin(), words.end(), [](std::string_view a, std::string_view b) {
+            return static_cast<unsigned char>(a[0]) < static_cast<unsigned char>(b[0]);
+        });
+        for (std::string_view w : words)
+            if (std::find(words_.begin(), words_.end(), w) == words_.end()) words_.push_back(w);
         size_t i = 0;
         for (size_t c = 0; c <= kInitials; ++c) {
             while (i < words_.size() && static_cast<unsigned char>(words_[i][0]) < c) ++i;
