@@ -8,8 +8,9 @@
 // of a warm book shader's instructions on them (docs/performance.md, "Speed at the process
 // limit"): its per-thread cache keeps only 7 blocks of a size, so a phase that frees a few
 // hundred nodes falls through to the general bins and their consolidation. Here a freed block of
-// at most kMaxPooled (1 KiB) bytes goes onto its thread's list for its size class and the next
-// request of that class takes it back, in a few instructions.
+// at most kMaxLarge (16 KiB) bytes goes onto its thread's list for its size class (16-byte steps
+// up to 1 KiB, then powers of two) and the next request of that class takes it back, in a few
+// instructions.
 //   * Each block has a 16-byte header holding its size class (0: it came from malloc), so an
 //     unsized delete knows where the block goes, and payloads keep malloc's 16-byte alignment
 //     (__STDCPP_DEFAULT_NEW_ALIGNMENT__).
@@ -17,7 +18,8 @@
 //     every thread). A block freed by another thread joins that thread's list: `cgc -batch`'s
 //     printing thread frees what workers built, and keeps those blocks for its own requests.
 //   * Pooled memory is never handed back to malloc; a compile's peak is what it holds anyway,
-//     and the process ends after it. Blocks are carved from kChunkBytes chunks.
+//     and the process ends after it. Blocks are carved from kChunkBytes chunks, whose pages
+//     are mapped a step ahead of use (populateAhead).
 //   * Only the executable does this: the library leaves allocation to its host. Sanitizer
 //     builds keep the sanitizer's operator new (this file is then empty), so ASan still sees
 //     every allocation.
@@ -46,8 +48,16 @@ namespace {
 
 constexpr size_t kHeader = 16;      // keeps payloads 16-byte aligned
 constexpr size_t kGranule = 16;     // size classes are multiples of this
-constexpr size_t kMaxPooled = 1024; // larger payloads come from malloc
+constexpr size_t kMaxPooled = 1024; // classes of kGranule steps up to here
 constexpr size_t kClasses = kMaxPooled / kGranule;
+// Then four power-of-two classes, 2, 4, 8 and 16 KiB (a compile's token vectors, source and
+// output strings): served from the chunks too, they are mapped ahead with the rest instead of
+// page-faulting in glibc's heap. Larger payloads come from malloc.
+constexpr size_t kLargeClasses = 4;
+constexpr size_t kMaxLarge = kMaxPooled << kLargeClasses;
+constexpr size_t payloadBytes(size_t sizeClass) {
+    return sizeClass <= kClasses ? sizeClass * kGranule : kMaxPooled << (sizeClass - kClasses);
+}
 constexpr size_t kChunkBytes = 64 * 1024;
 
 struct FreeBlock {
@@ -55,8 +65,8 @@ struct FreeBlock {
 };
 
 struct ThreadLists {
-    FreeBlock* free[kClasses + 1]; // by size class; [0] unused
-    char* cursor;                  // the rest of the current chunk
+    FreeBlock* free[kClasses + kLargeClasses + 1]; // by size class; [0] unused
+    char* cursor;                                  // the rest of the current chunk
     char* end;
     char* ready; // cursor may move up to here without more work: pages mapped (populateAhead)
 };
@@ -97,7 +107,7 @@ void populateAhead(char* upTo) {
 }
 
 void* carve(size_t sizeClass) {
-    const size_t block = kHeader + sizeClass * kGranule;
+    const size_t block = kHeader + payloadBytes(sizeClass);
     if (static_cast<size_t>(lists.end - lists.cursor) < block) {
         char* chunk = static_cast<char*>(std::malloc(kChunkBytes));
         if (!chunk) return nullptr;
@@ -114,8 +124,11 @@ void* carve(size_t sizeClass) {
 }
 
 void* allocate(size_t size) noexcept {
-    if (size <= kMaxPooled) {
-        const size_t sizeClass = size == 0 ? 1 : (size + kGranule - 1) / kGranule;
+    if (size <= kMaxLarge) {
+        size_t sizeClass = size == 0 ? 1 : (size + kGranule - 1) / kGranule;
+        if (size > kMaxPooled)
+            for (sizeClass = kClasses + 1; payloadBytes(sizeClass) < size; ++sizeClass) {
+            }
         if (FreeBlock* head = lists.free[sizeClass]) {
             lists.free[sizeClass] = head->next;
             return head;
