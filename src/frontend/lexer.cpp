@@ -225,8 +225,9 @@ public:
     Lexer(std::shared_ptr<const LogicalSource> src, uint32_t file, DiagnosticEngine* diags)
         : src_(std::move(src)), text_(src_->text), file_(file), diags_(diags) {}
 
-    // The next token; EndOfFile at the end (and on every call after it).
-    Token next() {
+    // The next token into t (all of its fields set; its string keeps its buffer); EndOfFile
+    // at the end (and on every call after it).
+    void next(Token& t) {
         // The cursor lives in a local while blanks are skipped: as a member it was stored
         // and reloaded around every byte read (a char access may alias it).
         const size_t n = text_.size();
@@ -265,29 +266,29 @@ public:
                 continue;
             }
             p_ = p;
-            Token t;
             t.loc = locAt(p_);
+            t.expansion = SourceLoc{};
             t.atLineStart = atStart_;
             t.leadingSpace = space_;
             atStart_ = space_ = false;
             const size_t start = p_;
             t.kind = lexOne();
             t.text.assign(s + start, p_ - start);
-            return t;
+            return;
         }
         p_ = p;
-        Token eof;
-        eof.kind = TokenKind::EndOfFile;
+        t.kind = TokenKind::EndOfFile;
+        t.text.clear();
+        t.expansion = SourceLoc{};
         if (n == 0) {
-            eof.loc = {file_, 1, 1};
+            t.loc = {file_, 1, 1};
         } else {
             SourceLoc last = locAt(n - 1);
-            eof.loc = text_[n - 1] == '\n' ? SourceLoc{file_, last.line + 1, 1}
-                                           : SourceLoc{file_, last.line, last.column + 1};
+            t.loc = text_[n - 1] == '\n' ? SourceLoc{file_, last.line + 1, 1}
+                                         : SourceLoc{file_, last.line, last.column + 1};
         }
-        eof.atLineStart = true;
-        eof.leadingSpace = space_;
-        return eof;
+        t.atLineStart = true;
+        t.leadingSpace = space_;
     }
 
 private:
@@ -527,7 +528,13 @@ TokenStream::TokenStream(TokenStream&&) noexcept = default;
 TokenStream& TokenStream::operator=(TokenStream&&) noexcept = default;
 
 Token TokenStream::next() {
-    return lexer_->next();
+    Token t;
+    lexer_->next(t);
+    return t;
+}
+
+void TokenStream::next(Token& into) {
+    lexer_->next(into);
 }
 
 std::vector<Token> lexText(std::string_view text, uint32_t file, DiagnosticEngine* diags) {

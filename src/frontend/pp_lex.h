@@ -35,6 +35,8 @@ public:
     TokenStream& operator=(TokenStream&&) noexcept;
     // The next token; EndOfFile at the end and after it.
     Token next();
+    // The same into an existing token (the preprocessor's current one), saving a move.
+    void next(Token& into);
 
 private:
     std::unique_ptr<Lexer> lexer_;

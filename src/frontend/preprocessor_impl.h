@@ -113,7 +113,7 @@ private:
 
     // ---- file layer
     bool pushFile(uint32_t id, const Token* includedAt);
-    static void advance(FileState& f) { f.cur = f.lex.next(); }
+    static void advance(FileState& f) { f.lex.next(f.cur); }
     void finishFile();
     Token mapped(const FileState& f, Token raw) const; // raw with #line applied
     static void mapInPlace(const FileState& f, Token& t);
