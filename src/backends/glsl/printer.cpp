@@ -85,7 +85,7 @@ void FunctionPrinter::analyze(const Block* b) {
 std::string FunctionPrinter::print() {
     // Room for a small function's values up front: growing the tables from empty rehashed
     // them a handful of times per function.
-    uses_.reserve(128);
+    uses_.reserve(32);
     analyze(f_.body());
     std::string sig;
     if (f_.isEntryPoint()) {
