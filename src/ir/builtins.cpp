@@ -3,16 +3,16 @@
 // Why lazily and per builtin: parsing the whole table on first use cost a cold cgc process
 // about a fifth of compiling a book shader (docs/performance.md, "Process start"), and a
 // program calls a handful of the 139 functions. The name index is sorted at compile time;
-// std::call_once per entry keeps concurrent compiles (cgc -batch) safe.
+// an atomic pointer per entry keeps concurrent compiles (cgc -batch) safe (parsedBuiltin).
 #include "builtins.h"
 
 #include "ir.h"
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <cstdlib>
 #include <iterator>
-#include <mutex>
 #include <stdexcept>
 #include <string_view>
 #include <utility>
@@ -284,41 +284,34 @@ constexpr auto kByName = [] {
     return a;
 }();
 
-struct LazyBuiltin {
-    std::once_flag parsed;
-    BuiltinInfo info{};
-};
-
-// Never destroyed: the table lives as long as the process, and exit has nothing to free.
-LazyBuiltin* lazyTable() {
-    static LazyBuiltin* const table = [] {
-        auto* t = new LazyBuiltin[kBuiltinCount];
-        for (size_t i = 0; i < kBuiltinCount; ++i)
-            t[i].info = BuiltinInfo{kRaw[i].id, kRaw[i].name, kRaw[i].stages, {}};
-        return t;
-    }();
-    return table;
-}
+// Each entry's overloads are parsed on first use and published through an atomic pointer:
+// threads that race both parse, one wins and the other's copy is dropped. (A std::once_flag
+// per entry made every first use a futex wake-up system call: glibc's pthread_once wakes
+// waiters unconditionally.) Never freed: the table lives as long as the process.
+std::atomic<const BuiltinInfo*> lazyTable[kBuiltinCount];
 
 const BuiltinInfo& parsedBuiltin(size_t index) {
-    LazyBuiltin& b = lazyTable()[index];
-    std::call_once(b.parsed, [&] {
-        std::string_view sigs = kRaw[index].signatures;
-        while (!sigs.empty()) {
-            size_t sp = sigs.find(' ');
-            std::string_view one = sigs.substr(0, sp);
-            if (!one.empty()) {
-                b.info.overloads.push_back(parseSignature(one));
-                BuiltinSignature& sig = b.info.overloads.back();
-                if (!sig.params.empty() && sig.params[0].base == TypePattern::Base::Sampler)
-                    sig.texture = deriveTextureForm(sig);
-            }
-            if (sp == std::string_view::npos) break;
-            sigs.remove_prefix(sp + 1);
+    std::atomic<const BuiltinInfo*>& slot = lazyTable[index];
+    if (const BuiltinInfo* known = slot.load(std::memory_order_acquire)) return *known;
+    auto* fresh = new BuiltinInfo{kRaw[index].id, kRaw[index].name, kRaw[index].stages, {}};
+    std::string_view sigs = kRaw[index].signatures;
+    while (!sigs.empty()) {
+        size_t sp = sigs.find(' ');
+        std::string_view one = sigs.substr(0, sp);
+        if (!one.empty()) {
+            fresh->overloads.push_back(parseSignature(one));
+            BuiltinSignature& sig = fresh->overloads.back();
+            if (!sig.params.empty() && sig.params[0].base == TypePattern::Base::Sampler)
+                sig.texture = deriveTextureForm(sig);
         }
-        linkTexelOffsets(b.info);
-    });
-    return b.info;
+        if (sp == std::string_view::npos) break;
+        sigs.remove_prefix(sp + 1);
+    }
+    linkTexelOffsets(*fresh);
+    const BuiltinInfo* expected = nullptr;
+    if (slot.compare_exchange_strong(expected, fresh, std::memory_order_acq_rel)) return *fresh;
+    delete fresh; // another thread published first
+    return *expected;
 }
 
 } // namespace
