@@ -79,17 +79,20 @@ struct Diagnostic {
 
 // Collects diagnostics. Phases report and go on where recovery is sound; the driver
 // decides success by hasErrors().
+// Reporting is marked cold: a compile that succeeds reports nothing, and the compiler then
+// moves the message-building code at every report site out of the functions' hot paths,
+// which keeps the code a cold cgc process maps small (docs/performance.md, "Third round").
 class DiagnosticEngine {
 public:
-    void report(Severity severity, std::string code, SourceLoc loc, std::string message,
-                SourceLoc expansionLoc = {});
-    void error(std::string code, SourceLoc loc, std::string message) {
+    [[gnu::cold]] void report(Severity severity, std::string code, SourceLoc loc,
+                              std::string message, SourceLoc expansionLoc = {});
+    [[gnu::cold]] void error(std::string code, SourceLoc loc, std::string message) {
         report(Severity::Error, std::move(code), loc, std::move(message));
     }
-    void warning(std::string code, SourceLoc loc, std::string message) {
+    [[gnu::cold]] void warning(std::string code, SourceLoc loc, std::string message) {
         report(Severity::Warning, std::move(code), loc, std::move(message));
     }
-    void note(SourceLoc loc, std::string message) {
+    [[gnu::cold]] void note(SourceLoc loc, std::string message) {
         report(Severity::Note, "", loc, std::move(message));
     }
 

@@ -187,7 +187,7 @@ private:
         return static_cast<size_t>(&t - toks_.data());
     }
     // Reports unless an error was already reported at this token.
-    void report(const Token& t, const char* code, const std::string& msg) {
+    [[gnu::cold]] void report(const Token& t, const char* code, const std::string& msg) {
         size_t i = indexOf(t);
         if (i == lastErrorAt_) return;
         lastErrorAt_ = i;

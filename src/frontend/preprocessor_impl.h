@@ -95,16 +95,17 @@ public:
 
 private:
     // ---- diagnostics
-    void diagAt(Severity sev, const char* code, const Token& at, const std::string& msg) {
+    [[gnu::cold]] void diagAt(Severity sev, const char* code, const Token& at,
+                              const std::string& msg) {
         if (at.loc.valid())
             diags_.report(sev, code, at.loc, msg, at.expansion);
         else
             diags_.report(sev, code, at.expansion, msg);
     }
-    void error(const char* code, const Token& at, const std::string& msg) {
+    [[gnu::cold]] void error(const char* code, const Token& at, const std::string& msg) {
         diagAt(Severity::Error, code, at, msg);
     }
-    void errorStop(const char* code, const Token& at, const std::string& msg) {
+    [[gnu::cold]] void errorStop(const char* code, const Token& at, const std::string& msg) {
         if (stopped_) return;
         error(code, at, msg);
         stopped_ = true;

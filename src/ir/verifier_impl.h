@@ -101,8 +101,8 @@ private:
 
     // ------------------------------------------------------------ messages
 
-    void error(const Instruction& i, const std::string& msg);
-    void functionError(const Function& f, const std::string& msg);
+    [[gnu::cold]] void error(const Instruction& i, const std::string& msg);
+    [[gnu::cold]] void functionError(const Function& f, const std::string& msg);
 
     bool expectOperands(const Instruction& i, size_t n);
 
