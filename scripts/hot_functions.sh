@@ -4,8 +4,9 @@
 # window), and on a paravirtualised machine every page mapped is a hypercall, so a cold compile
 # pays for every window its functions touch (docs/performance.md, "Third round"). lld lays the
 # listed functions out first, in the listed order:
-#   1. each of the book's vertex/fragment entries is compiled once to GLSL and once to SPIR-V,
-#      each in its own process under callgrind, plus `cgc --version`;
+#   1. each of the book's vertex/fragment entries is compiled once to GLSL (-o, replacing one
+#      file) and once to SPIR-V (stdout), each in its own process under callgrind, plus
+#      `cgc --version`;
 #   2. a function comes earlier the more of those processes run it (start-up and the common
 #      compile path first, then what most shaders need, then one backend's or one stage's code),
 #      ties in the order the first process met it;
@@ -21,9 +22,11 @@ cd "$(dirname "$0")/.."
 cgc=${CGC:-build/cgc}
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
+# The GLSL compiles write with -o (one file, so all but the first replace it), the SPIR-V ones
+# to stdout: both ways out are ranked with the compile path.
 {
     echo "--version"
-    python3 scripts/lib/book_entries.py glsl
+    python3 scripts/lib/book_entries.py glsl | sed "s|\$| -o $tmp/written.glsl|"
     python3 scripts/lib/book_entries.py spirv
 } >"$tmp/commands"
 # One callgrind run per command, two at a time; out.N keeps the command's line number N.
