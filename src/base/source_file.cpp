@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <cstdint>
 #include <cstring>
 
 #include <fcntl.h>
@@ -30,13 +31,22 @@ SourceFileRead failure(SourceFileRead::Status status, std::string reason) {
 }
 
 // Reads until end of file or until more than maxBytes bytes were read.
+// Reads straight into the result: the file's size when known, plus one byte to see the end
+// (a 64 KiB buffer on the stack, copied from, cost a cold process two stack page faults).
 SourceFileRead readAll(int fd, size_t maxBytes, size_t sizeHint) {
     SourceFileRead r;
     std::string& text = r.text;
-    text.reserve(std::min(sizeHint, maxBytes) + 1);
-    char buf[1 << 16];
+    const size_t cap = maxBytes < SIZE_MAX ? maxBytes + 1 : maxBytes; // one past the limit
+    text.resize(sizeHint > 0 ? std::min(sizeHint, cap - 1) + 1 : std::min<size_t>(4096, cap));
+    size_t have = 0;
     while (true) {
-        ssize_t n = ::read(fd, buf, sizeof buf);
+        if (have == text.size()) {
+            if (have > maxBytes)
+                return failure(SourceFileRead::Status::TooLarge,
+                               "is larger than the limit of " + describeByteLimit(maxBytes));
+            text.resize(have < cap / 2 ? 2 * have : cap);
+        }
+        ssize_t n = ::read(fd, text.data() + have, text.size() - have);
         if (n < 0 && errno == EINTR) continue;
         if (n < 0 && (errno == EAGAIN || errno == EWOULDBLOCK)) {
             // A non-blocking stream with no data yet (stdin as a pipe): wait for it.
@@ -45,11 +55,12 @@ SourceFileRead readAll(int fd, size_t maxBytes, size_t sizeHint) {
         }
         if (n < 0) return failure(SourceFileRead::Status::ReadError, std::strerror(errno));
         if (n == 0) break;
-        if (text.size() + static_cast<size_t>(n) > maxBytes)
+        have += static_cast<size_t>(n);
+        if (have > maxBytes)
             return failure(SourceFileRead::Status::TooLarge,
                            "is larger than the limit of " + describeByteLimit(maxBytes));
-        text.append(buf, static_cast<size_t>(n));
     }
+    text.resize(have);
     r.status = SourceFileRead::Status::Ok;
     return r;
 }
