@@ -170,7 +170,8 @@ int run(const Options& o) {
 } // namespace
 
 int main(int argc, char** argv) {
-    //NOSYNC
+    // iostreams stay tied to stdio: untying them (sync_with_stdio(false)) allocated 120 KiB of
+    // stream buffers, page faults a cold process paid (docs/performance.md, "Third round").
     if (cgc_cli::isBatchCommand(argc, argv)) return cgc_cli::runBatch(argc, argv);
     Options options;
     if (auto err = parseArgs(argc, argv, options)) {
