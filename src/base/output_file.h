@@ -10,8 +10,9 @@
 //   failed write leaves the old file whole and no temporary behind; the old file's mode
 //   is kept. An existing file is exchanged with the temporary (renameat2 RENAME_EXCHANGE)
 //   and then unlinked, which readers see as a rename, but which ext4 does not answer by
-//   writing the new file out at once as it does a rename over a file. No fsync: compilers leave durability to the file system (a crash right
-//   after a build loses the build anyway), and fsync makes every -o cost a disk flush.
+//   writing the new file out at once as it does a rename over a file. No fsync: compilers leave
+//   durability to the file system (a crash right after a build loses the build anyway), and fsync
+//   makes every -o cost a disk flush.
 // - a regular file that already holds exactly the bytes (a rebuild that reproduces its
 //   output) only gets its times set to now: same content, and new to make, without a
 //   temporary and a rename (the bytes-in-memory overload only).

@@ -14,8 +14,8 @@
 //   * Jobs run on N threads (default: the hardware's), the printing one among them, each job
 //     independent: the library keeps no mutable global state (every cache lives in the
 //     compile's own objects; the only shared tables are function-local `static const` built
-//     once, which C++ makes thread-safe). tests/unit/parallel_compile_test.cpp compiles the corpus on many threads
-//     against the serial result.
+//     once, which C++ makes thread-safe). tests/unit/parallel_compile_test.cpp compiles the corpus
+//     on many threads against the serial result.
 //   * Each job's messages are buffered and printed as one group, in the JOBS file's order
 //     (not completion order), so the output is the same for every N. A job's program text
 //     without -o goes to stdout, also in order. Groups are headed by the job's line; a job
