@@ -184,7 +184,7 @@ Expr FunctionPrinter::cheap(const Expr& e, const Type* t) {
     return materialize(nullptr, e, t);
 }
 
-void FunctionPrinter::define(const Instruction* inst, Expr e) {
+void FunctionPrinter::define(const Instruction* inst, Expr&& e) {
     const Use* found = uses_.find(inst);
     Use u = found ? *found : Use{};
     if (u.count == 0) {
@@ -245,9 +245,11 @@ Expr FunctionPrinter::value(const Value* v) {
     for (size_t i = 0; i < pending_.size(); ++i) {
         if (pending_[i].value != v) continue;
         if (--pending_[i].remaining > 0) return *pending_[i].expr;
-        Expr e = std::move(*pending_[i].expr); // its last use: moved out, not copied
+        // Its last use: moved out once, not copied (a named local returned beside other
+        // returns is moved a second time).
+        std::unique_ptr<Expr> last = std::move(pending_[i].expr);
         pending_.erase(pending_.begin() + static_cast<long>(i));
-        return e;
+        return std::move(*last);
     }
     if (v->type()->isPointer()) return pointer(v);
     return peekValue(v);

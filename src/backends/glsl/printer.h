@@ -95,7 +95,7 @@ private:
                  size_t index);
     std::vector<Stmt> block(const ir::Block* b);
     void visit(const ir::Instruction* inst);
-    void define(const ir::Instruction* inst, Expr e);
+    void define(const ir::Instruction* inst, Expr&& e);
     Expr materialize(const ir::Value* v, const Expr& e, const ir::Type* t);
 
     // Instruction kinds.
