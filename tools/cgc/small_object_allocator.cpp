@@ -24,6 +24,7 @@
 //     builds keep the sanitizer's operator new (this file is then empty), so ASan still sees
 //     every allocation.
 #include <algorithm>
+#include <atomic>
 #include <cerrno>
 #include <cstddef>
 #include <cstdint>
@@ -85,15 +86,16 @@ inline size_t& classOf(void* payload) {
 // go unused. Kernels before 5.14 answer EINVAL, and pages then fault in as before.
 constexpr size_t kPageBytes = 4096;
 constexpr size_t kPopulateStep = 16 * 1024;
-bool populateWorks = true;
+std::atomic<bool> populateWorks{true}; // any thread may find out that it does not
 
 // Moves lists.ready past `upTo` (at most to the chunk's end), mapping the pages between.
 void populateAhead(char* upTo) {
     auto from = reinterpret_cast<uintptr_t>(lists.ready) & ~uintptr_t(kPageBytes - 1);
     auto to = (reinterpret_cast<uintptr_t>(upTo) + kPopulateStep) & ~uintptr_t(kPageBytes - 1);
-    if (!populateWorks || to >= reinterpret_cast<uintptr_t>(lists.end)) {
+    const bool works = populateWorks.load(std::memory_order_relaxed);
+    if (!works || to >= reinterpret_cast<uintptr_t>(lists.end)) {
         to = reinterpret_cast<uintptr_t>(lists.end);
-        if (!populateWorks) {
+        if (!works) {
             lists.ready = lists.end;
             return;
         }
@@ -102,7 +104,7 @@ void populateAhead(char* upTo) {
         ::madvise(reinterpret_cast<void*>(from), (to - from) & ~uintptr_t(kPageBytes - 1),
                   MADV_POPULATE_WRITE) != 0 &&
         errno == EINVAL)
-        populateWorks = false;
+        populateWorks.store(false, std::memory_order_relaxed);
     lists.ready = reinterpret_cast<char*>(to);
 }
 
