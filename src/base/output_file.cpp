@@ -155,6 +155,22 @@ std::optional<std::string> replaceTarget(const std::string& tmp, const Destinati
     return std::nullopt;
 }
 
+// Creates the temporary, has `fill` write it (given its descriptor, which fill closes, and its
+// name; fill returns the message if that failed) and puts it in the target's place; on any
+// failure the temporary is gone and the target untouched.
+std::optional<std::string> replaceThrough(
+    const Destination& d, const std::string& suffix,
+    const std::function<std::optional<std::string>(int fd, const std::string& tmp)>& fill) {
+    auto created = createTemporary(d, suffix);
+    if (auto* err = std::get_if<std::string>(&created)) return *err;
+    auto [fd, tmp] = std::get<std::pair<int, std::string>>(std::move(created));
+    if (std::optional<std::string> err = fill(fd, tmp)) {
+        ::unlink(tmp.c_str());
+        return err;
+    }
+    return replaceTarget(tmp, d);
+}
+
 } // namespace
 
 std::optional<std::string> writeOutputFile(const std::string& path, const OutputWriter& write,
@@ -168,15 +184,10 @@ std::optional<std::string> writeOutputFile(const std::string& path, const Output
         return std::nullopt;
     };
     if (d.inPlace) return writeTo(path);
-    auto created = createTemporary(d, tempSuffix);
-    if (auto* err = std::get_if<std::string>(&created)) return *err;
-    auto [fd, tmp] = std::get<std::pair<int, std::string>>(std::move(created));
-    ::close(fd);
-    if (std::optional<std::string> err = writeTo(tmp)) {
-        ::unlink(tmp.c_str());
-        return err;
-    }
-    return replaceTarget(tmp, d);
+    return replaceThrough(d, tempSuffix, [&](int fd, const std::string& tmp) {
+        ::close(fd); // the writer opens the temporary by name
+        return writeTo(tmp);
+    });
 }
 
 namespace {
@@ -225,21 +236,14 @@ std::optional<std::string> writeOutputFile(const std::string& path, std::string_
     if (auto* err = std::get_if<std::string>(&resolved)) return *err;
     const Destination& d = std::get<Destination>(resolved);
     if (alreadyHolds(d, data)) return std::nullopt;
-    if (d.inPlace) {
-        int fd = ::open(path.c_str(), O_WRONLY | O_TRUNC | O_CLOEXEC | O_NOCTTY);
+    auto fill = [&](int fd) -> std::optional<std::string> {
         if (fd < 0) return "cannot write \"" + path + "\": " + errnoText();
         if (std::optional<std::string> reason = writeAndClose(fd, data))
             return "cannot write \"" + path + "\": " + *reason;
         return std::nullopt;
-    }
-    auto created = createTemporary(d, "");
-    if (auto* err = std::get_if<std::string>(&created)) return *err;
-    auto [fd, tmp] = std::get<std::pair<int, std::string>>(std::move(created));
-    if (std::optional<std::string> reason = writeAndClose(fd, data)) {
-        ::unlink(tmp.c_str());
-        return "cannot write \"" + path + "\": " + *reason;
-    }
-    return replaceTarget(tmp, d);
+    };
+    if (d.inPlace) return fill(::open(path.c_str(), O_WRONLY | O_TRUNC | O_CLOEXEC | O_NOCTTY));
+    return replaceThrough(d, "", [&](int fd, const std::string&) { return fill(fd); });
 }
 
 } // namespace cgc

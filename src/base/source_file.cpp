@@ -30,9 +30,9 @@ SourceFileRead failure(SourceFileRead::Status status, std::string reason) {
     return r;
 }
 
-// Reads until end of file or until more than maxBytes bytes were read.
-// Reads straight into the result: the file's size when known, plus one byte to see the end
-// (a 64 KiB buffer on the stack, copied from, cost a cold process two stack page faults).
+// Reads until end of file or until more than maxBytes bytes were read, straight into the
+// result: the file's size when known, plus one byte to see the end (a 64 KiB buffer on the
+// stack, copied from, cost a cold process two stack page faults).
 SourceFileRead readAll(int fd, size_t maxBytes, size_t sizeHint) {
     SourceFileRead r;
     std::string& text = r.text;
@@ -40,12 +40,8 @@ SourceFileRead readAll(int fd, size_t maxBytes, size_t sizeHint) {
     text.resize(sizeHint > 0 ? std::min(sizeHint, cap - 1) + 1 : std::min<size_t>(4096, cap));
     size_t have = 0;
     while (true) {
-        if (have == text.size()) {
-            if (have > maxBytes)
-                return failure(SourceFileRead::Status::TooLarge,
-                               "is larger than the limit of " + describeByteLimit(maxBytes));
-            text.resize(have < cap / 2 ? 2 * have : cap);
-        }
+        // have <= maxBytes here (more returns below), so growing to at most cap makes room.
+        if (have == text.size()) text.resize(have < cap / 2 ? 2 * have : cap);
         ssize_t n = ::read(fd, text.data() + have, text.size() - have);
         if (n < 0 && errno == EINTR) continue;
         if (n < 0 && (errno == EAGAIN || errno == EWOULDBLOCK)) {

@@ -44,6 +44,9 @@ public:
     const std::string& name() const { return name_; }
     void setName(std::string n) { name_ = std::move(n); }
     int useCount() const { return uses_; }
+    // An instruction or a parameter: defined somewhere in the module's code (constants and
+    // undefs are not), so a walk over the code meets it there.
+    bool hasDefinition() const { return vkind_ == Kind::Instruction || vkind_ == Kind::Param; }
     virtual ~Value() = default;
 
 protected:

@@ -252,17 +252,20 @@ int runBatch(int argc, char** argv) {
     std::mutex mutex;
     std::condition_variable finished;
     std::atomic<size_t> next{0};
-    auto finish = [&](size_t i) {
+    // Takes the next job not taken yet and runs it; false when none is left.
+    auto runNext = [&] {
+        size_t i = next.fetch_add(1);
+        if (i >= jobs.size()) return false;
+        runJob(i);
         done[i].store(true);
         if (awaited.load() == i) {
             std::lock_guard lock(mutex);
             finished.notify_one();
         }
+        return true;
     };
     auto worker = [&] {
-        for (size_t i; (i = next.fetch_add(1)) < jobs.size();) {
-            runJob(i);
-            finish(i);
+        while (runNext()) {
         }
     };
     unsigned threads = command.threads ? command.threads : std::thread::hardware_concurrency();
@@ -274,11 +277,7 @@ int runBatch(int argc, char** argv) {
     size_t succeeded = 0;
     for (size_t i = 0; i < jobs.size(); ++i) {
         while (!done[i].load()) {
-            if (size_t mine = next.fetch_add(1); mine < jobs.size()) {
-                runJob(mine);
-                finish(mine);
-                continue;
-            }
+            if (runNext()) continue;
             std::unique_lock lock(mutex);
             awaited.store(i);
             finished.wait(lock, [&] { return done[i].load(); });

@@ -88,21 +88,21 @@ constexpr size_t kPageBytes = 4096;
 constexpr size_t kPopulateStep = 16 * 1024;
 std::atomic<bool> populateWorks{true}; // any thread may find out that it does not
 
+constexpr uintptr_t pageDown(uintptr_t a) {
+    return a & ~uintptr_t(kPageBytes - 1);
+}
+
 // Moves lists.ready past `upTo` (at most to the chunk's end), mapping the pages between.
 void populateAhead(char* upTo) {
-    auto from = reinterpret_cast<uintptr_t>(lists.ready) & ~uintptr_t(kPageBytes - 1);
-    auto to = (reinterpret_cast<uintptr_t>(upTo) + kPopulateStep) & ~uintptr_t(kPageBytes - 1);
-    const bool works = populateWorks.load(std::memory_order_relaxed);
-    if (!works || to >= reinterpret_cast<uintptr_t>(lists.end)) {
-        to = reinterpret_cast<uintptr_t>(lists.end);
-        if (!works) {
-            lists.ready = lists.end;
-            return;
-        }
+    if (!populateWorks.load(std::memory_order_relaxed)) {
+        lists.ready = lists.end;
+        return;
     }
+    const uintptr_t from = pageDown(reinterpret_cast<uintptr_t>(lists.ready));
+    const uintptr_t to = std::min(reinterpret_cast<uintptr_t>(lists.end),
+                                  pageDown(reinterpret_cast<uintptr_t>(upTo) + kPopulateStep));
     if (to > from &&
-        ::madvise(reinterpret_cast<void*>(from), (to - from) & ~uintptr_t(kPageBytes - 1),
-                  MADV_POPULATE_WRITE) != 0 &&
+        ::madvise(reinterpret_cast<void*>(from), pageDown(to - from), MADV_POPULATE_WRITE) != 0 &&
         errno == EINVAL)
         populateWorks.store(false, std::memory_order_relaxed);
     lists.ready = reinterpret_cast<char*>(to);
@@ -128,9 +128,10 @@ void* carve(size_t sizeClass) {
 void* allocate(size_t size) noexcept {
     if (size <= kMaxLarge) {
         size_t sizeClass = size == 0 ? 1 : (size + kGranule - 1) / kGranule;
-        if (size > kMaxPooled)
-            for (sizeClass = kClasses + 1; payloadBytes(sizeClass) < size; ++sizeClass) {
-            }
+        if (size > kMaxPooled) {
+            sizeClass = kClasses + 1;
+            while (payloadBytes(sizeClass) < size) ++sizeClass;
+        }
         if (FreeBlock* head = lists.free[sizeClass]) {
             lists.free[sizeClass] = head->next;
             return head;
@@ -180,8 +181,9 @@ inline void* allocateFast(size_t size) {
         const size_t block = kHeader + sizeClass * kGranule;
         if (static_cast<size_t>(lists.ready - b) >= block) {
             lists.cursor = b + block;
-            *reinterpret_cast<size_t*>(b) = sizeClass;
-            return b + kHeader;
+            void* p = b + kHeader;
+            classOf(p) = sizeClass;
+            return p;
         }
     }
     return allocateOrThrow(size);

@@ -75,9 +75,7 @@ void collectBlockTypes(const Block* b, std::vector<const Type*>& structs, Pointe
         // Instructions and parameters are collected where they are defined, which comes
         // first (globals, then program order): only constants and undefs are new here.
         for (const Value* op : inst->operands())
-            if (op->valueKind() != Value::Kind::Instruction &&
-                op->valueKind() != Value::Kind::Param)
-                collectTypes(op->type(), structs, seen);
+            if (!op->hasDefinition()) collectTypes(op->type(), structs, seen);
         for (const Block* child : inst->blocks()) collectBlockTypes(child, structs, seen);
     }
 }

@@ -12,11 +12,8 @@ bool TypeRewriter::changesBlock(const Block* b) {
         // An instruction's or parameter's type is asked about where it is defined (every
         // instruction, global and parameter of the module is visited): only constants and
         // undefs are asked about here.
-        for (const Value* op : inst->operands()) {
-            Value::Kind k = op->valueKind();
-            if (k != Value::Kind::Instruction && k != Value::Kind::Param && changes(op->type()))
-                return true;
-        }
+        for (const Value* op : inst->operands())
+            if (!op->hasDefinition() && changes(op->type())) return true;
         for (const Block* child : inst->blocks())
             if (changesBlock(child)) return true;
     }
