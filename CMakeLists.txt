@@ -139,6 +139,10 @@ cmake_dependent_option(CGC_STATIC_CLI "Link the cgc executable statically (faste
                        "CGC_CAN_LINK_STATIC;NOT CGC_SANITIZE;NOT CGC_FUZZ" OFF)
 if(CGC_STATIC_CLI)
   target_link_options(cgc_cli PRIVATE -static)
+  # libstdc++'s standard streams are set up only when a compile needs them
+  # (tools/cgc/standard_streams.h): every other cold process saves ~0.05x of an empty one.
+  target_link_options(cgc_cli PRIVATE -Wl,--wrap=_ZNSt8ios_base4InitC1Ev)
+  target_compile_definitions(cgc_cli PRIVATE CGC_DEFERRED_IOS_INIT=1)
 endif()
 if(cgc_hot_link_order)
   set(cgc_hot_functions ${PROJECT_SOURCE_DIR}/cmake/cgc_hot_functions.txt)

@@ -35,6 +35,8 @@
 #include "compile_job.h"
 #include "diagnostic_output.h"
 #include "options.h"
+#include "standard_streams.h"
+#include "text_out.h"
 
 #include <algorithm>
 #include <atomic>
@@ -42,12 +44,9 @@
 #include <cstdio>
 #include <exception>
 #include <filesystem>
-#include <fstream>
-#include <iostream>
 #include <memory>
 #include <mutex>
 #include <optional>
-#include <sstream>
 #include <string>
 #include <string_view>
 #include <thread>
@@ -104,16 +103,17 @@ std::string relativeTo(const fs::path& folder, const std::string& path) {
 // One job: every input of the line compiled as the command line compiles it (compile_job.h),
 // its messages and program text kept in `result` for printing in order.
 void compileJob(const Options& o, JobResult& result) {
-    std::ostringstream messages;
+    std::string messages;
+    TextOut out(messages);
     int status = 0;
     {
-        DiagnosticSink sink(messages, o.compile.diagnosticFormat);
+        DiagnosticSink sink(out, o.compile.diagnosticFormat);
         for (auto& w : o.warnings) sink.driverMessage("warning", "", w, "cgc: warning: " + w);
         for (size_t i = 0; i < o.inputs.size(); ++i)
             status |= compileOne(o, i, sink, &result.program);
         sink.finish();
     }
-    result.messages = messages.str();
+    result.messages = std::move(messages);
     result.ok = status == 0;
 }
 
@@ -147,11 +147,12 @@ JobResult runJobLine(const JobLine& job, const std::string& jobsName, const fs::
     // -l: the messages go to the job's listing file (created even when empty).
     o.listingFile = relativeTo(folder, o.listingFile);
     compileJob(o, result);
-    std::ofstream listing(o.listingFile, std::ios::binary | std::ios::trunc);
-    listing << result.messages;
-    listing.close();
+    std::FILE* listing = std::fopen(o.listingFile.c_str(), "wb");
+    bool written = listing && std::fwrite(result.messages.data(), 1, result.messages.size(),
+                                          listing) == result.messages.size();
+    if (listing && std::fclose(listing) != 0) written = false;
     result.messages.clear();
-    if (!listing) {
+    if (!written) {
         result.ok = false;
         result.messages = "cgc: error C0005: cannot write listing file \"" + o.listingFile + "\"\n";
     }
@@ -201,13 +202,13 @@ bool isBatchCommand(int argc, char** argv) {
 int runBatch(int argc, char** argv) {
     BatchCommand command;
     if (auto err = parseBatchCommand(argc, argv, command)) {
-        std::cerr << "cgc: error C0011: " << *err << '\n';
+        standardError() << "cgc: error C0011: " << *err << '\n';
         return 1;
     }
     cgc::SourceFileRead read = cgc::readSourceFile(command.jobsFile);
     if (read.status != cgc::SourceFileRead::Status::Ok) {
-        std::cerr << "cgc: error C0010: cannot read jobs file \"" << command.jobsFile
-                  << "\": " << (read.reason.empty() ? "no such file" : read.reason) << '\n';
+        standardError() << "cgc: error C0010: cannot read jobs file \"" << command.jobsFile
+                        << "\": " << (read.reason.empty() ? "no such file" : read.reason) << '\n';
         return 1;
     }
     std::vector<JobLine> jobs;
@@ -286,24 +287,25 @@ int runBatch(int argc, char** argv) {
         JobResult& r = results[i];
         succeeded += r.ok;
         if (!r.program.empty()) {
-            std::cout.write(r.program.data(), std::streamsize(r.program.size()));
-            std::cout.flush();
+            standardOutput() << r.program;
+            standardOutput().flush();
         }
         if (!r.ok || !r.messages.empty()) {
             std::string heading =
                 "--- " + command.jobsFile + "(" + std::to_string(jobs[i].lineNumber) + "):";
             for (const std::string& w : jobs[i].words) heading += " " + w;
             heading += r.ok ? "\n" : " [failed]\n";
-            std::cerr << heading << r.messages;
-            std::cerr.flush();
+            standardError() << heading << r.messages;
+            standardError().flush();
         }
         r = JobResult{}; // free the buffers early
     }
     for (std::thread& t : pool) t.join();
     const size_t failed = jobs.size() - succeeded;
-    std::cerr << jobs.size() << " jobs: " << succeeded << " succeeded, " << failed << " failed\n";
-    if (!std::cout) {
-        std::cerr << "cgc: error C0005: cannot write to standard output\n";
+    standardError() << jobs.size() << " jobs: " << succeeded << " succeeded, " << failed
+                    << " failed\n";
+    if (!standardOutput().flush()) {
+        standardError() << "cgc: error C0005: cannot write to standard output\n";
         return 1;
     }
     return failed ? 1 : 0;

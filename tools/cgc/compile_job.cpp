@@ -7,9 +7,10 @@
 #include "cgc/reflection_output.h"
 #include "depfile.h"
 #include "input_files.h"
+#include "standard_streams.h"
+#include "text_out.h"
 
 #include <exception>
-#include <iostream>
 #include <optional>
 #include <string_view>
 #include <vector>
@@ -48,9 +49,9 @@ std::optional<std::string> readInput(const std::string& path, std::string& error
 }
 
 bool writeStdout(std::string_view data) {
-    std::cout.write(data.data(), static_cast<std::streamsize>(data.size()));
-    std::cout.flush();
-    return static_cast<bool>(std::cout);
+    TextOut& out = standardOutput();
+    out << data;
+    return out.flush();
 }
 
 } // namespace
@@ -84,6 +85,7 @@ int compileOne(const Options& all, size_t index, DiagnosticSink& sink, std::stri
     copts.reflectionHeader = o.comments && !copts.dumpIr;
     copts.headerCommandLine = o.commandLine;
     cgc::CompileResult result;
+    if (profileNeedsStandardStreams(copts.profile)) enableStandardStreams();
     try {
         result = cgc::compileSource(*source, input == "-" ? "<stdin>" : input, copts);
     } catch (const std::exception& e) {

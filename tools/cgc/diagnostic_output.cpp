@@ -9,7 +9,7 @@ struct DiagnosticSink::JsonEntries {
     nlohmann::ordered_json array = nlohmann::ordered_json::array();
 };
 
-DiagnosticSink::DiagnosticSink(std::ostream& out, cgc::DiagnosticFormat format)
+DiagnosticSink::DiagnosticSink(TextOut& out, cgc::DiagnosticFormat format)
     : out_(out), format_(format) {
     if (format_ == cgc::DiagnosticFormat::Json) json_ = std::make_unique<JsonEntries>();
 }

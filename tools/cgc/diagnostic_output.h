@@ -9,16 +9,16 @@
 #pragma once
 
 #include "cgc/diagnostics.h"
+#include "text_out.h"
 
 #include <memory>
-#include <ostream>
 #include <string>
 
 namespace cgc_cli {
 
 class DiagnosticSink {
 public:
-    DiagnosticSink(std::ostream& out, cgc::DiagnosticFormat format);
+    DiagnosticSink(TextOut& out, cgc::DiagnosticFormat format);
     ~DiagnosticSink();
     DiagnosticSink(const DiagnosticSink&) = delete;
     DiagnosticSink& operator=(const DiagnosticSink&) = delete;
@@ -35,7 +35,7 @@ public:
 
 private:
     struct JsonEntries;
-    std::ostream& out_;
+    TextOut& out_;
     cgc::DiagnosticFormat format_;
     std::unique_ptr<JsonEntries> json_;
 };

@@ -37,6 +37,8 @@
 #include "compile_job.h"
 #include "diagnostic_output.h"
 #include "options.h"
+#include "standard_streams.h"
+#include "text_out.h"
 
 #include <algorithm>
 #include <array>
@@ -44,10 +46,8 @@
 #include <cstdio>
 #include <cstring>
 #include <exception>
-#include <fstream>
-#include <iostream>
+#include <memory>
 #include <optional>
-#include <sstream>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -58,7 +58,7 @@ namespace {
 
 using namespace cgc_cli;
 
-void printUsage(std::ostream& os, bool longForm) {
+void printUsage(TextOut& os, bool longForm) {
     os << "Usage: cgc [options] file\n"
           "\n"
           "Compiles a Cg program (file, or - for stdin) to GLSL.\n"
@@ -126,7 +126,7 @@ void printUsage(std::ostream& os, bool longForm) {
     os << '\n';
 }
 
-void printVersion(std::ostream& os) {
+void printVersion(TextOut& os) {
     os << "cgc: open-source Cg compiler (compatible with NVIDIA cgc)\n"
        << "version " << cgc::versionString() << '\n';
 }
@@ -137,16 +137,18 @@ std::string errnoText(int e) {
 
 int run(const Options& o) {
     // Messages go to the listing file (created even when empty) or stderr.
-    std::ofstream listing;
+    std::unique_ptr<std::FILE, int (*)(std::FILE*)> listingFile(nullptr, &std::fclose);
     if (!o.listingFile.empty()) {
-        listing.open(o.listingFile, std::ios::binary | std::ios::trunc);
-        if (!listing) {
-            std::cerr << "cgc: error C0005: cannot open listing file \"" << o.listingFile
-                      << "\": " << errnoText(errno) << '\n';
+        listingFile.reset(std::fopen(o.listingFile.c_str(), "wb"));
+        if (!listingFile) {
+            standardError() << "cgc: error C0005: cannot open listing file \"" << o.listingFile
+                            << "\": " << errnoText(errno) << '\n';
             return 1;
         }
     }
-    std::ostream& msgs = o.listingFile.empty() ? std::cerr : listing;
+    std::optional<TextOut> listing;
+    if (listingFile) listing.emplace(listingFile.get());
+    TextOut& msgs = listing ? *listing : standardError();
     bool json = o.compile.diagnosticFormat == cgc::DiagnosticFormat::Json;
     if (o.versionFirst && !json) printVersion(msgs);
     int status = 0;
@@ -159,9 +161,11 @@ int run(const Options& o) {
         for (size_t i = 0; i < o.inputs.size(); ++i) status |= compileOne(o, i, sink, nullptr);
         sink.finish();
     }
-    msgs.flush();
-    if (!msgs) {
-        std::cerr << "cgc: error C0005: cannot write listing file \"" << o.listingFile << "\"\n";
+    bool written = msgs.flush();
+    if (listingFile && std::fclose(listingFile.release()) != 0) written = false;
+    if (!written) {
+        standardError() << "cgc: error C0005: cannot write listing file \"" << o.listingFile
+                        << "\"\n";
         return 1;
     }
     return status;
@@ -170,26 +174,25 @@ int run(const Options& o) {
 } // namespace
 
 int main(int argc, char** argv) {
-    // iostreams stay tied to stdio: untying them (sync_with_stdio(false)) allocated 120 KiB of
-    // stream buffers, page faults a cold process paid (docs/performance.md, "Third round").
+    // No iostreams: the driver writes through TextOut (text_out.h, standard_streams.h).
     if (cgc_cli::isBatchCommand(argc, argv)) return cgc_cli::runBatch(argc, argv);
     Options options;
     if (auto err = parseArgs(argc, argv, options)) {
-        std::cerr << "cgc: error " << err->code << ": " << err->message << '\n';
+        standardError() << "cgc: error " << err->code << ": " << err->message << '\n';
         if (err->message == "no input file")
-            std::cerr << "Usage: cgc [options] file (-h for help)\n";
+            standardError() << "Usage: cgc [options] file (-h for help)\n";
         return 1;
     }
     switch (options.action) {
     case Action::ShortHelp:
     case Action::LongHelp:
-        printUsage(std::cout, options.action == Action::LongHelp);
+        printUsage(standardOutput(), options.action == Action::LongHelp);
         return 0;
     case Action::Version:
-        printVersion(std::cout);
+        printVersion(standardOutput());
         return 0;
     case Action::ListProfiles:
-        for (auto& p : cgc::supportedProfiles()) std::cout << p << '\n';
+        for (auto& p : cgc::supportedProfiles()) standardOutput() << p << '\n';
         return 0;
     case Action::Compile:
         break;
