@@ -28,10 +28,10 @@
 
 // gp4gp (input and output primitives), gp5tcp / gp5tep (patch size, domain, spacing, order).
 bool isPrimitiveModifier(std::string_view w) {
-    static const WordSet words =
-        wordSet("POINT LINE LINE_ADJ TRIANGLE TRIANGLE_ADJ POINT_OUT LINE_OUT TRIANGLE_OUT "
-                "TRIANGLES QUADS ISOLINES POINT_MODE ORDER_CW ORDER_CCW SPACE_EQUAL "
-                "SPACE_FRACTIONAL_EVEN SPACE_FRACTIONAL_ODD");
+    static constexpr WordSet<17> words(
+        "POINT LINE LINE_ADJ TRIANGLE TRIANGLE_ADJ POINT_OUT LINE_OUT TRIANGLE_OUT "
+        "TRIANGLES QUADS ISOLINES POINT_MODE ORDER_CW ORDER_CCW SPACE_EQUAL "
+        "SPACE_FRACTIONAL_EVEN SPACE_FRACTIONAL_ODD");
     if (words.count(w)) return true;
     if (!w.starts_with("PATCH_") || w.size() > 8 || w.size() < 7) return false;
     int n = 0;

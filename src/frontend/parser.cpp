@@ -53,50 +53,37 @@ using namespace ast;
 
 namespace parser_detail {
 
-// A set of the space-separated words of a string literal.
-WordSet wordSet(std::string_view list) {
-    std::vector<std::string_view> words;
-    while (!list.empty()) {
-        size_t end = list.find(' ');
-        words.push_back(list.substr(0, end));
-        if (end == std::string_view::npos) break;
-        list.remove_prefix(end + 1);
-    }
-    return WordSet(std::move(words));
-}
-
 // Words with a meaning in the grammar; never identifiers.
 bool isKeyword(std::string_view w) {
-    static const WordSet words =
-        wordSet("if else for while do return break continue discard struct interface typedef "
-                "uniform static const extern varying inline in out inout packed true false "
-                "register");
+    static constexpr WordSet<25> words(
+        "if else for while do return break continue discard struct interface typedef uniform "
+        "static const extern varying inline in out inout packed true false register");
     return words.count(w) != 0;
 }
 
 // Words that may begin a declaration (besides type names).
 bool isDeclKeyword(std::string_view w) {
-    static const WordSet words = wordSet("struct interface typedef uniform static const extern "
-                                         "varying inline in out inout packed");
+    static constexpr WordSet<13> words("struct interface typedef uniform static const extern "
+                                       "varying inline in out inout packed");
     return words.count(w) != 0;
 }
 
 bool isStmtKeyword(std::string_view w) {
-    static const WordSet words = wordSet("if for while do return break continue discard");
+    static constexpr WordSet<8> words("if for while do return break continue discard");
     return words.count(w) != 0;
 }
 
 // Reserved words Cg does not implement: the unsupported statements, the C++ words of the
 // spec's reserved-word list, and CgFX's effect-file syntax.
 Reserved reservedKind(std::string_view w) {
-    static const WordSet unsupported =
-        wordSet("switch case default goto auto catch class const_cast delete dynamic_cast enum "
-                "explicit friend mutable namespace new operator private protected public "
-                "reinterpret_cast signed sizeof static_cast template this throw try typeid "
-                "typename union using virtual volatile row_major column_major");
-    static const WordSet cgfx =
-        wordSet("technique pass compile sampler_state asm asm_fragment pixelshader vertexshader "
-                "pixelfragment vertexfragment stateblock_state");
+    static constexpr WordSet<36> unsupported(
+        "switch case default goto auto catch class const_cast delete dynamic_cast enum "
+        "explicit friend mutable namespace new operator private protected public "
+        "reinterpret_cast signed sizeof static_cast template this throw try typeid "
+        "typename union using virtual volatile row_major column_major");
+    static constexpr WordSet<11> cgfx(
+        "technique pass compile sampler_state asm asm_fragment pixelshader vertexshader "
+        "pixelfragment vertexfragment stateblock_state");
     if (unsupported.count(w)) return Reserved::Unsupported;
     if (cgfx.count(w)) return Reserved::CgFX;
     return Reserved::No;

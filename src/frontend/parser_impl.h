@@ -26,33 +26,27 @@ using namespace ast;
 
 struct ParseError {}; // thrown after the error is reported; caught at a recovery point
 
-// A fixed set of words. The parser asks about almost every identifier token, and almost
-// none is in the set: the first byte and the length (a bit each) answer for most words
-// without hashing them.
-class WordSet {
+// A fixed set of words, built by the compiler: the parser asks about almost every identifier
+// token, and almost none is in the set, so the first byte and the length (a bit each) answer
+// for most words, and the few words that share an initial are compared. Built at compile time
+// from a space-separated list (`constexpr WordSet<N> s("a b c")`, at most N words), so a cold
+// process neither runs code nor touches writable pages to build one.
+template <size_t Capacity> class WordSet {
 public:
-    // The set of `words` (ASCII; duplicates and empty words ignored).
-    explicit WordSet(std::vector<std::string_view> words = {}) {
-        std::erase_if(words, [](std::string_view w) {
-            return w.empty() || static_cast<unsigned char>(w[0]) >= kInitials;
-        });
-        // By initial only (a byte compare; sets are built at start-up, once per process).
-        std::stable_sort(words.begin(), words.end(), [](std::string_view a, std::string_view b) {
-            return static_cast<unsigned char>(a[0]) < static_cast<unsigned char>(b[0]);
-        });
-        for (std::string_view w : words)
-            if (std::find(words_.begin(), words_.end(), w) == words_.end()) words_.push_back(w);
+    consteval explicit WordSet(std::string_view list) {
+        while (!list.empty()) {
+            size_t end = list.find(' ');
+            add(list.substr(0, end));
+            if (end == std::string_view::npos) break;
+            list.remove_prefix(end + 1);
+        }
         size_t i = 0;
         for (size_t c = 0; c <= kInitials; ++c) {
-            while (i < words_.size() && static_cast<unsigned char>(words_[i][0]) < c) ++i;
+            while (i < size_ && static_cast<unsigned char>(words_[i][0]) < c) ++i;
             start_[c] = static_cast<uint16_t>(i);
         }
-        for (std::string_view w : words_) lengths_ |= lengthBit(w.size());
     }
-    // A handful of words share an initial: comparing them beats hashing the word (the parser
-    // asks about most identifiers it meets). Kept small (one array of words and an index by
-    // initial): the sets are static, and their pages are touched in every cold process.
-    size_t count(std::string_view w) const {
+    constexpr size_t count(std::string_view w) const {
         if (w.empty() || !(lengths_ & lengthBit(w.size())) ||
             static_cast<unsigned char>(w[0]) >= kInitials)
             return 0;
@@ -64,14 +58,26 @@ public:
 
 private:
     static constexpr size_t kInitials = 128; // the words are ASCII
-    static uint64_t lengthBit(size_t n) { return uint64_t{1} << (n < 63 ? n : 63); }
-    std::vector<std::string_view> words_;         // by initial
+    static constexpr uint64_t lengthBit(size_t n) { return uint64_t{1} << (n < 63 ? n : 63); }
+    // Keeps words_[0, size_) ordered by initial (an insertion sort; duplicates and empty
+    // words dropped). More than Capacity words, or a non-ASCII initial, fail to compile.
+    consteval void add(std::string_view w) {
+        if (w.empty()) return;
+        if (static_cast<unsigned char>(w[0]) >= kInitials) throw "WordSet: a non-ASCII word";
+        for (size_t i = 0; i < size_; ++i)
+            if (words_[i] == w) return;
+        if (size_ == Capacity) throw "WordSet: more words than its capacity";
+        size_t at = size_++;
+        for (; at > 0 && words_[at - 1][0] > w[0]; --at) words_[at] = words_[at - 1];
+        words_[at] = w;
+        lengths_ |= lengthBit(w.size());
+    }
+    std::array<std::string_view, Capacity> words_{}; // [0, size_), by initial
+    size_t size_ = 0;
     std::array<uint16_t, kInitials + 1> start_{}; // words_[start_[c], start_[c + 1]): initial c
     uint64_t lengths_ = 0;
 };
 
-// A set of the space-separated words of a string literal.
-WordSet wordSet(std::string_view list);
 // Words with a meaning in the grammar; never identifiers.
 bool isKeyword(std::string_view w);
 // Words that may begin a declaration (besides type names).
