@@ -17,9 +17,10 @@
 //   * Lists are thread_local and trivially initialised (no TLS guard, usable before main and in
 //     every thread). A block freed by another thread joins that thread's list: `cgc -batch`'s
 //     printing thread frees what workers built, and keeps those blocks for its own requests.
-//   * Pooled memory is never handed back to malloc; a compile's peak is what it holds anyway,
-//     and the process ends after it. Blocks are carved from kChunkBytes chunks, whose pages
-//     are mapped a step ahead of use (populateAhead).
+//   * Pooled memory is never handed back; a compile's peak is what it holds anyway, and the
+//     process ends after it. Blocks are carved from kChunkBytes chunks mapped from the kernel
+//     (a book shader's compile fits one), whose pages are made present a step ahead of use
+//     (populateAhead).
 //   * Only the executable does this: the library leaves allocation to its host. Sanitizer
 //     builds keep the sanitizer's operator new (this file is then empty), so ASan still sees
 //     every allocation.
@@ -59,7 +60,7 @@ constexpr size_t kMaxLarge = kMaxPooled << kLargeClasses;
 constexpr size_t payloadBytes(size_t sizeClass) {
     return sizeClass <= kClasses ? sizeClass * kGranule : kMaxPooled << (sizeClass - kClasses);
 }
-constexpr size_t kChunkBytes = 64 * 1024;
+constexpr size_t kChunkBytes = 256 * 1024; // mapped, not malloc'd: pages as used (populateAhead)
 
 struct FreeBlock {
     FreeBlock* next;
@@ -92,27 +93,32 @@ constexpr uintptr_t pageDown(uintptr_t a) {
     return a & ~uintptr_t(kPageBytes - 1);
 }
 
+// Makes the pages of [from, to) (page-aligned) present.
+void populate(uintptr_t from, uintptr_t to) {
+    if (to > from && populateWorks.load(std::memory_order_relaxed) &&
+        ::madvise(reinterpret_cast<void*>(from), to - from, MADV_POPULATE_WRITE) != 0 &&
+        errno == EINVAL)
+        populateWorks.store(false, std::memory_order_relaxed);
+}
+
 // Moves lists.ready past `upTo` (at most to the chunk's end), mapping the pages between.
 void populateAhead(char* upTo) {
-    if (!populateWorks.load(std::memory_order_relaxed)) {
-        lists.ready = lists.end;
-        return;
-    }
     const uintptr_t from = pageDown(reinterpret_cast<uintptr_t>(lists.ready));
     const uintptr_t to = std::min(reinterpret_cast<uintptr_t>(lists.end),
                                   pageDown(reinterpret_cast<uintptr_t>(upTo) + kPopulateStep));
-    if (to > from &&
-        ::madvise(reinterpret_cast<void*>(from), pageDown(to - from), MADV_POPULATE_WRITE) != 0 &&
-        errno == EINVAL)
-        populateWorks.store(false, std::memory_order_relaxed);
+    populate(from, to);
     lists.ready = reinterpret_cast<char*>(to);
 }
 
 void* carve(size_t sizeClass) {
     const size_t block = kHeader + payloadBytes(sizeClass);
     if (static_cast<size_t>(lists.end - lists.cursor) < block) {
-        char* chunk = static_cast<char*>(std::malloc(kChunkBytes));
-        if (!chunk) return nullptr;
+        // Straight from the kernel: a chunk from malloc came with malloc's bookkeeping in the
+        // page after it, one more page fault per chunk.
+        void* mapped = ::mmap(nullptr, kChunkBytes, PROT_READ | PROT_WRITE,
+                              MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+        if (mapped == MAP_FAILED) return nullptr;
+        char* chunk = static_cast<char*>(mapped);
         lists.cursor = chunk;
         lists.end = chunk + kChunkBytes;
         lists.ready = chunk;
@@ -141,6 +147,10 @@ void* allocate(size_t size) noexcept {
     if (size > SIZE_MAX - kHeader) return nullptr;
     char* b = static_cast<char*>(std::malloc(size + kHeader));
     if (!b) return nullptr;
+    // Large blocks (token vectors, sources, outputs) fill from the front: their first
+    // kPopulateStep bytes made present in one call cost about half their page faults.
+    populate(pageDown(reinterpret_cast<uintptr_t>(b)),
+             pageDown(reinterpret_cast<uintptr_t>(b) + std::min(size + kHeader, kPopulateStep)));
     void* p = b + kHeader;
     classOf(p) = 0;
     return p;
