@@ -4,7 +4,8 @@
 # stdout and to -o, and `cgc -batch` (one process for all entries, per shader), in one run,
 # the modes interleaved round by round so machine load hits them alike. Prints per-shader wall
 # and CPU (user+sys of the children) times, the medians over the rounds, and the ratios the
-# goals in docs/performance.md ("Process start") are stated in.
+# goals in docs/performance.md ("Process start") are stated in; then the per-process modes
+# again, interleaved process by process (the least noisy of the two on a shared machine).
 #
 # Usage: scripts/bench_process.sh   (BUILD_DIR=build-release, ROUNDS=15, REPEAT=20;
 #        CGC_COMPARE=path/to/another/cgc adds its --version and per-shader rows, e.g. a build
@@ -105,6 +106,42 @@ w, c = med["cgc per shader, -o"]
 print(f"cgc per shader (-o) / empty process: wall {w / base_w:.2f}x, CPU {c / base_c:.2f}x (goal <= 1.5x)")
 rw, rc = ratios["cgc per shader, stdout"]
 print(f"cgc per shader (stdout) / empty process, median of per-round ratios: wall {rw:.2f}x, CPU {rc:.2f}x")
+
+# The same per-process modes once more, interleaved process by process: each book entry runs
+# /bin/true and each cgc mode back to back (the order rotating), so that load which changes
+# within a round hits them alike too. CPU of each process from wait4; per round the ratio of
+# the sums, then the median and quartiles over the rounds.
+def cpu_of(argv):
+    fa = [(os.POSIX_SPAWN_DUP2, devnull, 1), (os.POSIX_SPAWN_DUP2, devnull, 2)]
+    pid = os.posix_spawn(argv[0], argv, os.environ, file_actions=fa)
+    ru = os.wait4(pid, 0)[2]
+    return ru.ru_utime + ru.ru_stime
+
+kinds = [("cgc, stdout", cgc, False), ("cgc, -o", cgc, True)]
+if other:
+    kinds += [("compare, stdout", other, False), ("compare, -o", other, True)]
+per_round = {k: [] for k, _, _ in kinds}
+turn = 0
+for _ in range(rounds):
+    sums = {k: 0.0 for k, _, _ in kinds}
+    empty = 0.0
+    for p, e, s in entries:
+        order = [None] + kinds
+        order = order[turn % len(order):] + order[:turn % len(order)]
+        turn += 1
+        for kind in order:
+            if kind is None:
+                empty += cpu_of(["/bin/true"])
+                continue
+            name, binary, to_file = kind
+            sums[name] += cpu_of([binary, "-profile", p, "-entry", e, s] + (["-o", out] if to_file else []))
+    for k in sums:
+        per_round[k].append(sums[k] / empty)
+print()
+print("interleaved per process (CPU vs /bin/true, median over rounds, quartiles):")
+for k, xs in per_round.items():
+    q = statistics.quantiles(xs, n=4) if len(xs) > 1 else [xs[0]] * 3
+    print(f"  {k}: {statistics.median(xs):.3f}x ({q[0]:.3f}-{q[2]:.3f})")
 w, c = med[f"cgc -batch -j1 ({repeat}x entries)"]
 wj, cj = med[f"cgc -batch ({repeat}x entries)"]
 print(f"cgc -batch per book shader: -j1 {w * 1e3:.3f} ms wall ({c * 1e3:.3f} ms CPU); "
