@@ -118,6 +118,19 @@ check "-l gets the job's diagnostics" has "$J/out/bad.log" 'error C1008'
 check "-l keeps them off stderr" lacks "$SCRATCH/err2" 'C1008'
 check "-l job still counts as failed" bash -c "[ $rc -eq 1 ] && grep -q '^3 jobs: 2 succeeded, 1 failed$' '$SCRATCH/err2'"
 
+# Programs on stdout that cannot be written: C0005 and exit 1. A job's -l listing that cannot
+# be written fails that job.
+if [ -c /dev/full ]; then
+    "$CGC" -batch "$J/stdout.jobs" >/dev/full 2>"$SCRATCH/err2f"
+    check "unwritable stdout: C0005 and exit 1" bash -c "[ $? -eq 1 ] &&
+        grep -q 'error C0005: cannot write to standard output' '$SCRATCH/err2f'"
+fi
+printf '%s\n' "-profile glslf -entry main_f shaders/bad.cg -l nosuchdir/bad.log" >"$J/listing.jobs"
+"$CGC" -batch "$J/listing.jobs" >/dev/null 2>"$SCRATCH/err2l"
+check "unwritable -l listing: C0005, the job failed" bash -c "[ $? -eq 1 ] &&
+    grep -q 'error C0005: cannot write listing file' '$SCRATCH/err2l' &&
+    grep -q '^1 jobs: 0 succeeded, 1 failed$' '$SCRATCH/err2l'"
+
 # All jobs succeed: exit 0.
 printf '%s\n' "-profile glslv -entry main_v shaders/v.cg -o out/v2.vert" >"$J/ok.jobs"
 "$CGC" -batch "$J/ok.jobs" >/dev/null 2>"$SCRATCH/err3"

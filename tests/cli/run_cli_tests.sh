@@ -133,6 +133,26 @@ case_listing_file_success() {
     cgc -profile glslv -l list.txt -o out.vert a.cg
     expect_rc 0 && { [ -f list.txt ] || why "no list.txt"; } && file_has out.vert '#version'
 }
+# Write failures on the driver's own streams (stdout, the -l listing) are errors (C0005).
+case_stdout_unwritable() {
+    [ -c /dev/full ] || { echo "# skipped: no /dev/full"; return 0; }
+    write_vp a.cg
+    timeout 10 "$CGC" -profile glslv a.cg >/dev/full 2>"$ERR"
+    RC=$?
+    expect_rc 1 && err_has 'cgc: error C0005: cannot write to standard output'
+}
+case_listing_unwritable() {
+    [ -c /dev/full ] || { echo "# skipped: no /dev/full"; return 0; }
+    write_bad bad.cg
+    cgc -profile glslv -l /dev/full bad.cg
+    expect_rc 1 && err_has 'cgc: error C0005: cannot write listing file "/dev/full"'
+}
+case_listing_unopenable() {
+    write_vp a.cg
+    cgc -profile glslv -l nosuchdir/list.txt -o out.vert a.cg
+    expect_rc 1 && err_has 'cgc: error C0005: cannot open listing file "nosuchdir/list.txt"' &&
+        only_files a.cg
+}
 case_preprocess_define() {
     printf 'int value_of_foo = FOO;\n' >p.cg
     cgc -E -DFOO=3 p.cg
@@ -597,7 +617,7 @@ for c in help long_help version version_short profiles unknown_option missing_ar
     missing_file two_inputs no_input unsupported_profile compile_stdout \
     default_entry_and_profile stdin_input output_file output_replaces_file \
     output_dash_is_stdout output_unwritable compile_error compile_error_stdout listing_file \
-    listing_file_success preprocess_define preprocess_define_separate preprocess_undefine \
+    listing_file_success stdout_unwritable listing_unwritable listing_unopenable preprocess_define preprocess_define_separate preprocess_undefine \
     include_dir profile_option_version profileopts_long_form spirv_binary spirv_text entry_select \
     geometry_profiles not_implemented_options spirv_optimize spirv_optimize_names glsl_optimization_levels \
     nowarn_numbers nowarn werror_unreached_function quiet nocode nocode_error cgfx_on_by_default ir \
