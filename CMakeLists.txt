@@ -55,10 +55,11 @@ if(CGC_STATIC_RUNTIME)
 endif()
 
 # A cold cgc run calls code spread over its 10 MB text, a page fault per 64 KiB window. Linked
-# by lld with the functions a compile runs laid out first and together
-# (cmake/cgc_hot_functions.txt, written by scripts/hot_functions.sh), a cold compile takes a
-# quarter fewer page faults and CPU (docs/performance.md, "Second round"). lld can only move
-# functions that have sections of their own, hence -ffunction-sections for the whole build.
+# by lld with the functions a compile runs laid out first and together, and the data it reads
+# likewise (cmake/cgc_hot_functions.txt, written by scripts/hot_functions.sh), a cold compile
+# takes a quarter fewer page faults and CPU (docs/performance.md, "Second round", "Fourth
+# round"). lld can only move what has a section of its own, hence -ffunction-sections and
+# -fdata-sections for the whole build.
 option(CGC_HOT_LINK_ORDER "Link the cgc executable with lld, the functions a compile runs first" ON)
 set(cgc_hot_link_order OFF)
 if(CGC_HOT_LINK_ORDER AND NOT CGC_SANITIZE AND NOT CGC_FUZZ)
@@ -66,7 +67,7 @@ if(CGC_HOT_LINK_ORDER AND NOT CGC_SANITIZE AND NOT CGC_FUZZ)
   check_linker_flag(CXX "-fuse-ld=lld" CGC_HAVE_LLD)
   if(CGC_HAVE_LLD)
     set(cgc_hot_link_order ON)
-    add_compile_options(-ffunction-sections)
+    add_compile_options(-ffunction-sections -fdata-sections)
   endif()
 endif()
 

@@ -11,7 +11,11 @@
 #      compile path first, then what most shaders need, then one backend's or one stage's code),
 #      ties in the order the first process met it;
 #   3. every processor-specific variant of a C library routine the profile met is listed next
-#      to it: valgrind runs the AVX2 memcpy where the machine itself picks the AVX-512 one.
+#      to it: valgrind runs the AVX2 memcpy where the machine itself picks the AVX-512 one;
+#   4. then the data symbols (.rodata, .data.rel.ro, .data, .bss) that `--version` and a
+#      quarter of the compiles touch (valgrind's lackey, scripts/lib/touched_data.py), ranked
+#      the same way: their pages fault in one at a time too (docs/performance.md, "Fourth
+#      round").
 # Mangled names, one per line; the linker ignores a name that no longer exists, and a function
 # missing from the list is only laid out as it would be anyway.
 #
@@ -34,6 +38,11 @@ nl -ba -w1 -s' ' "$tmp/commands" | xargs -P "$(nproc)" -L1 sh -c '
     n=$1; shift
     valgrind --tool=callgrind --demangle=no --callgrind-out-file="'"$tmp"'/out.$n" \
         "'"$cgc"'" "$@" >/dev/null 2>&1 || true' sh
+# The data the same kinds of process touch, from valgrind's lackey (every load and store; too
+# slow for every command): `--version` and every fourth compile of each backend.
+awk 'NR == 1 || NR % 4 == 2' "$tmp/commands" | nl -ba -w1 -s' ' | xargs -P "$(nproc)" -L1 sh -c '
+    n=$1; shift
+    python3 scripts/lib/touched_data.py "'"$cgc"'" "$@" >"'"$tmp"'/data.$n" || true' sh
 nm "$cgc" >"$tmp/symbols"
 python3 - "$tmp" <<'PY' >cmake/cgc_hot_functions.txt
 import glob, os, re, sys
@@ -64,6 +73,17 @@ for f in order:
         if g not in seen:
             seen.add(g)
             listed.append(g)
+# Then the data symbols, ranked the same way: lld lays out .rodata, .data.rel.ro, .data and
+# .bss by the same file, so what a cold process reads shares its pages.
+data_count, data_first = {}, {}
+for run in glob.glob(os.path.join(tmp, "data.*")):
+    for name in open(run).read().split():
+        data_count[name] = data_count.get(name, 0) + 1
+for run in sorted(glob.glob(os.path.join(tmp, "data.*")), key=lambda p: int(p.rsplit(".", 1)[1])):
+    for name in open(run).read().split():
+        data_first.setdefault(name, len(data_first))
+listed += [d for d in sorted(data_count, key=lambda d: (-data_count[d], data_first[d]))
+           if d not in seen]
 print("\n".join(listed))
 PY
-echo "cmake/cgc_hot_functions.txt: $(wc -l <cmake/cgc_hot_functions.txt) functions"
+echo "cmake/cgc_hot_functions.txt: $(wc -l <cmake/cgc_hot_functions.txt) symbols"
