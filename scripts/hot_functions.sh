@@ -7,9 +7,11 @@
 #   1. each of the book's vertex/fragment entries is compiled once to GLSL (-o, replacing one
 #      file) and once to SPIR-V (stdout), each in its own process under callgrind, plus
 #      `cgc --version`;
-#   2. a function comes earlier the more of those processes run it (start-up and the common
-#      compile path first, then what most shaders need, then one backend's or one stage's code),
-#      ties in the order the first process met it;
+#   2. a function comes earlier the more of the GLSL processes run it, then the more of the
+#      SPIR-V ones (start-up and the common compile path first, then what most shaders need,
+#      then one stage's code; SPIR-V's own code, mostly SPIRV-Tools, after all that GLSL
+#      compiles run, so that a rarely needed front-end or GLSL function does not land beyond
+#      it), ties in the order the first process met it;
 #   3. every processor-specific variant of a C library routine the profile met is listed next
 #      to it: valgrind runs the AVX2 memcpy where the machine itself picks the AVX-512 one;
 #   4. then the data symbols (.rodata, .data.rel.ro, .data, .bss) that `--version` and a
@@ -49,13 +51,16 @@ import glob, os, re, sys
 tmp = sys.argv[1]
 name_re = re.compile(r"^c?fn=\(\d+\) ([A-Za-z_.$][A-Za-z0-9_.$]*)$", re.M)
 runs = sorted(glob.glob(os.path.join(tmp, "out.*")), key=lambda p: int(p.rsplit(".", 1)[1]))
-count, first = {}, {}
+commands = open(os.path.join(tmp, "commands")).read().splitlines()
+glsl, spirv, first = {}, {}, {}
 for run in runs:
+    # out.N profiles line N of the commands; `--version` counts with the GLSL compiles.
+    counts = spirv if "-profile spirv" in commands[int(run.rsplit(".", 1)[1]) - 1] else glsl
     # fn=/cfn= lines name a function the first time the file mentions it.
     for name in dict.fromkeys(name_re.findall(open(run).read())):
-        count[name] = count.get(name, 0) + 1
+        counts[name] = counts.get(name, 0) + 1
         first.setdefault(name, len(first))
-order = sorted(count, key=lambda f: (-count[f], first[f]))
+order = sorted(first, key=lambda f: (-glsl.get(f, 0), -spirv.get(f, 0), first[f]))
 # libc's string routines: __memmove_avx_unaligned_erms -> family __memmove
 variant = re.compile(r"^(__[a-z0-9]+?)_(sse|ssse|avx|evex|erms)")
 families = {}
