@@ -78,14 +78,13 @@ for f in order:
         if g not in seen:
             seen.add(g)
             listed.append(g)
-# Then the data symbols, ranked the same way: lld lays out .rodata, .data.rel.ro, .data and
-# .bss by the same file, so what a cold process reads shares its pages.
+# Then the data symbols, by how many of the profiled processes touch them: lld lays out
+# .rodata, .data.rel.ro, .data and .bss by the same file, so what a cold process reads shares
+# its pages.
 data_count, data_first = {}, {}
-for run in glob.glob(os.path.join(tmp, "data.*")):
-    for name in open(run).read().split():
-        data_count[name] = data_count.get(name, 0) + 1
 for run in sorted(glob.glob(os.path.join(tmp, "data.*")), key=lambda p: int(p.rsplit(".", 1)[1])):
     for name in open(run).read().split():
+        data_count[name] = data_count.get(name, 0) + 1
         data_first.setdefault(name, len(data_first))
 listed += [d for d in sorted(data_count, key=lambda d: (-data_count[d], data_first[d]))
            if d not in seen]

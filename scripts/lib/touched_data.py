@@ -30,7 +30,7 @@ def data_symbols(binary):
     out = subprocess.run(["nm", "-S", binary], capture_output=True, text=True).stdout
     for line in out.splitlines():
         parts = line.split()  # address size type name
-        if len(parts) == 4 and parts[2] in "dDbBrRvV":
+        if len(parts) == 4 and parts[2] in "dDbBrRuvV":  # u: GNU unique (template statics)
             symbols.append((int(parts[0], 16), max(int(parts[1], 16), 1), parts[3]))
     symbols.sort()
     return symbols

@@ -147,12 +147,10 @@ JobResult runJobLine(const JobLine& job, const std::string& jobsName, const fs::
     // -l: the messages go to the job's listing file (created even when empty).
     o.listingFile = relativeTo(folder, o.listingFile);
     compileJob(o, result);
-    std::FILE* listing = std::fopen(o.listingFile.c_str(), "wb");
-    bool written = listing && std::fwrite(result.messages.data(), 1, result.messages.size(),
-                                          listing) == result.messages.size();
-    if (listing && std::fclose(listing) != 0) written = false;
+    TextOut listing(TextOut::NewFile{o.listingFile});
+    listing << result.messages;
     result.messages.clear();
-    if (!written) {
+    if (!listing.close()) {
         result.ok = false;
         result.messages = "cgc: error C0005: cannot write listing file \"" + o.listingFile + "\"\n";
     }

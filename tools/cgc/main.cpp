@@ -46,7 +46,6 @@
 #include <cstdio>
 #include <cstring>
 #include <exception>
-#include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -137,17 +136,12 @@ std::string errnoText(int e) {
 
 int run(const Options& o) {
     // Messages go to the listing file (created even when empty) or stderr.
-    std::unique_ptr<std::FILE, int (*)(std::FILE*)> listingFile(nullptr, &std::fclose);
-    if (!o.listingFile.empty()) {
-        listingFile.reset(std::fopen(o.listingFile.c_str(), "wb"));
-        if (!listingFile) {
-            standardError() << "cgc: error C0005: cannot open listing file \"" << o.listingFile
-                            << "\": " << errnoText(errno) << '\n';
-            return 1;
-        }
-    }
     std::optional<TextOut> listing;
-    if (listingFile) listing.emplace(listingFile.get());
+    if (!o.listingFile.empty() && !listing.emplace(TextOut::NewFile{o.listingFile}).open()) {
+        standardError() << "cgc: error C0005: cannot open listing file \"" << o.listingFile
+                        << "\": " << errnoText(errno) << '\n';
+        return 1;
+    }
     TextOut& msgs = listing ? *listing : standardError();
     bool json = o.compile.diagnosticFormat == cgc::DiagnosticFormat::Json;
     if (o.versionFirst && !json) printVersion(msgs);
@@ -161,9 +155,7 @@ int run(const Options& o) {
         for (size_t i = 0; i < o.inputs.size(); ++i) status |= compileOne(o, i, sink, nullptr);
         sink.finish();
     }
-    bool written = msgs.flush();
-    if (listingFile && std::fclose(listingFile.release()) != 0) written = false;
-    if (!written) {
+    if (!msgs.close()) {
         standardError() << "cgc: error C0005: cannot write listing file \"" << o.listingFile
                         << "\"\n";
         return 1;

@@ -6,7 +6,8 @@ namespace cgc_cli {
 TextOut& TextOut::operator<<(std::string_view text) {
     if (buffer_) {
         buffer_->append(text);
-    } else if (!text.empty() && std::fwrite(text.data(), 1, text.size(), file_) != text.size()) {
+    } else if (!file_ ||
+               (!text.empty() && std::fwrite(text.data(), 1, text.size(), file_) != text.size())) {
         failed_ = true;
     }
     return *this;
@@ -15,6 +16,15 @@ TextOut& TextOut::operator<<(std::string_view text) {
 bool TextOut::flush() {
     if (file_ && std::fflush(file_) != 0) failed_ = true;
     return ok();
+}
+
+bool TextOut::close() {
+    flush();
+    if (closes_ && file_) {
+        if (std::fclose(file_) != 0) failed_ = true;
+        file_ = nullptr;
+    }
+    return !failed_;
 }
 
 bool TextOut::ok() const {

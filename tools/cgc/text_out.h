@@ -22,6 +22,13 @@ class TextOut {
 public:
     explicit TextOut(std::FILE* file) : file_(file) {}
     explicit TextOut(std::string& buffer) : buffer_(&buffer) {}
+    // A file of its own (a -l listing), created or truncated, closed by close() or the
+    // destructor; open() says whether creating it worked.
+    struct NewFile {
+        const std::string& path;
+    };
+    explicit TextOut(NewFile f) : file_(std::fopen(f.path.c_str(), "wb")), closes_(true) {}
+    ~TextOut() { close(); }
     TextOut(const TextOut&) = delete;
     TextOut& operator=(const TextOut&) = delete;
 
@@ -38,12 +45,16 @@ public:
 
     // Hands a FILE's buffered text to the system; false if this or any earlier write failed.
     bool flush();
+    // flush(), and a file of its own closed; false if anything failed.
+    bool close();
     // False once a write has failed.
     bool ok() const;
+    bool open() const { return file_ || buffer_; }
 
 private:
     std::FILE* file_ = nullptr;
     std::string* buffer_ = nullptr;
+    bool closes_ = false;
     bool failed_ = false;
 };
 
