@@ -26,6 +26,15 @@ set(CGC_RELEASE_OPT_LEVEL "-O2" CACHE STRING "Optimisation flag of Release build
 if(CGC_RELEASE_OPT_LEVEL)
   add_compile_options("$<$<CONFIG:Release>:${CGC_RELEASE_OPT_LEVEL}>")
 endif()
+# Release code without alignment padding: GCC's -O2 pads functions, loops and jump targets to
+# 16 bytes. Unpadded, the code a cold compile runs lies on fewer pages, and both a cold process
+# and a warm batch measured faster (docs/performance.md, "Fifth round"). GCC only: clang warns
+# about -falign-jumps and -falign-labels, which it does not implement.
+option(CGC_RELEASE_PACKED_CODE "Release builds without code alignment padding (GCC)" ON)
+if(CGC_RELEASE_PACKED_CODE AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  add_compile_options(
+    "$<$<CONFIG:Release>:-falign-functions=1;-falign-jumps=1;-falign-loops=1;-falign-labels=1>")
+endif()
 if(CGC_SANITIZE)
   # glslang is built without RTTI, so UBSan's vptr check cannot link against it.
   # float-cast-overflow (a float constant folded into an int it does not fit) is not part of

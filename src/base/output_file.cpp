@@ -9,7 +9,6 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
-#include <ctime>
 #include <utility>
 #include <variant>
 #include <vector>
@@ -105,10 +104,11 @@ std::variant<std::pair<int, std::string>, std::string> createTemporary(const Des
     static std::atomic<uint64_t> counter{0};
     const std::string stem =
         dirOf(d.target) + "/." + d.target.substr(d.target.find_last_of('/') + 1) + ".cgc-";
-    struct timespec now {};
-    ::clock_gettime(CLOCK_REALTIME, &now);
+    // Names differ between processes by the pid and, where the stack's address is randomised,
+    // by that address; a clash is answered by the next name (O_EXCL). No clock: reading it was
+    // the process's only use of the vDSO, two page faults (docs/performance.md, "Fifth round").
     uint64_t state = (static_cast<uint64_t>(::getpid()) << 32) ^
-                     static_cast<uint64_t>(now.tv_nsec) ^ (static_cast<uint64_t>(now.tv_sec) << 20);
+                     static_cast<uint64_t>(reinterpret_cast<uintptr_t>(&stem));
     for (int attempt = 0; attempt < 100; ++attempt) {
         state += 0x9E3779B97F4A7C15ull * (counter.fetch_add(1, std::memory_order_relaxed) + 1);
         uint64_t bits = state ^ (state >> 29);

@@ -63,7 +63,7 @@ private:
     const Token* peek() const { return pos_ < toks_.size() ? &toks_[pos_] : nullptr; }
     bool peekIs(TokenKind k) const { return pos_ < toks_.size() && toks_[pos_].kind == k; }
 
-    void fail(const Token* at, const std::string& msg) {
+    [[gnu::cold]] void fail(const Token* at, const std::string& msg) {
         if (failed_) return;
         failed_ = true;
         if (at)

@@ -46,7 +46,7 @@ private:
     // Converts every component from `from` to `to`, warning (C1092) at `at` when a float does
     // not fit the integer type.
     void convert(std::vector<double>& v, ir::ScalarKind from, ir::ScalarKind to, ast::Expr* at);
-    void warnOnce(ast::Expr* at, const char* code, const std::string& message);
+    [[gnu::cold]] void warnOnce(ast::Expr* at, const char* code, const std::string& message);
 
     ir::Module& m_;
     DiagnosticEngine& diags_;

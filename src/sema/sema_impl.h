@@ -73,11 +73,11 @@ public:
     int profileMatch(const ast::FunctionDecl* f) const;
     void declareProfiledFunction(ast::FunctionDecl* f);
     const ir::Type* resolveTemplateType(ast::TypeSpec& spec);
-    void noteStageOnly(SourceLoc loc, const char* code, std::string message);
+    [[gnu::cold]] void noteStageOnly(SourceLoc loc, const char* code, std::string message);
     bool checkStageOnlyCall(ast::CallExpr* e, const ir::Type*& result);
     void reportStageOnlyUses(ast::FunctionDecl* f);
     bool checkEntryStage(ast::FunctionDecl* entry);
-    void reportEntryNotAvailable();
+    [[gnu::cold]] void reportEntryNotAvailable();
     void warnPrecise(const ast::Qualifiers& q);
 
     // ---- geometry_entry.cpp: geometry programs (glslg, spirvg; docs/geometry.md)
@@ -150,16 +150,18 @@ public:
     const ir::Type* checkCallOrAlias(ast::Expr*& e);
     const ir::Type* checkBuiltinCall(ast::CallExpr* e, const ir::BuiltinInfo& info);
     // ---- diagnostic_notes.cpp: notes after an error, "did you mean" and the candidates
-    void noteSimilarVariable(const std::string& name, SourceLoc loc);
-    void noteSimilarFunction(const std::string& name, SourceLoc loc);
-    void noteSimilarType(const std::string& name, SourceLoc loc);
-    void noteSimilarMember(const ir::Type* structType, const std::string& name, SourceLoc loc);
-    void noteSimilarMethod(const ast::StructDecl* s, const std::string& name, SourceLoc loc);
-    void noteUserCandidates(const std::vector<ast::FunctionDecl*>& candidates);
-    void noteLibraryCandidates(const ir::BuiltinInfo& info, SourceLoc loc);
+    [[gnu::cold]] void noteSimilarVariable(const std::string& name, SourceLoc loc);
+    [[gnu::cold]] void noteSimilarFunction(const std::string& name, SourceLoc loc);
+    [[gnu::cold]] void noteSimilarType(const std::string& name, SourceLoc loc);
+    [[gnu::cold]] void noteSimilarMember(const ir::Type* structType, const std::string& name,
+                                         SourceLoc loc);
+    [[gnu::cold]] void noteSimilarMethod(const ast::StructDecl* s, const std::string& name,
+                                         SourceLoc loc);
+    [[gnu::cold]] void noteUserCandidates(const std::vector<ast::FunctionDecl*>& candidates);
+    [[gnu::cold]] void noteLibraryCandidates(const ir::BuiltinInfo& info, SourceLoc loc);
     std::string functionSignature(const ast::FunctionDecl* f) const;
     // C1041: the entry is not there; what the file does define.
-    void noteDefinedFunctions();
+    [[gnu::cold]] void noteDefinedFunctions();
     // Edit-distance work left for hints in this compile (did_you_mean.h): about 50 ms.
     size_t hintBudget_ = size_t{64} << 20;
     // ---- compat_checks.cpp (docs/compatibility.md)

@@ -128,10 +128,11 @@ private:
         }
     }
 
-    void error(const std::string& code, SourceLoc loc, const std::string& msg) {
+    // Cold: the message a caller builds for one then moves out of the hot code with the call.
+    [[gnu::cold]] void error(const std::string& code, SourceLoc loc, const std::string& msg) {
         if (seen_.insert(code + msg).second) d_.error(code, loc, msg);
     }
-    void warning(const std::string& code, SourceLoc loc, const std::string& msg) {
+    [[gnu::cold]] void warning(const std::string& code, SourceLoc loc, const std::string& msg) {
         if (seen_.insert(code + msg).second) d_.warning(code, loc, msg);
     }
 

@@ -23,7 +23,7 @@ public:
     bool ok = true;
     std::set<const Type*> seen;
 
-    void error(const char* code, SourceLoc loc, const std::string& msg) {
+    [[gnu::cold]] void error(const char* code, SourceLoc loc, const std::string& msg) {
         d.error(code, loc, "SPIR-V: " + msg);
         ok = false;
     }
