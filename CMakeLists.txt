@@ -160,6 +160,25 @@ if(cgc_hot_link_order)
                       -Wl,--no-warn-symbol-ordering)
   set_property(TARGET cgc_cli APPEND PROPERTY LINK_DEPENDS ${cgc_hot_functions})
 endif()
+# cgc-prime: reads an executable back into the page cache in 2 MiB pieces, so that processes
+# running it map its code with huge pages (tools/cgc-prime/main.cpp).
+add_executable(cgc_prime tools/cgc-prime/main.cpp)
+set_target_properties(cgc_prime PROPERTIES OUTPUT_NAME cgc-prime)
+target_include_directories(cgc_prime PRIVATE ${cgc_generated_include_dir})
+if(CGC_STATIC_CLI)
+  # The code and the read-only data in one segment, from file offset 0 at the executable's
+  # 2 MiB-aligned base, so that the kernel can map it with huge pages; the build then has
+  # cgc-prime read the linked cgc into the page cache that way (a cold compile 1.37x -> 1.05x
+  # an empty process: docs/performance.md, "Fifth round").
+  if(cgc_hot_link_order)
+    target_link_options(cgc_cli PRIVATE -Wl,--no-rosegment)
+  else()
+    target_link_options(cgc_cli PRIVATE -Wl,-z,noseparate-code)
+  endif()
+  add_dependencies(cgc_cli cgc_prime)
+  add_custom_command(TARGET cgc_cli POST_BUILD COMMAND cgc_prime $<TARGET_FILE:cgc_cli>
+                     COMMENT "Reading cgc into the page cache in huge pages (cgc-prime)" VERBATIM)
+endif()
 
 # cgrender: offscreen Vulkan renderer (lavapipe) that compiles Cg through the library.
 # tools/cgrender/core holds everything that needs no Vulkan (meshes, scene math, textures,

@@ -17,15 +17,20 @@ install(TARGETS ${cgc_installed_libraries} EXPORT cgcTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(TARGETS cgc_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-foreach(tool cgrender cgimgdiff cgc_scan cgc_port)
+foreach(tool cgrender cgimgdiff cgc_scan cgc_port cgc_prime)
   if(TARGET ${tool})
     install(TARGETS ${tool} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
   endif()
 endforeach()
+# The installed cgc read into the page cache in 2 MiB pieces, as the build does with its own
+# (tools/cgc-prime/main.cpp); best effort: a kernel that cannot leaves it as it was.
+# The prefix is the one given at install time (cmake --install --prefix), hence escaped.
+set(cgc_installed_bin "\$ENV{DESTDIR}\${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_BINDIR}")
+install(CODE "execute_process(COMMAND \"${cgc_installed_bin}/cgc-prime\" \"${cgc_installed_bin}/cgc\")")
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/include/cgc ${cgc_generated_include_dir}/cgc
         DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.h")
 install(FILES ${PROJECT_SOURCE_DIR}/docs/man/cgc.1 ${PROJECT_SOURCE_DIR}/docs/man/cgrender.1
-              ${PROJECT_SOURCE_DIR}/docs/man/cgc-port.1
+              ${PROJECT_SOURCE_DIR}/docs/man/cgc-port.1 ${PROJECT_SOURCE_DIR}/docs/man/cgc-prime.1
         DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
 install(FILES ${PROJECT_SOURCE_DIR}/LICENSE ${PROJECT_SOURCE_DIR}/README.md
         DESTINATION ${CMAKE_INSTALL_DOCDIR})

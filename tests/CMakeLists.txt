@@ -31,6 +31,13 @@ if(TARGET cgc_scan)
   add_test(NAME scan COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scan/run_scan_tests.sh
            $<TARGET_FILE:cgc_scan> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/scan_scratch)
 endif()
+# The static cgc's one code segment, and cgc-prime reading it into the page cache so that a
+# process maps it with huge pages (tools/cgc-prime/main.cpp); skipped where the kernel cannot.
+if(CGC_STATIC_CLI)
+  add_test(NAME cli_huge_pages COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/huge_pages_test.py
+           $<TARGET_FILE:cgc_cli> $<TARGET_FILE:cgc_prime> ${CMAKE_CURRENT_BINARY_DIR}/huge_pages_scratch)
+  set_tests_properties(cli_huge_pages PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+endif()
 # The options of issue 15: diagnostic formats, -nowarn=N, -P, depfiles, several inputs.
 add_test(NAME cli_options COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_cli_options_tests.sh
          $<TARGET_FILE:cgc_cli> ${CMAKE_CURRENT_BINARY_DIR}/cli_options_scratch)

@@ -41,7 +41,7 @@ expected=(bin/cgc include/cgc/compiler.h include/cgc/diagnostics.h include/cgc/r
           "$libdir/cmake/cgc/cgcConfig.cmake" "$libdir/cmake/cgc/cgcConfigVersion.cmake"
           "$libdir/cmake/cgc/cgcTargets.cmake" "$libdir/pkgconfig/cgc.pc"
           share/man/man1/cgc.1 share/man/man1/cgrender.1 share/man/man1/cgc-port.1
-          bin/cgc-port share/doc/cgc/LICENSE)
+          bin/cgc-port bin/cgc-prime share/man/man1/cgc-prime.1 share/doc/cgc/LICENSE)
 [ -x "$BUILD/cgrender" ] && expected+=(bin/cgrender bin/cgimgdiff)
 for f in "${expected[@]}"; do
     if [ -e "$PREFIX/$f" ]; then ok "installed $f"; else fail "missing $PREFIX/$f"; fi
@@ -54,7 +54,7 @@ else
 fi
 # Every tool prints the one version of project(VERSION) (cgc/version.h).
 want_version=$(sed -n 's/^#define CGC_VERSION "\(.*\)"$/\1/p' "$PREFIX/include/cgc/version.h")
-tools=(cgc cgc-port)
+tools=(cgc cgc-port cgc-prime)
 [ -x "$PREFIX/bin/cgrender" ] && tools+=(cgrender cgimgdiff)
 for tool in "${tools[@]}"; do
     version=$("$PREFIX/bin/$tool" --version 2>&1)
