@@ -129,11 +129,10 @@ def kernel_maps_file_huge_pages(scratch):
         os.close(fd)
 
 
-def check_primed_process(cgc, prime, scratch, source):
-    copy = os.path.abspath(os.path.join(scratch, "cgc"))
-    shutil.copy2(cgc, copy)  # a fresh copy: cached in small pieces, as an installed one is
+def run_primed(copy, prime, source):
+    """Primes `copy`, runs it on `source` held open on stdin; (prime's result, huge KiB of its
+    code mapping, compile's exit status, output, errors)."""
     r = subprocess.run([prime, copy], capture_output=True, text=True, timeout=120)
-    check(r.returncode == 0, f"cgc-prime exits 0 ({r.returncode}: {r.stderr.strip()})")
     proc = subprocess.Popen([copy, "-profile", "glslf", "-entry", "main_f", "-"],
                             stdin=subprocess.PIPE, stdout=subprocess.PIPE, stderr=subprocess.PIPE)
     kib = 0
@@ -145,9 +144,25 @@ def check_primed_process(cgc, prime, scratch, source):
             break
         time.sleep(0.05)
     out, err = proc.communicate(source, timeout=60)
-    check(kib >= 2048, f"a primed cgc maps its code with huge pages ({kib} KiB)")
-    check(proc.returncode == 0 and b"void main" in out,
-          f"the primed cgc still compiles (exit {proc.returncode}) {err.decode()[:200]}")
+    return r, kib, proc.returncode, out, err
+
+
+def check_primed_process(cgc, prime, scratch, source):
+    copy = os.path.abspath(os.path.join(scratch, "cgc"))
+    shutil.copy2(cgc, copy)  # a fresh copy: cached in small pieces, as an installed one is
+    # The kernel reads ahead into 2 MiB folios only where it finds free 2 MiB blocks without
+    # compacting memory; a machine busy with the rest of the suite may have none for a moment,
+    # so a miss is tried again. A broken layout or primer misses every time.
+    for attempt in range(3):
+        r, kib, status, out, err = run_primed(copy, prime, source)
+        if kib >= 2048 or r.returncode != 0:
+            break
+        time.sleep(1)
+    check(r.returncode == 0, f"cgc-prime exits 0 ({r.returncode}: {r.stderr.strip()})")
+    check(kib >= 2048, f"a primed cgc maps its code with huge pages ({kib} KiB, "
+                       f"{attempt + 1} attempt(s))")
+    check(status == 0 and b"void main" in out,
+          f"the primed cgc still compiles (exit {status}) {err.decode()[:200]}")
 
 
 def main():
