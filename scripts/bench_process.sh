@@ -10,6 +10,10 @@
 # Usage: scripts/bench_process.sh   (BUILD_DIR=build-release, ROUNDS=15, REPEAT=20;
 #        CGC_COMPARE=path/to/another/cgc adds its --version and per-shader rows, e.g. a build
 #        before a change, measured in the same rounds; it must know -batch)
+# How the binaries came into the page cache decides these figures more than most changes do:
+# one that the build linked or cmake installed is primed (tools/cgc-prime: its code maps with
+# huge pages), a plain copy or one read back from disk is not (docs/performance.md, "Fifth
+# round"). Compare binaries in the same state: copies made one after the other, primed or not.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 build=${BUILD_DIR:-build-release}
