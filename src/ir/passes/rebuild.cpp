@@ -127,6 +127,9 @@ void ModuleRebuilder::run() {
 
 void ModuleRebuilder::copyBlock(Block* from, Block* to) {
     for (Instruction* inst : from->instructions()) {
+        // What follows a jump that a hook left at the end of `to` cannot run (an unrolled
+        // loop's copy that always returns or discards, a branch folded into its taken side).
+        if (to->endsWithTerminator()) break;
         b_.setInsertBlock(to);
         b_.setLoc(inst->loc());
         if (instruction && instruction(inst, *this)) continue;

@@ -330,5 +330,35 @@ TEST(IrPasses, UnrollLoopsLeavesLoopsWithoutATripCountAlone) {
     }
 }
 
+TEST(IrPasses, UnrollLoopsDropsWhatFollowsACopyThatLeavesTheFunction) {
+    // The copy for i = 1 discards or returns whatever the input: the copy for 2 and the code
+    // after the loop cannot run, and are not copied behind the jump (a fuzzer found the return
+    // after the loop copied after `discard`, invalid IR that only a verifying build noticed).
+    for (const std::string jump : {"discard;", "return c * 2.0;"}) {
+        SCOPED_TRACE(jump);
+        auto l = lowerCg(layersProgram("    for (int i = 0; i < 3; i++) {\n"
+                                       "        c += tex2D(layers[i], float2(0.5, 0.5));\n"
+                                       "        if (i == 1) " +
+                                       jump +
+                                       "\n"
+                                       "    }\n"),
+                         "glslf", "main_f");
+        ASSERT_TRUE(l->ok()) << l->diagnostics;
+        Module& m = *l->module;
+        EXPECT_TRUE(passes::UnrollLoops(m, passes::samplerIndexUnrolling()));
+        EXPECT_EQ(l->verifierErrors(), "");
+        const std::string after = function(l->text(), "main_f");
+        EXPECT_NE(after.find("access %layers, 1i"), std::string::npos) << after;
+        EXPECT_EQ(after.find("access %layers, 2i"), std::string::npos) << after;
+        // One jump, the function's last instruction.
+        const bool discards = jump == "discard;";
+        const std::string last = discards ? "  discard\n}\n" : "  return %";
+        EXPECT_EQ(after.find(discards ? "discard" : "return"),
+                  discards ? after.size() - last.size() + 2 : after.rfind(last) + 2)
+            << after;
+        EXPECT_EQ(after.find(discards ? "return" : "discard"), std::string::npos) << after;
+    }
+}
+
 } // namespace
 } // namespace cgc::ir
