@@ -401,5 +401,38 @@ TEST(UnrollLoops, ALocalIsKnownAgainAfterAStoreThatFolds) {
     EXPECT_EQ(r.diagnosticText.find("helpers.cg(8)"), std::string::npos) << r.diagnosticText;
 }
 
+// The copy for i == 1 always discards, so the copy for 2 and the return after the loop
+// cannot run and are dropped (ir/passes/rebuild.cpp); GLSL still wants a return statement in a
+// function with a result (glslang: "function does not return a value"), and gets an unreached
+// one. A fuzzer found both halves.
+TEST(UnrollLoops, ACopyThatAlwaysDiscardsEndsTheFunction) {
+    const char* source = R"(uniform sampler2D layers[3];
+float4 main_f(float2 uv : TEXCOORD0) : COLOR
+{
+    float4 acc = 0;
+    for (int i = 0; i < 3; i++) {
+        acc += tex2D(layers[i], uv);
+        if (i == 1)
+            discard;
+    }
+    return acc;
+}
+)";
+    for (const char* v : {"110", "120", "330", "100", "300es"}) {
+        SCOPED_TRACE(v);
+        CompileResult r = compileHelpers(source, "glslf", v);
+        ASSERT_TRUE(r.success) << r.diagnosticText;
+        EXPECT_EQ(r.output.find("layers[2]"), std::string::npos) << r.output;
+        EXPECT_EQ(r.output.find("return acc;"), std::string::npos) << r.output;
+        const size_t discard = r.output.find("discard;");
+        ASSERT_NE(discard, std::string::npos) << r.output;
+        EXPECT_NE(r.output.find("return unreached;", discard), std::string::npos) << r.output;
+        test::GlslCheckResult g = test::compileGlsl(test::GlslStage::Fragment, r.output);
+        EXPECT_TRUE(g.ok) << g.log << r.output;
+    }
+    CompileResult spirv = compileHelpers(source, "spirvf", "");
+    EXPECT_TRUE(spirv.success) << spirv.diagnosticText; // validated inside the compile
+}
+
 } // namespace
 } // namespace cgc

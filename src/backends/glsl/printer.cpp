@@ -109,6 +109,18 @@ std::string FunctionPrinter::print() {
     if (f_.returnType()->isVoid() && !body.empty() && body.back().kind == Stmt::Kind::Jump &&
         body.back().lines.size() == 1 && body.back().lines[0] == "return;")
         body.pop_back();
+    if (!f_.isEntryPoint() && !f_.returnType()->isVoid() && !returnsValue_) {
+        // GLSL wants a `return value;` in a function that has a result, even one whose every
+        // path discards (glslang: "function does not return a value"); Cg does too (C1110),
+        // but folding can remove them all: an unrolled loop's copy that always discards drops
+        // the return after the loop. Never reached.
+        const std::string name = names_.claim("unreached");
+        Stmt s;
+        s.kind = Stmt::Kind::Jump;
+        s.lines.push_back(ctx_.declare(f_.returnType(), name) + ";");
+        s.lines.push_back("return " + name + ";");
+        body.push_back(std::move(s));
+    }
     std::string out = sig + " {\n";
     for (const std::string& l : indent(body)) out += l + "\n";
     out += "}\n";
@@ -473,6 +485,7 @@ void FunctionPrinter::visit(const Instruction* inst) {
             s.lines.push_back("return;");
         } else {
             s.lines.push_back("return " + value(inst->operand(0)).text + ";");
+            returnsValue_ = true;
         }
         emit(std::move(s));
         break;

@@ -152,6 +152,7 @@ private:
     std::vector<Stmt>* out_ = nullptr;
     std::vector<LoopFrame> loops_;
     int tempCounter_ = 0;
+    bool returnsValue_ = false; // a `return value;` was printed
 };
 
 } // namespace cgc::glsl
