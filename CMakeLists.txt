@@ -168,7 +168,7 @@ target_include_directories(cgc_prime PRIVATE ${cgc_generated_include_dir})
 if(CGC_STATIC_CLI)
   # The code and the read-only data in one segment, from file offset 0 at the executable's
   # 2 MiB-aligned base, so that the kernel can map it with huge pages; the build then has
-  # cgc-prime read the linked cgc into the page cache that way (a cold compile 1.37x -> 1.05x
+  # cgc-prime read the linked cgc into the page cache that way (a cold -o compile 1.40x -> 1.06x
   # an empty process: docs/performance.md, "Fifth round").
   if(cgc_hot_link_order)
     target_link_options(cgc_cli PRIVATE -Wl,--no-rosegment)

@@ -8,7 +8,7 @@
 // Why: a cold cgc compile runs ~1 MiB of code and reads the tables beside it. Mapped 4 KiB at a
 // time that is ~20 page faults and ~300 first touches of a page, which on a paravirtualised
 // machine cost more than the compile's instructions; the same code under one 2 MiB entry costs
-// one fault (docs/performance.md, "Fifth round": a cold compile 1.37x -> 1.05x an empty
+// one fault (docs/performance.md, "Fifth round": a cold -o compile 1.40x -> 1.06x an empty
 // process).
 //   * The kernel maps a file's 2 MiB folio whole into a mapping whose address and file offset
 //     agree modulo 2 MiB (the cgc executable's code and read-only data are one segment that

@@ -350,12 +350,12 @@ TEST(IrPasses, UnrollLoopsDropsWhatFollowsACopyThatLeavesTheFunction) {
         const std::string after = function(l->text(), "main_f");
         EXPECT_NE(after.find("access %layers, 1i"), std::string::npos) << after;
         EXPECT_EQ(after.find("access %layers, 2i"), std::string::npos) << after;
-        // One jump, the function's last instruction.
+        // One jump, the function's last instruction, and none of the other kind.
         const bool discards = jump == "discard;";
-        const std::string last = discards ? "  discard\n}\n" : "  return %";
-        EXPECT_EQ(after.find(discards ? "discard" : "return"),
-                  discards ? after.size() - last.size() + 2 : after.rfind(last) + 2)
-            << after;
+        const std::string word = discards ? "discard" : "return";
+        const size_t lastLine = after.rfind('\n', after.size() - 4) + 1; // the line before "}"
+        EXPECT_EQ(after.substr(lastLine, word.size() + 2), "  " + word) << after;
+        EXPECT_EQ(after.find(word), after.rfind(word)) << after;
         EXPECT_EQ(after.find(discards ? "return" : "discard"), std::string::npos) << after;
     }
 }
